@@ -1,0 +1,425 @@
+//! A level as loaded: the tile map, what the blocks hold, where creatures wait to spawn,
+//! where Mario starts and where the exit is. A `World` plays on a copy of it.
+
+use super::tile::Tile;
+
+/// Pixels per tile side.
+pub const CELL: i32 = 16;
+
+/// A creature that waits in a cell of the map until the camera comes near.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum EnemyKind {
+    Goomba,
+    GoombaWinged,
+    RedKoopa,
+    RedKoopaWinged,
+    GreenKoopa,
+    GreenKoopaWinged,
+    Spiky,
+    SpikyWinged,
+    /// Piranha flower; sits in the pipe whose top-left cell holds it.
+    Flower,
+    /// Sinusoidal flyer (generated at difficulty 3 and above).
+    WaveGoomba,
+}
+
+impl EnemyKind {
+    pub const ALL: [EnemyKind; 10] = [
+        EnemyKind::Goomba,
+        EnemyKind::GoombaWinged,
+        EnemyKind::RedKoopa,
+        EnemyKind::RedKoopaWinged,
+        EnemyKind::GreenKoopa,
+        EnemyKind::GreenKoopaWinged,
+        EnemyKind::Spiky,
+        EnemyKind::SpikyWinged,
+        EnemyKind::Flower,
+        EnemyKind::WaveGoomba,
+    ];
+
+    /// The kind code of the original engine (`Sprite.KIND_*`), as the observation reports it.
+    pub fn code(self) -> i32 {
+        match self {
+            EnemyKind::Goomba => 80,
+            EnemyKind::GoombaWinged => 95,
+            EnemyKind::RedKoopa => 82,
+            EnemyKind::RedKoopaWinged => 97,
+            EnemyKind::GreenKoopa => 81,
+            EnemyKind::GreenKoopaWinged => 96,
+            EnemyKind::Spiky => 93,
+            EnemyKind::SpikyWinged => 99,
+            EnemyKind::Flower => 91,
+            EnemyKind::WaveGoomba => 98,
+        }
+    }
+
+    /// Its character in the level text format (`w` for the wave goomba is this project's
+    /// addition: the 2019 format has no such creature).
+    pub fn symbol(self) -> char {
+        match self {
+            EnemyKind::Goomba => 'g',
+            EnemyKind::GoombaWinged => 'G',
+            EnemyKind::RedKoopa => 'r',
+            EnemyKind::RedKoopaWinged => 'R',
+            EnemyKind::GreenKoopa => 'k',
+            EnemyKind::GreenKoopaWinged => 'K',
+            EnemyKind::Spiky => 'y',
+            EnemyKind::SpikyWinged => 'Y',
+            EnemyKind::Flower => 'T',
+            EnemyKind::WaveGoomba => 'w',
+        }
+    }
+
+    pub fn is_winged(self) -> bool {
+        matches!(
+            self,
+            EnemyKind::GoombaWinged
+                | EnemyKind::RedKoopaWinged
+                | EnemyKind::GreenKoopaWinged
+                | EnemyKind::SpikyWinged
+                | EnemyKind::WaveGoomba
+        )
+    }
+
+    pub fn is_koopa(self) -> bool {
+        matches!(
+            self,
+            EnemyKind::RedKoopa
+                | EnemyKind::RedKoopaWinged
+                | EnemyKind::GreenKoopa
+                | EnemyKind::GreenKoopaWinged
+        )
+    }
+
+    pub fn is_spiky(self) -> bool {
+        matches!(self, EnemyKind::Spiky | EnemyKind::SpikyWinged)
+    }
+
+    /// Whether jumping on it hurts it (false for spikies and flowers).
+    pub fn stompable(self) -> bool {
+        !self.is_spiky() && self != EnemyKind::Flower
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            EnemyKind::Goomba => "goomba",
+            EnemyKind::GoombaWinged => "winged goomba",
+            EnemyKind::RedKoopa => "red koopa",
+            EnemyKind::RedKoopaWinged => "winged red koopa",
+            EnemyKind::GreenKoopa => "green koopa",
+            EnemyKind::GreenKoopaWinged => "winged green koopa",
+            EnemyKind::Spiky => "spiky",
+            EnemyKind::SpikyWinged => "winged spiky",
+            EnemyKind::Flower => "piranha flower",
+            EnemyKind::WaveGoomba => "wave goomba",
+        }
+    }
+}
+
+/// A creature's spawn point.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct EnemySpawn {
+    pub x: i32,
+    pub y: i32,
+    pub kind: EnemyKind,
+}
+
+/// A "?" block that yields several coins: `coins` hits before it is spent.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct BlockCoins {
+    pub x: i32,
+    pub y: i32,
+    pub coins: u8,
+}
+
+/// The look of a level; it changes nothing in play.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Theme {
+    #[default]
+    Overground,
+    Underground,
+    Castle,
+}
+
+impl Theme {
+    pub fn name(self) -> &'static str {
+        match self {
+            Theme::Overground => "overground",
+            Theme::Underground => "underground",
+            Theme::Castle => "castle",
+        }
+    }
+}
+
+/// Why a set of level parts does not make a level.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum LevelError {
+    #[error("a level needs at least one row and one column")]
+    Empty,
+    #[error("the tile list has {got} entries, {width}×{height} needs {want}")]
+    TileCount {
+        width: usize,
+        height: usize,
+        got: usize,
+        want: usize,
+    },
+    #[error("{what} at column {x}, row {y} is outside the {width}×{height} map")]
+    OutOfMap {
+        what: &'static str,
+        x: i32,
+        y: i32,
+        width: usize,
+        height: usize,
+    },
+    #[error("a {kind} at column {x}, row {y} shares its cell with a {tile:?} tile")]
+    Crowded {
+        kind: &'static str,
+        x: i32,
+        y: i32,
+        tile: Tile,
+    },
+    #[error("two creatures spawn in the cell at column {x}, row {y}")]
+    TwoCreatures { x: i32, y: i32 },
+    #[error("the coin count at column {x}, row {y} is for a {tile:?} tile, not a \"?\" block")]
+    CoinsNotInBlock { x: i32, y: i32, tile: Tile },
+    #[error("the \"?\" block at column {x}, row {y} holds {coins} coins; it must hold 2 to 255")]
+    CoinCount { x: i32, y: i32, coins: u8 },
+}
+
+/// A playable level. The map is column-major: cell (x, y) is `tiles[x * height + y]`,
+/// x to the right, y down, 16 px a cell.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Level {
+    width: usize,
+    height: usize,
+    tiles: Vec<Tile>,
+    block_coins: Vec<BlockCoins>,
+    enemies: Vec<EnemySpawn>,
+    start: (i32, i32),
+    exit: (i32, i32),
+    theme: Theme,
+}
+
+impl Level {
+    /// Assemble and check a level. `start` is the cell whose top-left corner is Mario's
+    /// starting point (he falls from there); `exit` is the exit cell: Mario wins in any
+    /// column from it rightwards, at its row or above. Spawns and coin counts are sorted.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        width: usize,
+        height: usize,
+        tiles: Vec<Tile>,
+        mut block_coins: Vec<BlockCoins>,
+        mut enemies: Vec<EnemySpawn>,
+        start: (i32, i32),
+        exit: (i32, i32),
+        theme: Theme,
+    ) -> Result<Level, LevelError> {
+        if width == 0 || height == 0 {
+            return Err(LevelError::Empty);
+        }
+        let want = width * height;
+        if tiles.len() != want {
+            return Err(LevelError::TileCount {
+                width,
+                height,
+                got: tiles.len(),
+                want,
+            });
+        }
+        let inside = |what: &'static str, x: i32, y: i32| {
+            if x < 0 || y < 0 || x as usize >= width || y as usize >= height {
+                Err(LevelError::OutOfMap {
+                    what,
+                    x,
+                    y,
+                    width,
+                    height,
+                })
+            } else {
+                Ok(())
+            }
+        };
+        let tile_at = |x: i32, y: i32| tiles[x as usize * height + y as usize];
+        enemies.sort();
+        for (i, e) in enemies.iter().enumerate() {
+            inside(e.kind.name(), e.x, e.y)?;
+            let t = tile_at(e.x, e.y);
+            let ok = match e.kind {
+                EnemyKind::Flower => t == Tile::PipeTopLeft,
+                _ => t == Tile::Empty,
+            };
+            if !ok {
+                return Err(LevelError::Crowded {
+                    kind: e.kind.name(),
+                    x: e.x,
+                    y: e.y,
+                    tile: t,
+                });
+            }
+            if i > 0 && enemies[i - 1].x == e.x && enemies[i - 1].y == e.y {
+                return Err(LevelError::TwoCreatures { x: e.x, y: e.y });
+            }
+        }
+        block_coins.sort();
+        for b in &block_coins {
+            inside("a coin count", b.x, b.y)?;
+            let t = tile_at(b.x, b.y);
+            if t != Tile::QuestionCoins {
+                return Err(LevelError::CoinsNotInBlock {
+                    x: b.x,
+                    y: b.y,
+                    tile: t,
+                });
+            }
+            if b.coins < 2 {
+                return Err(LevelError::CoinCount {
+                    x: b.x,
+                    y: b.y,
+                    coins: b.coins,
+                });
+            }
+        }
+        // A multi-coin block without a count is a one-coin block.
+        let mut tiles = tiles;
+        for x in 0..width {
+            for y in 0..height {
+                let i = x * height + y;
+                if tiles[i] == Tile::QuestionCoins
+                    && block_coins
+                        .binary_search_by_key(&(x as i32, y as i32), |b| (b.x, b.y))
+                        .is_err()
+                {
+                    tiles[i] = Tile::QuestionCoin;
+                }
+            }
+        }
+        Ok(Level {
+            width,
+            height,
+            tiles,
+            block_coins,
+            enemies,
+            start,
+            exit,
+            theme,
+        })
+    }
+
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// The tile at (x, y), with the original engine's edge rules: columns left of the map
+    /// read as column 0 and right of it as the last column, rows above the map are empty,
+    /// rows below it repeat the bottom row.
+    #[inline(always)]
+    pub fn tile(&self, x: i32, y: i32) -> Tile {
+        tile_clamped(&self.tiles, self.width, self.height, x, y)
+    }
+
+    /// The tiles in column-major order.
+    pub fn tiles(&self) -> &[Tile] {
+        &self.tiles
+    }
+
+    pub fn block_coins(&self) -> &[BlockCoins] {
+        &self.block_coins
+    }
+
+    /// Creature spawn points, sorted by column, then row.
+    pub fn enemies(&self) -> &[EnemySpawn] {
+        &self.enemies
+    }
+
+    /// The cell whose top-left corner is Mario's starting point.
+    pub fn start(&self) -> (i32, i32) {
+        self.start
+    }
+
+    pub fn exit(&self) -> (i32, i32) {
+        self.exit
+    }
+
+    pub fn theme(&self) -> Theme {
+        self.theme
+    }
+
+    /// How many coins the block at (x, y) yields (1 for anything but a multi-coin block).
+    pub fn coins_in_block(&self, x: i32, y: i32) -> u8 {
+        self.block_coins
+            .binary_search_by_key(&(x, y), |b| (b.x, b.y))
+            .map(|i| self.block_coins[i].coins)
+            .unwrap_or(1)
+    }
+}
+
+/// Tile lookup with the edge rules of [`Level::tile`], over a bare column-major map.
+#[inline(always)]
+pub(crate) fn tile_clamped(tiles: &[Tile], width: usize, height: usize, x: i32, y: i32) -> Tile {
+    if y < 0 {
+        return Tile::Empty;
+    }
+    let x = (x.max(0) as usize).min(width - 1);
+    let y = (y as usize).min(height - 1);
+    tiles[x * height + y]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn flat(width: usize, height: usize) -> Vec<Tile> {
+        let mut t = vec![Tile::Empty; width * height];
+        for x in 0..width {
+            t[x * height + height - 1] = Tile::Ground;
+        }
+        t
+    }
+
+    #[test]
+    fn edges_follow_the_original_rules() {
+        let mut tiles = flat(4, 3);
+        tiles[3 * 3 + 1] = Tile::Brick;
+        let l = Level::new(4, 3, tiles, vec![], vec![], (0, 0), (3, 1), Theme::Overground)
+            .unwrap();
+        assert_eq!(l.tile(-5, 2), Tile::Ground);
+        assert_eq!(l.tile(0, -1), Tile::Empty);
+        assert_eq!(l.tile(9, 1), Tile::Brick);
+        assert_eq!(l.tile(1, 7), Tile::Ground);
+    }
+
+    #[test]
+    fn creatures_must_stand_in_empty_cells() {
+        let e = Level::new(
+            2,
+            2,
+            flat(2, 2),
+            vec![],
+            vec![EnemySpawn {
+                x: 0,
+                y: 1,
+                kind: EnemyKind::Goomba,
+            }],
+            (0, 0),
+            (1, 0),
+            Theme::Overground,
+        );
+        assert!(matches!(e, Err(LevelError::Crowded { .. })));
+    }
+
+    #[test]
+    fn a_multi_coin_block_without_a_count_holds_one_coin() {
+        let mut tiles = flat(2, 3);
+        tiles[1] = Tile::QuestionCoins;
+        let l = Level::new(2, 3, tiles, vec![], vec![], (0, 0), (1, 1), Theme::Overground)
+            .unwrap();
+        assert_eq!(l.tile(0, 1), Tile::QuestionCoin);
+        assert_eq!(l.coins_in_block(0, 1), 1);
+    }
+}

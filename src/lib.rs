@@ -1,0 +1,6 @@
+//! mario-pca: tabular Q(λ) agents learning Infinite Mario in a PCA-projected state space.
+//!
+//! Layers, each using only those below it: `engine` (the game), then the agent and
+//! experiment layers, then the terminal front end. See ARCHITECTURE.md.
+
+pub mod engine;
