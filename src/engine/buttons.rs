@@ -86,6 +86,33 @@ impl fmt::Display for Buttons {
     }
 }
 
+/// Expand a key script: comma-separated runs `COUNT:KEYS`, KEYS as for
+/// [`Buttons::from_letters`], e.g. `30:-,40:RS,12:RSJ`. The error names the bad run.
+pub fn parse_script(script: &str) -> Result<Vec<Buttons>, String> {
+    let mut out = Vec::new();
+    for (i, run) in script.split(',').enumerate() {
+        let run = run.trim();
+        let (count, keys) = run
+            .split_once(':')
+            .ok_or_else(|| format!("run {} `{run}`: expected COUNT:KEYS", i + 1))?;
+        let count: usize = count
+            .trim()
+            .parse()
+            .map_err(|_| format!("run {} `{run}`: `{count}` is not a tick count", i + 1))?;
+        let b = Buttons::from_letters(keys.trim()).map_err(|c| {
+            format!(
+                "run {} `{run}`: `{c}` is not a key (use L R D J S U or -)",
+                i + 1
+            )
+        })?;
+        if out.len() + count > 10_000_000 {
+            return Err("the script is longer than 10 million ticks".into());
+        }
+        out.extend(std::iter::repeat_n(b, count));
+    }
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -97,5 +124,21 @@ mod tests {
         assert_eq!(b.to_string(), "RJS");
         assert_eq!(Buttons::from_letters("-").unwrap(), Buttons::NONE);
         assert_eq!(Buttons::from_letters("RX"), Err('X'));
+    }
+
+    #[test]
+    fn scripts_expand_runs_and_name_bad_ones() {
+        let s = parse_script("2:-,1:RS").unwrap();
+        assert_eq!(
+            s,
+            vec![
+                Buttons::NONE,
+                Buttons::NONE,
+                Buttons::RIGHT | Buttons::SPEED
+            ]
+        );
+        assert!(parse_script("2:-,x:R").unwrap_err().contains("run 2"));
+        assert!(parse_script("3:RQ").unwrap_err().contains("`Q`"));
+        assert!(parse_script("3").is_err());
     }
 }

@@ -133,7 +133,9 @@ pub struct BlockCoins {
 }
 
 /// The look of a level; it changes nothing in play.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Copy, Clone, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum Theme {
     #[default]
@@ -386,8 +388,17 @@ mod tests {
     fn edges_follow_the_original_rules() {
         let mut tiles = flat(4, 3);
         tiles[3 * 3 + 1] = Tile::Brick;
-        let l = Level::new(4, 3, tiles, vec![], vec![], (0, 0), (3, 1), Theme::Overground)
-            .unwrap();
+        let l = Level::new(
+            4,
+            3,
+            tiles,
+            vec![],
+            vec![],
+            (0, 0),
+            (3, 1),
+            Theme::Overground,
+        )
+        .unwrap();
         assert_eq!(l.tile(-5, 2), Tile::Ground);
         assert_eq!(l.tile(0, -1), Tile::Empty);
         assert_eq!(l.tile(9, 1), Tile::Brick);
@@ -417,8 +428,17 @@ mod tests {
     fn a_multi_coin_block_without_a_count_holds_one_coin() {
         let mut tiles = flat(2, 3);
         tiles[1] = Tile::QuestionCoins;
-        let l = Level::new(2, 3, tiles, vec![], vec![], (0, 0), (1, 1), Theme::Overground)
-            .unwrap();
+        let l = Level::new(
+            2,
+            3,
+            tiles,
+            vec![],
+            vec![],
+            (0, 0),
+            (1, 1),
+            Theme::Overground,
+        )
+        .unwrap();
         assert_eq!(l.tile(0, 1), Tile::QuestionCoin);
         assert_eq!(l.coins_in_block(0, 1), 1);
     }

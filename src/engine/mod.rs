@@ -4,9 +4,20 @@
 //! a `World` is a plain value, and cloning it takes a snapshot.
 
 pub mod buttons;
+mod creatures;
+pub mod events;
 pub mod level;
+pub mod mario;
+pub mod observation;
+pub mod sprite;
 pub mod tile;
+pub mod world;
 
 pub use buttons::Buttons;
+pub use events::{DeathCause, TickEvents, Totals};
 pub use level::{BlockCoins, CELL, EnemyKind, EnemySpawn, Level, LevelError, Theme};
+pub use mario::{Mode, Status};
+pub use observation::{MarioState, Observation, SeenEnemy};
+pub use sprite::{Sprite, SpriteKind};
 pub use tile::Tile;
+pub use world::{World, WorldConfig};

@@ -210,7 +210,7 @@ impl Tile {
     /// The scene code at zoom level 1 of the original observation (engine-facts §7):
     /// bricks and "?" −24, coin 2, solids −60, jump-through tops −62, pipes and cannons −85,
     /// hidden blocks and scenery 0.
-    pub fn scene_code_z1(self) -> i8 {
+    pub const fn scene_code_z1(self) -> i8 {
         match self {
             Tile::Empty | Tile::PlatformBack | Tile::HiddenCoin | Tile::HiddenOneUp => 0,
             Tile::Coin => 2,

@@ -1,0 +1,687 @@
+//! How every sprite other than Mario moves and what touching it does (engine-facts §4–§5),
+//! plus blocks bumped from below. Each function follows its original counterpart
+//! (`Enemy`, `Shell`, `Fireball`, `BulletBill`, `FlowerEnemy`, `WaveGoomba`, `Mushroom`,
+//! `FireFlower`, `LevelScene.bump`) step by step.
+
+use rand::RngExt;
+
+use super::level::{CELL, EnemyKind};
+use super::sprite::{NO_TEMPLATE, Sprite, SpriteKind};
+use super::tile::{Tile, bits};
+use super::world::{Slot, World};
+
+const INERTIA: f32 = 0.89;
+const WALK_SPEED: f32 = 1.75;
+const CREATURE_GRAVITY: f32 = 2.0;
+
+/// `v *= c` where the original multiplies a float by a double constant.
+#[inline(always)]
+fn scale_f64(v: f32, c: f64) -> f32 {
+    (v as f64 * c) as f32
+}
+
+impl World {
+    /// The original `Sprite.tick()`: remember the old position, move, update the cell.
+    pub(crate) fn sprite_move(&mut self, s: &mut Sprite, slot: Slot) {
+        s.x_old = s.x;
+        s.y_old = s.y;
+        s.map_y = (s.y / 16.0) as i32;
+        match s.kind {
+            SpriteKind::Enemy(EnemyKind::Flower) => self.flower_move(s),
+            SpriteKind::Enemy(_) => self.enemy_move(s),
+            SpriteKind::Shell { .. } => self.shell_move(s, slot),
+            SpriteKind::Fireball => self.fireball_move(s, slot),
+            SpriteKind::BulletBill => bill_move(s),
+            SpriteKind::Mushroom | SpriteKind::GreenMushroom | SpriteKind::OneUp => {
+                self.mushroom_move(s)
+            }
+            SpriteKind::FireFlower => {
+                if s.life < 9 {
+                    s.y -= 1.0;
+                    s.life += 1;
+                }
+            }
+        }
+        s.map_x = (s.x / 16.0) as i32;
+    }
+
+    /// Shared by creatures knocked out of play: count down, fall off-screen if flying.
+    fn death_animation(s: &mut Sprite, falls: bool) {
+        s.dead_time -= 1;
+        if s.dead_time == 0 {
+            s.dead_time = 1;
+            s.removed = true;
+        }
+        if falls {
+            s.x += s.xa;
+            s.y += s.ya;
+            s.ya = scale_f64(s.ya, 0.95);
+            s.ya += 1.0;
+        }
+    }
+
+    fn enemy_move(&mut self, s: &mut Sprite) {
+        s.anim = s.anim.wrapping_add(1);
+        if s.dead_time > 0 {
+            World::death_animation(s, s.fly_death);
+            return;
+        }
+        if s.xa > 2.0 {
+            s.facing = 1;
+        }
+        if s.xa < -2.0 {
+            s.facing = -1;
+        }
+        s.xa = s.facing as f32 * WALK_SPEED;
+        if !self.body_move(s, s.xa, 0.0) {
+            s.facing = -s.facing;
+        }
+        s.on_ground = false;
+        if s.kind == SpriteKind::Enemy(EnemyKind::WaveGoomba) {
+            self.wave_rest_of_move(s);
+            return;
+        }
+        self.body_move(s, 0.0, s.ya);
+        s.ya *= if s.winged { 0.95 } else { 0.85 };
+        s.xa *= INERTIA;
+        if !s.on_ground {
+            s.ya += if s.winged { 0.6 } else { CREATURE_GRAVITY };
+        } else if s.winged {
+            s.ya = -10.0;
+        }
+    }
+
+    /// A wave goomba swings up and down while winged and turns every 32 px.
+    fn wave_rest_of_move(&mut self, s: &mut Sprite) {
+        if s.wave_sin.abs() >= 0.95 && s.winged {
+            s.ya *= -1.0;
+            s.wave_inc *= -1.0;
+            s.wave_phase = -s.wave_phase;
+        }
+        s.wave_sin += s.wave_inc;
+        self.body_move(s, 0.0, s.ya);
+        if (s.x - s.start_x).abs() >= 32.0 && s.winged {
+            s.facing = -s.facing;
+        }
+        s.ya *= if s.winged { 0.95 } else { 0.85 };
+        s.xa *= INERTIA;
+        if !s.on_ground {
+            s.ya += if s.winged {
+                0.1 * s.wave_phase as f32
+            } else {
+                CREATURE_GRAVITY
+            };
+        }
+    }
+
+    /// A piranha flower rises out of its pipe every 40 ticks, unless Mario stands close.
+    pub(crate) fn flower_move(&mut self, s: &mut Sprite) {
+        if s.dead_time > 0 {
+            World::death_animation(s, true);
+            return;
+        }
+        s.life += 1;
+        if s.y >= s.y_start {
+            s.y = s.y_start;
+            let xd = (self.mario.x - s.x).abs() as i32;
+            s.rest_time += 1;
+            s.ya = if s.rest_time > 40 && xd > 24 {
+                -8.0
+            } else {
+                0.0
+            };
+        } else {
+            s.rest_time = 0;
+        }
+        s.y += s.ya;
+        s.ya = scale_f64(s.ya, 0.9);
+        s.ya += 0.1;
+    }
+
+    fn shell_move(&mut self, s: &mut Sprite, slot: Slot) {
+        if s.carried {
+            self.shells_to_check.push(slot);
+            return;
+        }
+        if s.dead_time > 0 {
+            World::death_animation(s, true);
+            return;
+        }
+        if s.facing != 0 {
+            s.anim = s.anim.wrapping_add(1);
+        }
+        if s.xa > 2.0 {
+            s.facing = 1;
+        }
+        if s.xa < -2.0 {
+            s.facing = -1;
+        }
+        s.xa = s.facing as f32 * 11.0;
+        if s.facing != 0 {
+            self.shells_to_check.push(slot);
+        }
+        if !self.body_move(s, s.xa, 0.0) {
+            s.facing = -s.facing;
+        }
+        s.on_ground = false;
+        self.body_move(s, 0.0, s.ya);
+        s.ya *= 0.85;
+        s.xa *= INERTIA;
+        if !s.on_ground {
+            s.ya += CREATURE_GRAVITY;
+        }
+    }
+
+    fn fireball_move(&mut self, s: &mut Sprite, slot: Slot) {
+        if s.dead_time > 0 {
+            s.removed = true;
+            return;
+        }
+        if s.facing != 0 {
+            s.anim = s.anim.wrapping_add(1);
+        }
+        if s.xa > 2.0 {
+            s.facing = 1;
+        }
+        if s.xa < -2.0 {
+            s.facing = -1;
+        }
+        s.xa = s.facing as f32 * 8.0;
+        self.fireballs_to_check.push(slot);
+        if !self.body_move(s, s.xa, 0.0) {
+            fireball_die(s);
+        }
+        s.on_ground = false;
+        self.body_move(s, 0.0, s.ya);
+        if s.on_ground {
+            s.ya = -10.0;
+        }
+        s.ya *= 0.95;
+        s.xa *= INERTIA;
+        if !s.on_ground {
+            s.ya += 1.5;
+        }
+    }
+
+    fn mushroom_move(&mut self, s: &mut Sprite) {
+        if s.life < 9 {
+            s.y -= 1.0;
+            s.life += 1;
+            return;
+        }
+        if s.xa > 2.0 {
+            s.facing = 1;
+        }
+        if s.xa < -2.0 {
+            s.facing = -1;
+        }
+        s.xa = s.facing as f32 * WALK_SPEED;
+        if !self.body_move(s, s.xa, 0.0) {
+            s.facing = -s.facing;
+        }
+        s.on_ground = false;
+        self.body_move(s, 0.0, s.ya);
+        s.ya *= 0.85;
+        s.xa *= INERTIA;
+        if !s.on_ground {
+            s.ya += CREATURE_GRAVITY;
+        }
+    }
+
+    /// The sprites' `move(xa, ya)`: at most 8 px a step against the map. Red koopas also
+    /// stop at ledges; a shell hitting a block sideways bumps it.
+    fn body_move(&mut self, s: &mut Sprite, mut xa: f32, mut ya: f32) -> bool {
+        while xa > 8.0 {
+            if !self.body_move(s, 8.0, 0.0) {
+                return false;
+            }
+            xa -= 8.0;
+        }
+        while xa < -8.0 {
+            if !self.body_move(s, -8.0, 0.0) {
+                return false;
+            }
+            xa += 8.0;
+        }
+        while ya > 8.0 {
+            if !self.body_move(s, 0.0, 8.0) {
+                return false;
+            }
+            ya -= 8.0;
+        }
+        while ya < -8.0 {
+            if !self.body_move(s, 0.0, -8.0) {
+                return false;
+            }
+            ya += 8.0;
+        }
+
+        let (x, y) = (s.x, s.y);
+        let (w, h) = (s.width as f32, s.height as f32);
+        let mut collide = false;
+        if ya > 0.0 {
+            collide = self.body_probe(s, x + xa - w, y + ya, xa, 0.0)
+                || self.body_probe(s, x + xa + w, y + ya, xa, 0.0)
+                || self.body_probe(s, x + xa - w, y + ya + 1.0, xa, ya)
+                || self.body_probe(s, x + xa + w, y + ya + 1.0, xa, ya);
+        }
+        if ya < 0.0 {
+            collide = self.body_probe(s, x + xa, y + ya - h, xa, ya)
+                || self.body_probe(s, x + xa - w, y + ya - h, xa, ya)
+                || self.body_probe(s, x + xa + w, y + ya - h, xa, ya);
+        }
+        if xa != 0.0 {
+            let edge = if xa > 0.0 { x + xa + w } else { x + xa - w };
+            for py in [y + ya - h, y + ya - (s.height / 2) as f32, y + ya] {
+                if self.body_probe(s, edge, py, xa, ya) {
+                    collide = true;
+                }
+            }
+            if s.avoid_cliffs
+                && s.on_ground
+                && !self.blocking((edge / 16.0) as i32, (y / 16.0 + 1.0) as i32, 1.0)
+            {
+                collide = true;
+            }
+        }
+
+        if collide {
+            if xa < 0.0 {
+                s.x = (((s.x - w) / 16.0) as i32 * 16 + s.width) as f32;
+                s.xa = 0.0;
+            }
+            if xa > 0.0 {
+                s.x = ((((s.x + w) / 16.0 + 1.0) as i32) * 16 - s.width - 1) as f32;
+                s.xa = 0.0;
+            }
+            if ya < 0.0 {
+                s.y = (((s.y - h) / 16.0) as i32 * 16 + s.height) as f32;
+                s.ya = 0.0;
+            }
+            if ya > 0.0 {
+                s.y = (((s.y / 16.0 + 1.0) as i32) * 16 - 1) as f32;
+                s.on_ground = true;
+            }
+            false
+        } else {
+            s.x += xa;
+            s.y += ya;
+            true
+        }
+    }
+
+    fn body_probe(&mut self, s: &Sprite, px: f32, py: f32, xa: f32, ya: f32) -> bool {
+        let (cx, cy) = ((px / 16.0) as i32, (py / 16.0) as i32);
+        if cx == (s.x / 16.0) as i32 && cy == (s.y / 16.0) as i32 {
+            return false;
+        }
+        let blocking = self.blocking(cx, cy, ya);
+        if blocking && ya == 0.0 && xa != 0.0 && matches!(s.kind, SpriteKind::Shell { .. }) {
+            self.bump(cx, cy, true);
+        }
+        blocking
+    }
+
+    /// The sprite's `collideCheck()` against Mario, after everything has moved.
+    pub(crate) fn sprite_collide(&mut self, s: &mut Sprite) {
+        match s.kind {
+            SpriteKind::Enemy(kind) => self.enemy_collide(s, kind),
+            SpriteKind::Shell { .. } => self.shell_collide(s),
+            SpriteKind::BulletBill => self.bill_collide(s),
+            SpriteKind::Mushroom
+            | SpriteKind::GreenMushroom
+            | SpriteKind::OneUp
+            | SpriteKind::FireFlower => {
+                let (dx, dy) = (self.mario.x - s.x, self.mario.y - s.y);
+                if dx > -16.0
+                    && dx < 16.0
+                    && dy > -(s.height as f32)
+                    && dy < self.mario.height as f32
+                {
+                    self.mario_eat(s.kind);
+                    s.removed = true;
+                }
+            }
+            SpriteKind::Fireball => {}
+        }
+    }
+
+    /// Mario falling onto it from above (not standing on the ground both this tick and
+    /// the last) is a stomp.
+    fn stomps(&self, dy: f32) -> bool {
+        let m = &self.mario;
+        m.ya > 0.0 && dy <= 0.0 && (!m.on_ground || !m.was_on_ground)
+    }
+
+    fn enemy_collide(&mut self, s: &mut Sprite, kind: EnemyKind) {
+        if s.dead_time != 0 {
+            return;
+        }
+        let (dx, dy) = (self.mario.x - s.x, self.mario.y - s.y);
+        let reach = (s.width * 2 + 4) as f32;
+        if !(dx > -reach && dx < reach && dy > -(s.height as f32) && dy < self.mario.height as f32)
+        {
+            return;
+        }
+        if kind.stompable() && self.stomps(dy) {
+            self.mario_stomp(s.y - (s.height / 2) as f32);
+            if s.winged {
+                s.winged = false;
+                s.ya = 0.0;
+                self.events.wing_removals += 1;
+            } else {
+                self.kill_template(s);
+                s.dead_time = 10;
+                s.winged = false;
+                if kind.is_koopa() {
+                    let red = matches!(kind, EnemyKind::RedKoopa | EnemyKind::RedKoopaWinged);
+                    let id = self.new_id();
+                    self.add_sprite(Sprite::shell(id, red, s.x, s.y));
+                }
+                self.totals.kills += 1;
+                self.totals.kills_by_stomp += 1;
+                self.events.stomp_kills += 1;
+            }
+        } else {
+            self.mario_hurt();
+        }
+    }
+
+    fn shell_collide(&mut self, s: &mut Sprite) {
+        if s.carried || s.dead || s.dead_time > 0 {
+            return;
+        }
+        let (dx, dy) = (self.mario.x - s.x, self.mario.y - s.y);
+        if !(dx > -16.0 && dx < 16.0 && dy > -(s.height as f32) && dy < self.mario.height as f32) {
+            return;
+        }
+        if self.stomps(dy) {
+            self.mario_stomp_shell(s);
+            if s.facing != 0 {
+                s.xa = 0.0;
+                s.facing = 0;
+            } else {
+                s.facing = self.mario.facing;
+            }
+        } else if s.facing != 0 {
+            self.mario_hurt();
+        } else {
+            self.mario_kick(s);
+            s.facing = self.mario.facing;
+        }
+    }
+
+    fn bill_collide(&mut self, s: &mut Sprite) {
+        if s.dead {
+            return;
+        }
+        let (dx, dy) = (self.mario.x - s.x, self.mario.y - s.y);
+        if !(dx > -16.0 && dx < 16.0 && dy > -(s.height as f32) && dy < self.mario.height as f32) {
+            return;
+        }
+        if self.stomps(dy) {
+            self.mario_stomp(s.y - (s.height / 2) as f32);
+            s.dead = true;
+            s.xa = 0.0;
+            s.ya = 1.0;
+            s.dead_time = 100;
+            self.totals.kills += 1;
+            self.totals.kills_by_stomp += 1;
+            self.events.stomp_kills += 1;
+        } else {
+            self.mario_hurt();
+        }
+    }
+
+    fn kill_template(&mut self, s: &Sprite) {
+        if s.template != NO_TEMPLATE {
+            self.templates[s.template as usize].dead = true;
+        }
+    }
+
+    /// Knock a creature off the screen (fireball, shell or bump).
+    fn fly_kill(&mut self, s: &mut Sprite, dir: i32) {
+        s.xa = (dir * 2) as f32;
+        s.ya = -5.0;
+        s.fly_death = true;
+        self.kill_template(s);
+        s.dead_time = 100;
+        s.winged = false;
+    }
+
+    /// Moving (or carried) shells against everything else in the list.
+    pub(crate) fn check_shells(&mut self) {
+        let mut k = 0;
+        while k < self.shells_to_check.len() {
+            let slot = self.shells_to_check[k];
+            k += 1;
+            let mut shell = *self.slot(slot);
+            for j in (0..self.sprites.len()).rev() {
+                if Slot::Main(j) == slot || shell.dead {
+                    continue;
+                }
+                let mut other = self.sprites[j];
+                let hit = self.shell_hits(&mut other, &mut shell);
+                self.sprites[j] = other;
+                if hit && self.mario.carried == Some(shell.id) && !shell.dead {
+                    self.mario.carried = None;
+                    shell_die(&mut shell);
+                    self.totals.kills += 1;
+                }
+            }
+            *self.slot(slot) = shell;
+        }
+    }
+
+    /// `other.shellCollideCheck(shell)`.
+    fn shell_hits(&mut self, other: &mut Sprite, shell: &mut Sprite) -> bool {
+        if other.dead_time != 0 {
+            return false;
+        }
+        let (dx, dy) = (shell.x - other.x, shell.y - other.y);
+        let touches =
+            dx > -16.0 && dx < 16.0 && dy > -(other.height as f32) && dy < shell.height as f32;
+        if !touches {
+            return false;
+        }
+        match other.kind {
+            SpriteKind::Enemy(_) => {
+                self.fly_kill(other, shell.facing);
+                self.totals.kills += 1;
+                self.totals.kills_by_shell += 1;
+                self.events.shell_kills += 1;
+                true
+            }
+            SpriteKind::Shell { .. } => {
+                if self.mario.carried == Some(shell.id) || self.mario.carried == Some(other.id) {
+                    self.mario.carried = None;
+                }
+                shell_die(other);
+                shell_die(shell);
+                true
+            }
+            SpriteKind::BulletBill => {
+                other.dead = true;
+                other.xa = 0.0;
+                other.ya = 1.0;
+                other.dead_time = 100;
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// Fireballs against everything else in the list.
+    pub(crate) fn check_fireballs(&mut self) {
+        let mut k = 0;
+        while k < self.fireballs_to_check.len() {
+            let slot = self.fireballs_to_check[k];
+            k += 1;
+            let mut ball = *self.slot(slot);
+            for j in (0..self.sprites.len()).rev() {
+                if Slot::Main(j) == slot || ball.dead {
+                    continue;
+                }
+                let mut other = self.sprites[j];
+                let hit = self.fireball_hits(&mut other, &ball);
+                self.sprites[j] = other;
+                if hit {
+                    fireball_die(&mut ball);
+                }
+            }
+            *self.slot(slot) = ball;
+        }
+    }
+
+    /// `other.fireballCollideCheck(ball)`.
+    fn fireball_hits(&mut self, other: &mut Sprite, ball: &Sprite) -> bool {
+        if other.dead_time != 0 {
+            return false;
+        }
+        let (dx, dy) = (ball.x - other.x, ball.y - other.y);
+        let touches =
+            dx > -16.0 && dx < 16.0 && dy > -(other.height as f32) && dy < ball.height as f32;
+        if !touches {
+            return false;
+        }
+        match other.kind {
+            SpriteKind::Enemy(kind) => {
+                if !kind.is_spiky() {
+                    self.fly_kill(other, ball.facing);
+                    self.totals.kills += 1;
+                    self.totals.kills_by_fire += 1;
+                    self.events.fire_kills += 1;
+                }
+                true
+            }
+            SpriteKind::Shell { .. } => {
+                if other.facing == 0 {
+                    other.xa = (ball.facing * 2) as f32;
+                    other.ya = -5.0;
+                    other.dead_time = 100;
+                }
+                true
+            }
+            SpriteKind::BulletBill => true,
+            _ => false,
+        }
+    }
+
+    /// A block hit from below by Mario's head (or sideways by a shell).
+    pub(crate) fn bump(&mut self, x: i32, y: i32, can_break: bool) {
+        let tile = self.tile(x, y);
+        if tile.has(bits::BUMPABLE) {
+            self.record_bump(x, y);
+            if matches!(tile, Tile::HiddenCoin | Tile::HiddenOneUp) {
+                self.totals.hidden_blocks += 1;
+                self.events.hidden_blocks += 1;
+            }
+            self.bump_into(x, y - 1);
+            let spent = if tile == Tile::QuestionCoins {
+                let i = self
+                    .level
+                    .block_coins()
+                    .binary_search_by_key(&(x, y), |b| (b.x, b.y))
+                    .ok();
+                match i {
+                    Some(i) => {
+                        self.block_coins_left[i] = self.block_coins_left[i].saturating_sub(1);
+                        self.block_coins_left[i] == 0
+                    }
+                    None => true,
+                }
+            } else {
+                true
+            };
+            if spent {
+                self.set_tile(x, y, Tile::Used);
+            }
+            let (px, py) = ((x * CELL + 8) as f32, (y * CELL + 8) as f32);
+            if tile.has(bits::SPECIAL) {
+                let kind = if self.difficulty > 4 && self.rng.random_range(0..5) == 0 {
+                    SpriteKind::GreenMushroom
+                } else if self.mario.large {
+                    SpriteKind::FireFlower
+                } else {
+                    SpriteKind::Mushroom
+                };
+                let id = self.new_id();
+                self.add_sprite(Sprite::item(id, kind, px, py));
+            } else if matches!(tile, Tile::HiddenOneUp | Tile::BrickOneUp) {
+                let id = self.new_id();
+                self.add_sprite(Sprite::item(id, SpriteKind::OneUp, px, py));
+            } else {
+                self.gain_coin();
+            }
+        }
+        if tile.has(bits::BREAKABLE) {
+            self.record_bump(x, y);
+            self.bump_into(x, y - 1);
+            if can_break {
+                self.set_tile(x, y, Tile::Empty);
+                self.events.bricks_broken += 1;
+            }
+        }
+    }
+
+    /// Whatever stands on a bumped block: a coin is collected, creatures are flipped,
+    /// shells and mushrooms hop.
+    fn bump_into(&mut self, x: i32, y: i32) {
+        if self.tile(x, y).has(bits::PICKUPABLE) {
+            self.gain_coin();
+            self.set_tile(x, y, Tile::Empty);
+        }
+        let mario_facing = self.mario.facing;
+        for j in (0..self.sprites.len()).rev() {
+            if self.current == Some(j) {
+                continue;
+            }
+            let mut s = self.sprites[j];
+            let over = s.x + s.width as f32 > (x * CELL) as f32
+                && s.x - (s.width as f32) < (x * CELL + CELL) as f32
+                && y == ((s.y - 1.0) / 16.0) as i32;
+            if !over {
+                continue;
+            }
+            match s.kind {
+                SpriteKind::Enemy(_) if s.dead_time == 0 => {
+                    self.fly_kill(&mut s, -mario_facing);
+                    self.events.bump_kills += 1;
+                }
+                SpriteKind::Shell { .. }
+                | SpriteKind::Mushroom
+                | SpriteKind::GreenMushroom
+                | SpriteKind::OneUp => {
+                    s.facing = -mario_facing;
+                    s.ya = -10.0;
+                }
+                _ => {}
+            }
+            self.sprites[j] = s;
+        }
+    }
+}
+
+fn bill_move(s: &mut Sprite) {
+    if s.dead_time > 0 {
+        World::death_animation(s, true);
+        return;
+    }
+    s.xa = s.facing as f32 * 4.0;
+    s.x += s.xa;
+}
+
+fn shell_die(s: &mut Sprite) {
+    s.dead = true;
+    s.carried = false;
+    s.xa = (-s.facing * 2) as f32;
+    s.ya = -5.0;
+    s.dead_time = 100;
+}
+
+fn fireball_die(s: &mut Sprite) {
+    s.dead = true;
+    s.xa = (-s.facing * 2) as f32;
+    s.ya = -5.0;
+    s.dead_time = 100;
+}

@@ -1,0 +1,504 @@
+//! The world: a level in play, Mario, the sprites, and the per-tick order of the
+//! original `LevelScene.tick()` (engine-facts §2, §4.7).
+
+use std::sync::Arc;
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use super::buttons::Buttons;
+use super::events::{DeathCause, TickEvents, Totals};
+use super::level::{CELL, Level, tile_clamped};
+use super::mario::{Mario, Mode, Status};
+use super::sprite::{NO_TEMPLATE, Sprite, SpriteKind};
+use super::tile::Tile;
+
+/// The camera window of the original, which also decides what spawns: 320×240 px.
+pub const VIEW_WIDTH: i32 = 320;
+pub const VIEW_HEIGHT: i32 = 240;
+
+/// Ticks per game-second of the original clock.
+pub const TICKS_PER_SECOND: u32 = 15;
+
+/// How an episode starts.
+#[derive(Copy, Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct WorldConfig {
+    pub mode: Mode,
+    /// Ticks until a time-out death; 0 means no limit.
+    pub time_limit: u32,
+    /// Mario's pixel start (centre x, feet y); `None` uses the level's start cell.
+    pub start: Option<(f32, f32)>,
+    /// Seeds the world's own randomness (which power-up a block gives at difficulty > 4).
+    pub seed: u64,
+    /// The level's difficulty, for that same rule.
+    pub difficulty: u32,
+}
+
+impl Default for WorldConfig {
+    fn default() -> Self {
+        WorldConfig {
+            mode: Mode::Fire,
+            time_limit: 200 * TICKS_PER_SECOND,
+            start: None,
+            seed: 0,
+            difficulty: 0,
+        }
+    }
+}
+
+/// Where a sprite sits while the tick runs: in the list, or among those added this tick.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub(crate) enum Slot {
+    Main(usize),
+    New(usize),
+}
+
+/// A spawn point's life: killed for good, when it was last in view, and whether the
+/// creature it made is still in the list.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub(crate) struct TemplateState {
+    pub dead: bool,
+    pub last_visible: i32,
+    pub live: bool,
+}
+
+/// A running episode. Cloning it takes a full snapshot that steps on independently.
+#[derive(Clone, Debug)]
+pub struct World {
+    pub(crate) level: Arc<Level>,
+    /// The map as play has changed it (coins taken, bricks broken, blocks spent).
+    pub(crate) tiles: Vec<Tile>,
+    /// Coins left in each multi-coin block, parallel to `level.block_coins()`.
+    pub(crate) block_coins_left: Vec<u8>,
+    pub(crate) templates: Vec<TemplateState>,
+    /// For each column, the range of `level.enemies()` in it.
+    pub(crate) template_columns: Arc<[u32]>,
+    /// Cannon barrels (x, y), sorted, and for each column the range of them in it.
+    pub(crate) cannons: Arc<[(i32, i32)]>,
+    pub(crate) cannon_columns: Arc<[u32]>,
+    pub(crate) mario: Mario,
+    /// The sprites in reverse update order: the original updates the newest first, and
+    /// Mario (kept apart here) last.
+    pub(crate) sprites: Vec<Sprite>,
+    pub(crate) added: Vec<Sprite>,
+    pub(crate) shells_to_check: Vec<Slot>,
+    pub(crate) fireballs_to_check: Vec<Slot>,
+    /// The sprite taken out of the list while it moves, so that loops over the list skip it.
+    pub(crate) current: Option<usize>,
+    pub(crate) next_id: u32,
+    pub(crate) tick_count: i32,
+    pub(crate) ticks: u32,
+    pub(crate) time_left: i32,
+    pub(crate) time_limited: bool,
+    pub(crate) cam_x: f32,
+    pub(crate) view_height: i32,
+    pub(crate) fireballs_on_screen: u32,
+    pub(crate) difficulty: u32,
+    pub(crate) rng: ChaCha8Rng,
+    pub(crate) totals: Totals,
+    pub(crate) events: TickEvents,
+    /// Blocks bumped in the last few ticks, for drawing (x, y, tick).
+    pub(crate) bumps: [(i32, i32, i32); 4],
+}
+
+fn column_index(width: usize, xs: impl Iterator<Item = i32>) -> Arc<[u32]> {
+    let mut counts = vec![0u32; width + 1];
+    for x in xs {
+        counts[x as usize + 1] += 1;
+    }
+    for i in 1..counts.len() {
+        counts[i] += counts[i - 1];
+    }
+    counts.into()
+}
+
+impl World {
+    pub fn new(level: Arc<Level>, config: &WorldConfig) -> World {
+        let (width, height) = (level.width(), level.height());
+        let template_columns = column_index(width, level.enemies().iter().map(|e| e.x));
+        let mut cannons = Vec::new();
+        for x in 0..width as i32 {
+            for y in 0..height as i32 {
+                if level.tile(x, y) == Tile::CannonHead {
+                    cannons.push((x, y));
+                }
+            }
+        }
+        let cannon_columns = column_index(width, cannons.iter().map(|c| c.0));
+        let (sx, sy) = config.start.unwrap_or_else(|| {
+            let (cx, cy) = level.start();
+            ((cx * CELL) as f32, (cy * CELL) as f32)
+        });
+        let time_left = config.time_limit.min(i32::MAX as u32) as i32;
+        World {
+            tiles: level.tiles().to_vec(),
+            block_coins_left: level.block_coins().iter().map(|b| b.coins).collect(),
+            templates: vec![
+                TemplateState {
+                    dead: false,
+                    last_visible: -1,
+                    live: false
+                };
+                level.enemies().len()
+            ],
+            template_columns,
+            cannons: cannons.into(),
+            cannon_columns,
+            mario: Mario::new(sx, sy, config.mode),
+            sprites: Vec::with_capacity(64),
+            added: Vec::with_capacity(32),
+            shells_to_check: Vec::with_capacity(8),
+            fireballs_to_check: Vec::with_capacity(8),
+            current: None,
+            next_id: 0,
+            tick_count: 0,
+            ticks: 0,
+            time_left,
+            time_limited: config.time_limit > 0,
+            cam_x: 0.0,
+            view_height: VIEW_HEIGHT.max(height as i32 * CELL),
+            fireballs_on_screen: 0,
+            difficulty: config.difficulty,
+            rng: ChaCha8Rng::seed_from_u64(config.seed),
+            totals: Totals::default(),
+            events: TickEvents::default(),
+            bumps: [(0, 0, i32::MIN); 4],
+            level,
+        }
+    }
+
+    /// Advance one tick (1/24 s of play) with these buttons held. After the episode has
+    /// ended this changes nothing and reports nothing.
+    pub fn step(&mut self, keys: Buttons) -> TickEvents {
+        self.events = TickEvents::default();
+        if self.mario.status != Status::Running {
+            return self.events;
+        }
+        self.mario.keys = keys;
+        self.ticks += 1;
+        if self.time_limited {
+            self.time_left -= 1;
+            if self.time_left == 0 {
+                self.mario_die(DeathCause::TimeOut);
+            }
+        }
+        self.update_camera();
+        self.cull_sprites();
+        self.tick_count += 1;
+        self.spawn_in_view();
+        for i in (0..self.sprites.len()).rev() {
+            self.with_sprite(i, |w, s| w.sprite_move(s, Slot::Main(i)));
+        }
+        self.mario_tick();
+        for i in (0..self.sprites.len()).rev() {
+            self.with_sprite(i, |w, s| w.sprite_collide(s));
+        }
+        self.check_shells();
+        self.check_fireballs();
+        self.end_tick();
+        self.events
+    }
+
+    /// Run `f` on sprite `i` taken out of the list, then put it back.
+    #[inline]
+    pub(crate) fn with_sprite(&mut self, i: usize, f: impl FnOnce(&mut World, &mut Sprite)) {
+        let mut s = self.sprites[i];
+        self.current = Some(i);
+        f(self, &mut s);
+        self.current = None;
+        self.sprites[i] = s;
+    }
+
+    fn update_camera(&mut self) {
+        let max = (self.level.width() as i32 * CELL - VIEW_WIDTH) as f32;
+        let mut cam = self.mario.x - 160.0;
+        if cam < 0.0 {
+            cam = 0.0;
+        }
+        if cam > max {
+            cam = max;
+        }
+        self.cam_x = cam;
+    }
+
+    /// Schedule sprites far outside the view for removal and count the fireballs in it.
+    fn cull_sprites(&mut self) {
+        self.fireballs_on_screen = 0;
+        let (cam, vw, vh) = (self.cam_x, VIEW_WIDTH as f32, self.view_height as f32);
+        for s in self.sprites.iter_mut().rev() {
+            let xd = s.x - cam;
+            let yd = s.y;
+            if xd < -64.0 || xd > vw + 64.0 || yd < -64.0 || yd > vh + 64.0 {
+                s.removed = true;
+            } else if s.kind == SpriteKind::Fireball {
+                self.fireballs_on_screen += 1;
+            }
+        }
+    }
+
+    /// Spawn creatures whose cells have just come into view, and fire cannons.
+    fn spawn_in_view(&mut self) {
+        let width = self.level.width() as i32;
+        let x0 = (self.cam_x as i32) / CELL - 1;
+        let x1 = ((self.cam_x + VIEW_WIDTH as f32) as i32) / CELL + 1;
+        let mario_x = self.mario.x;
+        for x in x0.max(0)..=x1.min(width - 1) {
+            let dir = if (x * CELL + 8) as f32 > mario_x + CELL as f32 {
+                -1
+            } else if ((x * CELL + 8) as f32) < mario_x - CELL as f32 {
+                1
+            } else {
+                0
+            };
+            let (t0, t1) = (
+                self.template_columns[x as usize] as usize,
+                self.template_columns[x as usize + 1] as usize,
+            );
+            let (c0, c1) = (
+                self.cannon_columns[x as usize] as usize,
+                self.cannon_columns[x as usize + 1] as usize,
+            );
+            // Within a column the original visits cells top to bottom.
+            let (mut t, mut c) = (t0, c0);
+            while t < t1 || c < c1 {
+                let ty = if t < t1 {
+                    self.level.enemies()[t].y
+                } else {
+                    i32::MAX
+                };
+                let cy = if c < c1 { self.cannons[c].1 } else { i32::MAX };
+                if ty <= cy {
+                    self.visit_template(t, dir);
+                    t += 1;
+                } else {
+                    if dir != 0 && (self.tick_count - x * 2) % 100 == 0 {
+                        let bill = Sprite::bullet_bill(
+                            self.new_id(),
+                            (x * CELL + 8 + dir * 8) as f32,
+                            (cy * CELL + 15) as f32,
+                            dir,
+                        );
+                        self.add_sprite(bill);
+                    }
+                    c += 1;
+                }
+            }
+        }
+    }
+
+    fn visit_template(&mut self, t: usize, dir: i32) {
+        let state = self.templates[t];
+        if state.last_visible != self.tick_count - 1 && !state.live && !state.dead {
+            let spawn = self.level.enemies()[t];
+            let id = self.new_id();
+            let (cx, cy) = (spawn.x * CELL, spawn.y * CELL);
+            let mut s = match spawn.kind {
+                super::level::EnemyKind::Flower => {
+                    let mut f = Sprite::flower(id, (cx + 15) as f32, (cy + 24) as f32);
+                    for _ in 0..4 {
+                        self.flower_move(&mut f);
+                    }
+                    f
+                }
+                super::level::EnemyKind::WaveGoomba => Sprite::enemy(
+                    id,
+                    spawn.kind,
+                    (cx + 8) as f32,
+                    (cy + 15 - 3 * CELL) as f32,
+                    dir,
+                ),
+                kind => Sprite::enemy(id, kind, (cx + 8) as f32, (cy + 15) as f32, dir),
+            };
+            s.template = t as u16;
+            self.templates[t].live = true;
+            self.add_sprite(s);
+        }
+        self.templates[t].last_visible = self.tick_count;
+    }
+
+    pub(crate) fn new_id(&mut self) -> u32 {
+        self.next_id = self.next_id.wrapping_add(1);
+        self.next_id
+    }
+
+    /// The original's `addSprite`: the newcomer moves once at once and joins the list at
+    /// the end of the tick, ahead of everything already there.
+    pub(crate) fn add_sprite(&mut self, mut s: Sprite) {
+        let slot = Slot::New(self.added.len());
+        self.sprite_move(&mut s, slot);
+        self.added.push(s);
+    }
+
+    fn end_tick(&mut self) {
+        let templates = &mut self.templates;
+        self.sprites.retain(|s| {
+            if s.removed && s.template != NO_TEMPLATE {
+                templates[s.template as usize].live = false;
+            }
+            !s.removed
+        });
+        // Newcomers go to the front of the update order, in the order they were added.
+        while let Some(mut s) = self.added.pop() {
+            if s.removed {
+                if s.template != NO_TEMPLATE {
+                    self.templates[s.template as usize].live = false;
+                }
+                continue;
+            }
+            s.removed = false;
+            self.sprites.push(s);
+        }
+        self.shells_to_check.clear();
+        self.fireballs_to_check.clear();
+    }
+
+    /// The sprite in a slot, wherever it sits this tick.
+    pub(crate) fn slot(&mut self, slot: Slot) -> &mut Sprite {
+        match slot {
+            Slot::Main(i) => &mut self.sprites[i],
+            Slot::New(i) => &mut self.added[i],
+        }
+    }
+
+    /// The slot of the sprite with this id, if it is still around.
+    pub(crate) fn find(&self, id: u32) -> Option<Slot> {
+        if let Some(i) = self.sprites.iter().position(|s| s.id == id) {
+            return Some(Slot::Main(i));
+        }
+        self.added.iter().position(|s| s.id == id).map(Slot::New)
+    }
+
+    #[inline(always)]
+    pub(crate) fn tile(&self, x: i32, y: i32) -> Tile {
+        tile_clamped(&self.tiles, self.level.width(), self.level.height(), x, y)
+    }
+
+    pub(crate) fn set_tile(&mut self, x: i32, y: i32, t: Tile) {
+        let (w, h) = (self.level.width() as i32, self.level.height() as i32);
+        if x >= 0 && y >= 0 && x < w && y < h {
+            self.tiles[(x * h + y) as usize] = t;
+        }
+    }
+
+    /// Whether the cell blocks a body moving with vertical speed `ya`.
+    #[inline(always)]
+    pub(crate) fn blocking(&self, x: i32, y: i32, ya: f32) -> bool {
+        self.tile(x, y).blocks(ya)
+    }
+
+    // ----- read access for observers, renderers and tests -----
+
+    pub fn level(&self) -> &Arc<Level> {
+        &self.level
+    }
+
+    pub fn mario(&self) -> &Mario {
+        &self.mario
+    }
+
+    /// The sprites in the original's update order (newest first).
+    pub fn sprites(&self) -> impl DoubleEndedIterator<Item = &Sprite> {
+        self.sprites.iter().rev()
+    }
+
+    /// The map as it is now, with edge rules of [`Level::tile`].
+    pub fn tile_at(&self, x: i32, y: i32) -> Tile {
+        self.tile(x, y)
+    }
+
+    pub fn status(&self) -> Status {
+        self.mario.status
+    }
+
+    pub fn is_over(&self) -> bool {
+        self.mario.status != Status::Running
+    }
+
+    /// Ticks played this episode.
+    pub fn ticks(&self) -> u32 {
+        self.ticks
+    }
+
+    /// Ticks left before a time-out (`None` without a limit).
+    pub fn time_left(&self) -> Option<u32> {
+        self.time_limited.then_some(self.time_left.max(0) as u32)
+    }
+
+    pub fn camera_x(&self) -> f32 {
+        self.cam_x
+    }
+
+    pub fn totals(&self) -> &Totals {
+        &self.totals
+    }
+
+    /// What the last tick did.
+    pub fn last_events(&self) -> &TickEvents {
+        &self.events
+    }
+
+    /// Blocks bumped recently, as (x, y, ticks ago), for drawing.
+    pub fn recent_bumps(&self) -> impl Iterator<Item = (i32, i32, i32)> + '_ {
+        self.bumps
+            .iter()
+            .filter(|b| b.2 != i32::MIN)
+            .map(|&(x, y, t)| (x, y, self.tick_count - t))
+    }
+
+    pub(crate) fn record_bump(&mut self, x: i32, y: i32) {
+        self.bumps.rotate_right(1);
+        self.bumps[0] = (x, y, self.tick_count);
+    }
+
+    /// A hash of everything that decides what happens next, for determinism checks.
+    pub fn state_hash(&self) -> u64 {
+        let mut h = Fnv::new();
+        self.mario.hash_into(&mut h);
+        for s in &self.sprites {
+            h.u32(s.id);
+            h.u32(s.kind.code() as u32);
+            for v in [s.x, s.y, s.xa, s.ya, s.y_start, s.wave_sin] {
+                h.f32(v);
+            }
+            for v in [s.facing, s.dead_time, s.life, s.rest_time, s.wave_phase] {
+                h.u32(v as u32);
+            }
+            h.u32(
+                s.on_ground as u32
+                    | (s.winged as u32) << 1
+                    | (s.dead as u32) << 2
+                    | (s.carried as u32) << 3,
+            );
+        }
+        for t in &self.tiles {
+            h.u32(*t as u32);
+        }
+        for c in &self.block_coins_left {
+            h.u32(*c as u32);
+        }
+        for t in &self.templates {
+            h.u32(t.dead as u32 | (t.live as u32) << 1);
+            h.u32(t.last_visible as u32);
+        }
+        h.u32(self.tick_count as u32);
+        h.u32(self.time_left as u32);
+        h.0
+    }
+}
+
+/// 64-bit FNV-1a, enough to tell states apart in tests.
+pub(crate) struct Fnv(pub u64);
+
+impl Fnv {
+    pub fn new() -> Fnv {
+        Fnv(0xcbf2_9ce4_8422_2325)
+    }
+    pub fn u32(&mut self, v: u32) {
+        for b in v.to_le_bytes() {
+            self.0 = (self.0 ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    pub fn f32(&mut self, v: f32) {
+        self.u32(v.to_bits());
+    }
+}
