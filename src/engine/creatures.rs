@@ -257,23 +257,24 @@ impl World {
         }
 
         let (x, y) = (s.x, s.y);
+        let own = ((x / 16.0) as i32, (y / 16.0) as i32);
         let (w, h) = (s.width as f32, s.height as f32);
         let mut collide = false;
         if ya > 0.0 {
-            collide = self.body_probe(s, x + xa - w, y + ya, xa, 0.0)
-                || self.body_probe(s, x + xa + w, y + ya, xa, 0.0)
-                || self.body_probe(s, x + xa - w, y + ya + 1.0, xa, ya)
-                || self.body_probe(s, x + xa + w, y + ya + 1.0, xa, ya);
+            collide = self.body_probe(s, own, x + xa - w, y + ya, xa, 0.0)
+                || self.body_probe(s, own, x + xa + w, y + ya, xa, 0.0)
+                || self.body_probe(s, own, x + xa - w, y + ya + 1.0, xa, ya)
+                || self.body_probe(s, own, x + xa + w, y + ya + 1.0, xa, ya);
         }
         if ya < 0.0 {
-            collide = self.body_probe(s, x + xa, y + ya - h, xa, ya)
-                || self.body_probe(s, x + xa - w, y + ya - h, xa, ya)
-                || self.body_probe(s, x + xa + w, y + ya - h, xa, ya);
+            collide = self.body_probe(s, own, x + xa, y + ya - h, xa, ya)
+                || self.body_probe(s, own, x + xa - w, y + ya - h, xa, ya)
+                || self.body_probe(s, own, x + xa + w, y + ya - h, xa, ya);
         }
         if xa != 0.0 {
             let edge = if xa > 0.0 { x + xa + w } else { x + xa - w };
             for py in [y + ya - h, y + ya - (s.height / 2) as f32, y + ya] {
-                if self.body_probe(s, edge, py, xa, ya) {
+                if self.body_probe(s, own, edge, py, xa, ya) {
                     collide = true;
                 }
             }
@@ -310,11 +311,21 @@ impl World {
         }
     }
 
-    fn body_probe(&mut self, s: &Sprite, px: f32, py: f32, xa: f32, ya: f32) -> bool {
-        let (cx, cy) = ((px / 16.0) as i32, (py / 16.0) as i32);
-        if cx == (s.x / 16.0) as i32 && cy == (s.y / 16.0) as i32 {
+    /// `own` is the cell of the sprite's position, which never blocks it.
+    fn body_probe(
+        &mut self,
+        s: &Sprite,
+        own: (i32, i32),
+        px: f32,
+        py: f32,
+        xa: f32,
+        ya: f32,
+    ) -> bool {
+        let cell = ((px / 16.0) as i32, (py / 16.0) as i32);
+        if cell == own {
             return false;
         }
+        let (cx, cy) = cell;
         let blocking = self.blocking(cx, cy, ya);
         if blocking && ya == 0.0 && xa != 0.0 && matches!(s.kind, SpriteKind::Shell { .. }) {
             self.bump(cx, cy, true);

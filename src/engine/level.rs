@@ -201,6 +201,23 @@ pub struct Level {
     start: (i32, i32),
     exit: (i32, i32),
     theme: Theme,
+    /// Derived indexes for spawning: for each column the range of `enemies` in it,
+    /// the cannon barrels sorted by column then row, and for each column their range.
+    enemy_columns: Vec<u32>,
+    cannons: Vec<(i32, i32)>,
+    cannon_columns: Vec<u32>,
+}
+
+/// For each column, where its entries start in a list sorted by column (plus the end).
+fn column_starts(width: usize, xs: impl Iterator<Item = i32>) -> Vec<u32> {
+    let mut starts = vec![0u32; width + 1];
+    for x in xs {
+        starts[x as usize + 1] += 1;
+    }
+    for i in 1..starts.len() {
+        starts[i] += starts[i - 1];
+    }
+    starts
 }
 
 impl Level {
@@ -297,7 +314,18 @@ impl Level {
                 }
             }
         }
+        let mut cannons = Vec::new();
+        for x in 0..width {
+            for y in 0..height {
+                if tiles[x * height + y] == Tile::CannonHead {
+                    cannons.push((x as i32, y as i32));
+                }
+            }
+        }
         Ok(Level {
+            enemy_columns: column_starts(width, enemies.iter().map(|e| e.x)),
+            cannon_columns: column_starts(width, cannons.iter().map(|c| c.0)),
+            cannons,
             width,
             height,
             tiles,
@@ -350,6 +378,20 @@ impl Level {
 
     pub fn theme(&self) -> Theme {
         self.theme
+    }
+
+    /// Which spawn points (as a range of [`Level::enemies`]) and which cannon barrels lie
+    /// in columns `x0..=x1`; both are sorted by column, then row.
+    pub(crate) fn spawners_in(&self, x0: i32, x1: i32) -> (std::ops::Range<usize>, &[(i32, i32)]) {
+        let last = self.width as i32 - 1;
+        if x1 < 0 || x0 > last || x1 < x0 {
+            return (0..0, &[]);
+        }
+        let (a, b) = (x0.max(0) as usize, x1.min(last) as usize + 1);
+        let enemies = self.enemy_columns[a] as usize..self.enemy_columns[b] as usize;
+        let cannons =
+            &self.cannons[self.cannon_columns[a] as usize..self.cannon_columns[b] as usize];
+        (enemies, cannons)
     }
 
     /// How many coins the block at (x, y) yields (1 for anything but a multi-coin block).

@@ -386,19 +386,20 @@ impl World {
         }
 
         let (x, y) = (self.mario.x, self.mario.y);
+        let own = ((x / 16.0) as i32, (y / 16.0) as i32);
         let w = HALF_WIDTH as f32;
         let h = self.mario.height as f32;
         let mut collide = false;
         if ya > 0.0 {
-            collide = self.mario_probe(x + xa - w, y + ya, 0.0)
-                || self.mario_probe(x + xa + w, y + ya, 0.0)
-                || self.mario_probe(x + xa - w, y + ya + 1.0, ya)
-                || self.mario_probe(x + xa + w, y + ya + 1.0, ya);
+            collide = self.mario_probe(own, x + xa - w, y + ya, 0.0)
+                || self.mario_probe(own, x + xa + w, y + ya, 0.0)
+                || self.mario_probe(own, x + xa - w, y + ya + 1.0, ya)
+                || self.mario_probe(own, x + xa + w, y + ya + 1.0, ya);
         }
         if ya < 0.0 {
-            collide = self.mario_probe(x + xa, y + ya - h, ya)
-                || self.mario_probe(x + xa - w, y + ya - h, ya)
-                || self.mario_probe(x + xa + w, y + ya - h, ya);
+            collide = self.mario_probe(own, x + xa, y + ya - h, ya)
+                || self.mario_probe(own, x + xa - w, y + ya - h, ya)
+                || self.mario_probe(own, x + xa + w, y + ya - h, ya);
         }
         if xa != 0.0 {
             // All three probes run: each may pick up a coin. Blocked at head, middle and
@@ -406,7 +407,7 @@ impl World {
             let edge = if xa > 0.0 { x + xa + w } else { x + xa - w };
             let mut sliding = true;
             for py in [y + ya - h, y + ya - (self.mario.height / 2) as f32, y + ya] {
-                if self.mario_probe(edge, py, ya) {
+                if self.mario_probe(own, edge, py, ya) {
                     collide = true;
                 } else {
                     sliding = false;
@@ -444,11 +445,13 @@ impl World {
 
     /// The original `Mario.isBlocking`: is the cell at this point solid for Mario, with
     /// the side effects of touching it.
-    fn mario_probe(&mut self, px: f32, py: f32, ya: f32) -> bool {
-        let (cx, cy) = ((px / 16.0) as i32, (py / 16.0) as i32);
-        if cx == (self.mario.x / 16.0) as i32 && cy == (self.mario.y / 16.0) as i32 {
+    /// `own` is the cell of Mario's position, which never blocks him.
+    fn mario_probe(&mut self, own: (i32, i32), px: f32, py: f32, ya: f32) -> bool {
+        let cell = ((px / 16.0) as i32, (py / 16.0) as i32);
+        if cell == own {
             return false;
         }
+        let (cx, cy) = cell;
         let tile = self.tile(cx, cy);
         let blocking = tile.blocks(ya);
         if tile.has(bits::PICKUPABLE) {

@@ -113,21 +113,26 @@ impl World {
         let last_col = (self.level.exit().0).min(w - 1);
         let (mx, my) = (self.mario.map_x, self.mario.map_y);
         let y0 = my - EGO as i32;
+        // Rows of the field that fall inside the map, the same for every column.
+        let r0 = (-y0).clamp(0, FIELD as i32) as usize;
+        let r1 = (h - y0).clamp(0, FIELD as i32) as usize;
         for (c, x) in (mx - EGO as i32..).take(FIELD).enumerate() {
-            if x < 0 || x > last_col {
+            if x < 0 || x > last_col || r0 >= r1 {
                 for row in scene.iter_mut() {
                     row[c] = 0;
                 }
                 continue;
             }
             let column = &self.tiles[(x * h) as usize..((x + 1) * h) as usize];
-            for (r, row) in scene.iter_mut().enumerate() {
-                let y = y0 + r as i32;
-                row[c] = if y < 0 || y >= h {
-                    0
-                } else {
-                    SCENE_Z1[column[y as usize] as usize]
-                };
+            for row in &mut scene[..r0] {
+                row[c] = 0;
+            }
+            let cells = &column[(y0 + r0 as i32) as usize..(y0 + r1 as i32) as usize];
+            for (row, tile) in scene[r0..r1].iter_mut().zip(cells) {
+                row[c] = SCENE_Z1[*tile as usize];
+            }
+            for row in &mut scene[r1..] {
+                row[c] = 0;
             }
         }
     }

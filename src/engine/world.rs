@@ -71,11 +71,6 @@ pub struct World {
     /// Coins left in each multi-coin block, parallel to `level.block_coins()`.
     pub(crate) block_coins_left: Vec<u8>,
     pub(crate) templates: Vec<TemplateState>,
-    /// For each column, the range of `level.enemies()` in it.
-    pub(crate) template_columns: Arc<[u32]>,
-    /// Cannon barrels (x, y), sorted, and for each column the range of them in it.
-    pub(crate) cannons: Arc<[(i32, i32)]>,
-    pub(crate) cannon_columns: Arc<[u32]>,
     pub(crate) mario: Mario,
     /// The sprites in reverse update order: the original updates the newest first, and
     /// Mario (kept apart here) last.
@@ -101,30 +96,9 @@ pub struct World {
     pub(crate) bumps: [(i32, i32, i32); 4],
 }
 
-fn column_index(width: usize, xs: impl Iterator<Item = i32>) -> Arc<[u32]> {
-    let mut counts = vec![0u32; width + 1];
-    for x in xs {
-        counts[x as usize + 1] += 1;
-    }
-    for i in 1..counts.len() {
-        counts[i] += counts[i - 1];
-    }
-    counts.into()
-}
-
 impl World {
     pub fn new(level: Arc<Level>, config: &WorldConfig) -> World {
-        let (width, height) = (level.width(), level.height());
-        let template_columns = column_index(width, level.enemies().iter().map(|e| e.x));
-        let mut cannons = Vec::new();
-        for x in 0..width as i32 {
-            for y in 0..height as i32 {
-                if level.tile(x, y) == Tile::CannonHead {
-                    cannons.push((x, y));
-                }
-            }
-        }
-        let cannon_columns = column_index(width, cannons.iter().map(|c| c.0));
+        let height = level.height();
         let (sx, sy) = config.start.unwrap_or_else(|| {
             let (cx, cy) = level.start();
             ((cx * CELL) as f32, (cy * CELL) as f32)
@@ -141,9 +115,6 @@ impl World {
                 };
                 level.enemies().len()
             ],
-            template_columns,
-            cannons: cannons.into(),
-            cannon_columns,
             mario: Mario::new(sx, sy, config.mode),
             sprites: Vec::with_capacity(64),
             added: Vec::with_capacity(32),
@@ -236,53 +207,54 @@ impl World {
         }
     }
 
-    /// Spawn creatures whose cells have just come into view, and fire cannons.
+    /// Spawn creatures whose cells have just come into view, and fire cannons. The
+    /// original visits every cell of the window, column by column, top to bottom; only
+    /// cells holding a spawn point or a cannon do anything, so only those are visited here.
     fn spawn_in_view(&mut self) {
-        let width = self.level.width() as i32;
         let x0 = (self.cam_x as i32) / CELL - 1;
         let x1 = ((self.cam_x + VIEW_WIDTH as f32) as i32) / CELL + 1;
-        let mario_x = self.mario.x;
-        for x in x0.max(0)..=x1.min(width - 1) {
-            let dir = if (x * CELL + 8) as f32 > mario_x + CELL as f32 {
-                -1
-            } else if ((x * CELL + 8) as f32) < mario_x - CELL as f32 {
-                1
-            } else {
-                0
-            };
-            let (t0, t1) = (
-                self.template_columns[x as usize] as usize,
-                self.template_columns[x as usize + 1] as usize,
-            );
-            let (c0, c1) = (
-                self.cannon_columns[x as usize] as usize,
-                self.cannon_columns[x as usize + 1] as usize,
-            );
-            // Within a column the original visits cells top to bottom.
-            let (mut t, mut c) = (t0, c0);
-            while t < t1 || c < c1 {
-                let ty = if t < t1 {
-                    self.level.enemies()[t].y
-                } else {
-                    i32::MAX
-                };
-                let cy = if c < c1 { self.cannons[c].1 } else { i32::MAX };
-                if ty <= cy {
-                    self.visit_template(t, dir);
-                    t += 1;
-                } else {
-                    if dir != 0 && (self.tick_count - x * 2) % 100 == 0 {
-                        let bill = Sprite::bullet_bill(
-                            self.new_id(),
-                            (x * CELL + 8 + dir * 8) as f32,
-                            (cy * CELL + 15) as f32,
-                            dir,
-                        );
-                        self.add_sprite(bill);
+        let level = Arc::clone(&self.level);
+        let (mut spawns, cannons) = level.spawners_in(x0, x1);
+        let mut cannons = cannons.iter().peekable();
+        loop {
+            let spawn = spawns.clone().next().map(|t| (t, level.enemies()[t]));
+            let spawn_first = match (spawn, cannons.peek()) {
+                (Some((_, e)), Some(&&c)) => (e.x, e.y) <= c,
+                (spawn, cannon) => {
+                    if spawn.is_none() && cannon.is_none() {
+                        break;
                     }
-                    c += 1;
+                    spawn.is_some()
+                }
+            };
+            if let (true, Some((t, e))) = (spawn_first, spawn) {
+                spawns.next();
+                let dir = self.direction_to_mario(e.x);
+                self.visit_template(t, dir);
+            } else if let Some(&(x, y)) = cannons.next() {
+                let dir = self.direction_to_mario(x);
+                if dir != 0 && (self.tick_count - x * 2) % 100 == 0 {
+                    let bill = Sprite::bullet_bill(
+                        self.new_id(),
+                        (x * CELL + 8 + dir * 8) as f32,
+                        (y * CELL + 15) as f32,
+                        dir,
+                    );
+                    self.add_sprite(bill);
                 }
             }
+        }
+    }
+
+    /// −1 if column `x` is more than a cell right of Mario, +1 if more than a cell left.
+    fn direction_to_mario(&self, x: i32) -> i32 {
+        let centre = (x * CELL + 8) as f32;
+        if centre > self.mario.x + CELL as f32 {
+            -1
+        } else if centre < self.mario.x - CELL as f32 {
+            1
+        } else {
+            0
         }
     }
 
