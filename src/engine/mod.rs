@@ -23,3 +23,5 @@ pub use observation::{MarioState, Observation, SeenEnemy};
 pub use sprite::{Sprite, SpriteKind};
 pub use tile::Tile;
 pub use world::{World, WorldConfig};
+pub mod generator;
+pub use generator::{GenParams, LevelStats, generate};
