@@ -6,6 +6,7 @@
 pub mod buttons;
 mod creatures;
 pub mod events;
+pub mod generator;
 pub mod level;
 pub mod level_text;
 pub mod mario;
@@ -16,6 +17,7 @@ pub mod world;
 
 pub use buttons::Buttons;
 pub use events::{DeathCause, TickEvents, Totals};
+pub use generator::{GenParams, LevelStats, generate};
 pub use level::{BlockCoins, CELL, EnemyKind, EnemySpawn, Level, LevelError, Theme};
 pub use level_text::LevelTextError;
 pub use mario::{Mode, Status};
@@ -23,5 +25,3 @@ pub use observation::{MarioState, Observation, SeenEnemy};
 pub use sprite::{Sprite, SpriteKind};
 pub use tile::Tile;
 pub use world::{World, WorldConfig};
-pub mod generator;
-pub use generator::{GenParams, LevelStats, generate};
