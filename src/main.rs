@@ -1,1 +1,5 @@
-fn main() {}
+//! The `mario-pca` binary: everything lives in the library.
+
+fn main() -> std::process::ExitCode {
+    mario_pca::cli::run()
+}

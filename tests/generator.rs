@@ -198,3 +198,26 @@ fn stats_count_what_the_level_holds() {
     assert_eq!(LevelStats::mean(params(0, 3), 5..6), s);
     assert_eq!(LevelStats::mean(params(0, 3), 5..5), LevelStats::default());
 }
+
+#[test]
+fn generated_levels_of_every_type_print_and_read_back_unchanged() {
+    use mario_pca::engine::level_text::{parse, print};
+    for theme in [Theme::Overground, Theme::Underground, Theme::Castle] {
+        for difficulty in [0, 1, 3, 5, 8] {
+            for seed in 0..12 {
+                let level = generate(&GenParams {
+                    seed,
+                    difficulty,
+                    theme,
+                    ..GenParams::default()
+                });
+                let text = print(&level);
+                let back = parse(text.as_bytes(), "printed").unwrap_or_else(|e| panic!("{e}"));
+                assert_eq!(
+                    back, level,
+                    "seed {seed}, difficulty {difficulty}, {theme:?}"
+                );
+            }
+        }
+    }
+}

@@ -14,6 +14,12 @@ const INERTIA: f32 = 0.89;
 const WALK_SPEED: f32 = 1.75;
 const CREATURE_GRAVITY: f32 = 2.0;
 
+/// The cell coordinate of a pixel coordinate (truncating, as the original's `(int)`).
+#[inline(always)]
+pub(crate) fn cell(v: f32) -> i32 {
+    (v / 16.0) as i32
+}
+
 /// `v *= c` where the original multiplies a float by a double constant.
 #[inline(always)]
 fn scale_f64(v: f32, c: f64) -> f32 {
@@ -229,108 +235,126 @@ impl World {
     }
 
     /// The sprites' `move(xa, ya)`: at most 8 px a step against the map. Red koopas also
-    /// stop at ledges; a shell hitting a block sideways bumps it.
-    fn body_move(&mut self, s: &mut Sprite, mut xa: f32, mut ya: f32) -> bool {
+    /// stop at ledges; a shell hitting a block sideways bumps it. Every caller moves along
+    /// one axis at a time, as the original does, so each axis has its own routine.
+    fn body_move(&mut self, s: &mut Sprite, xa: f32, ya: f32) -> bool {
+        debug_assert!(xa == 0.0 || ya == 0.0);
+        if ya == 0.0 {
+            self.body_move_x(s, xa)
+        } else {
+            self.body_move_y(s, ya)
+        }
+    }
+
+    fn body_move_x(&mut self, s: &mut Sprite, mut xa: f32) -> bool {
         while xa > 8.0 {
-            if !self.body_move(s, 8.0, 0.0) {
+            if !self.body_move_x(s, 8.0) {
                 return false;
             }
             xa -= 8.0;
         }
         while xa < -8.0 {
-            if !self.body_move(s, -8.0, 0.0) {
+            if !self.body_move_x(s, -8.0) {
                 return false;
             }
             xa += 8.0;
         }
+        if xa == 0.0 {
+            return true;
+        }
+        let (x, y) = (s.x, s.y);
+        let own = (cell(x), cell(y));
+        let w = s.width as f32;
+        let col = cell(if xa > 0.0 { x + xa + w } else { x + xa - w });
+        let rows = [
+            cell(y - s.height as f32),
+            cell(y - (s.height / 2) as f32),
+            own.1,
+        ];
+        let mut collide = false;
+        if matches!(s.kind, SpriteKind::Shell { .. }) {
+            // A shell bumps the block at every probe that finds one, as in the original.
+            for row in rows {
+                if self.solid(own, (col, row), 0.0) {
+                    collide = true;
+                    self.bump(col, row, true);
+                }
+            }
+        } else {
+            // Probes without side effects: the first solid cell settles it.
+            collide = self.solid(own, (col, rows[0]), 0.0)
+                || (rows[1] != rows[0] && self.solid(own, (col, rows[1]), 0.0))
+                || (rows[2] != rows[1] && self.solid(own, (col, rows[2]), 0.0))
+                || (s.avoid_cliffs
+                    && s.on_ground
+                    && !self.blocking(col, (y / 16.0 + 1.0) as i32, 1.0));
+        }
+        if collide {
+            s.x = if xa < 0.0 {
+                (((x - w) / 16.0) as i32 * 16 + s.width) as f32
+            } else {
+                ((((x + w) / 16.0 + 1.0) as i32) * 16 - s.width - 1) as f32
+            };
+            s.xa = 0.0;
+            false
+        } else {
+            s.x += xa;
+            true
+        }
+    }
+
+    fn body_move_y(&mut self, s: &mut Sprite, mut ya: f32) -> bool {
         while ya > 8.0 {
-            if !self.body_move(s, 0.0, 8.0) {
+            if !self.body_move_y(s, 8.0) {
                 return false;
             }
             ya -= 8.0;
         }
         while ya < -8.0 {
-            if !self.body_move(s, 0.0, -8.0) {
+            if !self.body_move_y(s, -8.0) {
                 return false;
             }
             ya += 8.0;
         }
-
         let (x, y) = (s.x, s.y);
-        let own = ((x / 16.0) as i32, (y / 16.0) as i32);
-        let (w, h) = (s.width as f32, s.height as f32);
-        let mut collide = false;
-        if ya > 0.0 {
-            collide = self.body_probe(s, own, x + xa - w, y + ya, xa, 0.0)
-                || self.body_probe(s, own, x + xa + w, y + ya, xa, 0.0)
-                || self.body_probe(s, own, x + xa - w, y + ya + 1.0, xa, ya)
-                || self.body_probe(s, own, x + xa + w, y + ya + 1.0, xa, ya);
-        }
-        if ya < 0.0 {
-            collide = self.body_probe(s, own, x + xa, y + ya - h, xa, ya)
-                || self.body_probe(s, own, x + xa - w, y + ya - h, xa, ya)
-                || self.body_probe(s, own, x + xa + w, y + ya - h, xa, ya);
-        }
-        if xa != 0.0 {
-            let edge = if xa > 0.0 { x + xa + w } else { x + xa - w };
-            for py in [y + ya - h, y + ya - (s.height / 2) as f32, y + ya] {
-                if self.body_probe(s, own, edge, py, xa, ya) {
-                    collide = true;
-                }
-            }
-            if s.avoid_cliffs
-                && s.on_ground
-                && !self.blocking((edge / 16.0) as i32, (y / 16.0 + 1.0) as i32, 1.0)
-            {
-                collide = true;
-            }
-        }
-
+        let own = (cell(x), cell(y));
+        let w = s.width as f32;
+        let (l, r) = (cell(x - w), cell(x + w));
+        let collide = if ya > 0.0 {
+            // Landing: the feet row counts only what blocks from every side, the row
+            // below also jump-through tops.
+            let (row, below) = (cell(y + ya), cell(y + ya + 1.0));
+            self.solid(own, (l, row), 0.0)
+                || (r != l && self.solid(own, (r, row), 0.0))
+                || self.solid(own, (l, below), ya)
+                || (r != l && self.solid(own, (r, below), ya))
+        } else {
+            let row = cell(y + ya - s.height as f32);
+            let m = own.0;
+            self.solid(own, (m, row), ya)
+                || (l != m && self.solid(own, (l, row), ya))
+                || (r != m && r != l && self.solid(own, (r, row), ya))
+        };
         if collide {
-            if xa < 0.0 {
-                s.x = (((s.x - w) / 16.0) as i32 * 16 + s.width) as f32;
-                s.xa = 0.0;
-            }
-            if xa > 0.0 {
-                s.x = ((((s.x + w) / 16.0 + 1.0) as i32) * 16 - s.width - 1) as f32;
-                s.xa = 0.0;
-            }
             if ya < 0.0 {
-                s.y = (((s.y - h) / 16.0) as i32 * 16 + s.height) as f32;
+                s.y = (((y - s.height as f32) / 16.0) as i32 * 16 + s.height) as f32;
                 s.ya = 0.0;
-            }
-            if ya > 0.0 {
-                s.y = (((s.y / 16.0 + 1.0) as i32) * 16 - 1) as f32;
+            } else {
+                s.y = (((y / 16.0 + 1.0) as i32) * 16 - 1) as f32;
                 s.on_ground = true;
             }
             false
         } else {
-            s.x += xa;
             s.y += ya;
             true
         }
     }
 
-    /// `own` is the cell of the sprite's position, which never blocks it.
-    fn body_probe(
-        &mut self,
-        s: &Sprite,
-        own: (i32, i32),
-        px: f32,
-        py: f32,
-        xa: f32,
-        ya: f32,
-    ) -> bool {
-        let cell = ((px / 16.0) as i32, (py / 16.0) as i32);
-        if cell == own {
-            return false;
-        }
-        let (cx, cy) = cell;
-        let blocking = self.blocking(cx, cy, ya);
-        if blocking && ya == 0.0 && xa != 0.0 && matches!(s.kind, SpriteKind::Shell { .. }) {
-            self.bump(cx, cy, true);
-        }
-        blocking
+    /// The original `isBlocking` of a sprite: is the cell solid for a body moving with
+    /// vertical speed `ya`? `own` is the cell of its position, which never blocks it.
+    #[inline(always)]
+    fn solid(&self, own: (i32, i32), at: (i32, i32), ya: f32) -> bool {
+        at != own && self.blocking(at.0, at.1, ya)
     }
 
     /// The sprite's `collideCheck()` against Mario, after everything has moved.

@@ -300,25 +300,23 @@ impl Level {
                 });
             }
         }
-        // A multi-coin block without a count is a one-coin block.
+        // One pass over the map: a multi-coin block without a count is a one-coin block,
+        // and cannon barrels are indexed for spawning.
         let mut tiles = tiles;
-        for x in 0..width {
-            for y in 0..height {
-                let i = x * height + y;
-                if tiles[i] == Tile::QuestionCoins
-                    && block_coins
-                        .binary_search_by_key(&(x as i32, y as i32), |b| (b.x, b.y))
-                        .is_err()
-                {
-                    tiles[i] = Tile::QuestionCoin;
-                }
-            }
-        }
         let mut cannons = Vec::new();
-        for x in 0..width {
-            for y in 0..height {
-                if tiles[x * height + y] == Tile::CannonHead {
-                    cannons.push((x as i32, y as i32));
+        for (x, column) in tiles.chunks_exact_mut(height).enumerate() {
+            for (y, t) in column.iter_mut().enumerate() {
+                let at = (x as i32, y as i32);
+                match *t {
+                    Tile::CannonHead => cannons.push(at),
+                    Tile::QuestionCoins
+                        if block_coins
+                            .binary_search_by_key(&at, |b| (b.x, b.y))
+                            .is_err() =>
+                    {
+                        *t = Tile::QuestionCoin
+                    }
+                    _ => {}
                 }
             }
         }
@@ -350,7 +348,12 @@ impl Level {
     /// rows below it repeat the bottom row.
     #[inline(always)]
     pub fn tile(&self, x: i32, y: i32) -> Tile {
-        tile_clamped(&self.tiles, self.width, self.height, x, y)
+        if y < 0 {
+            return Tile::Empty;
+        }
+        let x = (x.max(0) as usize).min(self.width - 1);
+        let y = (y as usize).min(self.height - 1);
+        self.tiles[x * self.height + y]
     }
 
     /// The tiles in column-major order.
@@ -401,17 +404,6 @@ impl Level {
             .map(|i| self.block_coins[i].coins)
             .unwrap_or(1)
     }
-}
-
-/// Tile lookup with the edge rules of [`Level::tile`], over a bare column-major map.
-#[inline(always)]
-pub(crate) fn tile_clamped(tiles: &[Tile], width: usize, height: usize, x: i32, y: i32) -> Tile {
-    if y < 0 {
-        return Tile::Empty;
-    }
-    let x = (x.max(0) as usize).min(width - 1);
-    let y = (y as usize).min(height - 1);
-    tiles[x * height + y]
 }
 
 #[cfg(test)]

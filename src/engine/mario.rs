@@ -3,10 +3,11 @@
 //! one for one, in `f32`, so that trajectories match it bit for bit.
 
 use super::buttons::Buttons;
+use super::creatures::cell;
 use super::events::DeathCause;
 use super::level::CELL;
 use super::sprite::{Sprite, SpriteKind};
-use super::tile::bits;
+use super::tile::Tile;
 use super::world::{Fnv, World};
 
 /// Mario's power.
@@ -312,8 +313,7 @@ impl World {
         self.mario_body_move(xa, 0.0);
         self.mario_body_move(0.0, ya);
 
-        let level_w = self.level.width() as i32;
-        let level_h = self.level.height() as i32;
+        let (level_w, level_h) = (self.width, self.height);
         let (exit_x, exit_y) = self.level.exit();
         if self.mario.y > (level_h * CELL + CELL) as f32 {
             self.mario_die(DeathCause::Pit);
@@ -359,104 +359,137 @@ impl World {
 
     /// The original `Mario.move(xa, ya)`: move by at most 8 px at a time against the map,
     /// collecting coins and bumping blocks that the probes touch. Returns false if blocked.
-    fn mario_body_move(&mut self, mut xa: f32, mut ya: f32) -> bool {
+    /// The original `Mario.move(xa, ya)`: move by at most 8 px at a time against the map,
+    /// collecting coins and bumping blocks that the probes touch. Returns false if
+    /// blocked. Callers move along one axis at a time, as the original does.
+    fn mario_body_move(&mut self, xa: f32, ya: f32) -> bool {
+        debug_assert!(xa == 0.0 || ya == 0.0);
+        if ya == 0.0 {
+            self.mario_move_x(xa)
+        } else {
+            self.mario_move_y(ya)
+        }
+    }
+
+    fn mario_move_x(&mut self, mut xa: f32) -> bool {
         while xa > 8.0 {
-            if !self.mario_body_move(8.0, 0.0) {
+            if !self.mario_move_x(8.0) {
                 return false;
             }
             xa -= 8.0;
         }
         while xa < -8.0 {
-            if !self.mario_body_move(-8.0, 0.0) {
+            if !self.mario_move_x(-8.0) {
                 return false;
             }
             xa += 8.0;
         }
+        if xa == 0.0 {
+            return true;
+        }
+        let (x, y, height) = (self.mario.x, self.mario.y, self.mario.height);
+        let own = (cell(x), cell(y));
+        let w = HALF_WIDTH as f32;
+        let col = cell(if xa > 0.0 { x + xa + w } else { x + xa - w });
+        // Every probe counts: each may take a coin, and blocked at head, middle and feet
+        // while in the air means sliding down a wall. A second probe of the same cell
+        // finds what the first left and does nothing more, so it is skipped.
+        let rows = [
+            cell(y - height as f32),
+            cell(y - (height / 2) as f32),
+            own.1,
+        ];
+        let mut collide = false;
+        let mut sliding = true;
+        let mut last: Option<(i32, bool)> = None;
+        for row in rows {
+            let blocked = match last {
+                Some((r, b)) if r == row => b,
+                _ => self.mario_probe(own, (col, row), 0.0),
+            };
+            last = Some((row, blocked));
+            collide |= blocked;
+            sliding &= blocked;
+        }
+        self.mario.sliding = sliding;
+        let m = &mut self.mario;
+        if collide {
+            m.x = if xa < 0.0 {
+                (((x - w) / 16.0) as i32 * 16 + HALF_WIDTH) as f32
+            } else {
+                ((((x + w) / 16.0 + 1.0) as i32) * 16 - HALF_WIDTH - 1) as f32
+            };
+            m.xa = 0.0;
+            false
+        } else {
+            m.x += xa;
+            true
+        }
+    }
+
+    fn mario_move_y(&mut self, mut ya: f32) -> bool {
         while ya > 8.0 {
-            if !self.mario_body_move(0.0, 8.0) {
+            if !self.mario_move_y(8.0) {
                 return false;
             }
             ya -= 8.0;
         }
         while ya < -8.0 {
-            if !self.mario_body_move(0.0, -8.0) {
+            if !self.mario_move_y(-8.0) {
                 return false;
             }
             ya += 8.0;
         }
-
-        let (x, y) = (self.mario.x, self.mario.y);
-        let own = ((x / 16.0) as i32, (y / 16.0) as i32);
+        let (x, y, height) = (self.mario.x, self.mario.y, self.mario.height);
+        let own = (cell(x), cell(y));
         let w = HALF_WIDTH as f32;
-        let h = self.mario.height as f32;
-        let mut collide = false;
-        if ya > 0.0 {
-            collide = self.mario_probe(own, x + xa - w, y + ya, 0.0)
-                || self.mario_probe(own, x + xa + w, y + ya, 0.0)
-                || self.mario_probe(own, x + xa - w, y + ya + 1.0, ya)
-                || self.mario_probe(own, x + xa + w, y + ya + 1.0, ya);
-        }
-        if ya < 0.0 {
-            collide = self.mario_probe(own, x + xa, y + ya - h, ya)
-                || self.mario_probe(own, x + xa - w, y + ya - h, ya)
-                || self.mario_probe(own, x + xa + w, y + ya - h, ya);
-        }
-        if xa != 0.0 {
-            // All three probes run: each may pick up a coin. Blocked at head, middle and
-            // feet while in the air means sliding down a wall.
-            let edge = if xa > 0.0 { x + xa + w } else { x + xa - w };
-            let mut sliding = true;
-            for py in [y + ya - h, y + ya - (self.mario.height / 2) as f32, y + ya] {
-                if self.mario_probe(own, edge, py, ya) {
-                    collide = true;
-                } else {
-                    sliding = false;
-                }
-            }
-            self.mario.sliding = sliding;
-        }
-
+        let (l, r) = (cell(x - w), cell(x + w));
+        let collide = if ya > 0.0 {
+            // Landing: the feet row counts only what blocks from every side, the row
+            // below also jump-through tops. Repeats of a cell are skipped as above.
+            let (row, below) = (cell(y + ya), cell(y + ya + 1.0));
+            self.mario_probe(own, (l, row), 0.0)
+                || (r != l && self.mario_probe(own, (r, row), 0.0))
+                || self.mario_probe(own, (l, below), ya)
+                || (r != l && self.mario_probe(own, (r, below), ya))
+        } else {
+            let row = cell(y + ya - height as f32);
+            let m = own.0;
+            self.mario_probe(own, (m, row), ya)
+                || (l != m && self.mario_probe(own, (l, row), ya))
+                || (r != m && r != l && self.mario_probe(own, (r, row), ya))
+        };
         let m = &mut self.mario;
         if collide {
-            if xa < 0.0 {
-                m.x = (((m.x - w) / 16.0) as i32 * 16 + HALF_WIDTH) as f32;
-                m.xa = 0.0;
-            }
-            if xa > 0.0 {
-                m.x = ((((m.x + w) / 16.0 + 1.0) as i32) * 16 - HALF_WIDTH - 1) as f32;
-                m.xa = 0.0;
-            }
             if ya < 0.0 {
-                m.y = (((m.y - h) / 16.0) as i32 * 16 + m.height) as f32;
+                m.y = (((y - height as f32) / 16.0) as i32 * 16 + height) as f32;
                 m.jump_time = 0;
                 m.ya = 0.0;
-            }
-            if ya > 0.0 {
-                m.y = ((((m.y - 1.0) / 16.0 + 1.0) as i32) * 16 - 1) as f32;
+            } else {
+                m.y = ((((y - 1.0) / 16.0 + 1.0) as i32) * 16 - 1) as f32;
                 m.on_ground = true;
             }
             false
         } else {
-            m.x += xa;
             m.y += ya;
             true
         }
     }
 
-    /// The original `Mario.isBlocking`: is the cell at this point solid for Mario, with
-    /// the side effects of touching it.
+    /// The original `Mario.isBlocking`: is the cell solid for Mario, with the side
+    /// effects of touching it (a coin is taken, a block hit from below is bumped).
     /// `own` is the cell of Mario's position, which never blocks him.
-    fn mario_probe(&mut self, own: (i32, i32), px: f32, py: f32, ya: f32) -> bool {
-        let cell = ((px / 16.0) as i32, (py / 16.0) as i32);
-        if cell == own {
+    #[inline(always)]
+    fn mario_probe(&mut self, own: (i32, i32), at: (i32, i32), ya: f32) -> bool {
+        if at == own {
             return false;
         }
-        let (cx, cy) = cell;
+        let (cx, cy) = at;
         let tile = self.tile(cx, cy);
         let blocking = tile.blocks(ya);
-        if tile.has(bits::PICKUPABLE) {
+        if tile == Tile::Coin {
             self.gain_coin();
-            self.set_tile(cx, cy, super::tile::Tile::Empty);
+            self.set_tile(cx, cy, Tile::Empty);
         }
         if blocking && ya < 0.0 {
             let large = self.mario.large;

@@ -3,7 +3,6 @@
 
 use super::mario::{Mode, Status};
 use super::sprite::SpriteKind;
-use super::tile::ALL_TILES;
 use super::world::{TICKS_PER_SECOND, World};
 
 /// Side of the receptive field.
@@ -38,13 +37,16 @@ pub struct MarioState {
 }
 
 /// A reusable observation buffer: `World::observe` overwrites it without allocating
-/// once the enemy list has grown to its working size.
+/// once the enemy list has grown to its working size. The grids are stored column by
+/// column (the map's own order, so filling them is a copy per column); read them with
+/// [`Observation::scene`] and [`Observation::sprite`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Observation {
-    /// Scene codes, `[row][column]`, Mario's feet cell at `[EGO][EGO]`.
-    pub scene: [[i8; FIELD]; FIELD],
-    /// Sprite codes at their cells (80 stompable, 93 not, 2 mushroom, 3 flower, 25 fireball).
-    pub sprites: [[i8; FIELD]; FIELD],
+    /// Scene codes, `[column][row]`, Mario's feet cell at `[EGO][EGO]`.
+    pub scene_columns: [[i8; FIELD]; FIELD],
+    /// Sprite codes at their cells (80 stompable, 93 not, 2 mushroom, 3 flower, 25
+    /// fireball), `[column][row]`.
+    pub sprite_columns: [[i8; FIELD]; FIELD],
     pub enemies: Vec<SeenEnemy>,
     pub mario: MarioState,
     pub mario_x: f32,
@@ -54,8 +56,8 @@ pub struct Observation {
 impl Default for Observation {
     fn default() -> Self {
         Observation {
-            scene: [[0; FIELD]; FIELD],
-            sprites: [[0; FIELD]; FIELD],
+            scene_columns: [[0; FIELD]; FIELD],
+            sprite_columns: [[0; FIELD]; FIELD],
             enemies: Vec::with_capacity(32),
             mario: MarioState {
                 status: Status::Running,
@@ -77,30 +79,32 @@ impl Default for Observation {
 }
 
 impl Observation {
+    /// The scene code at `row`, `col` of the field.
+    #[inline(always)]
+    pub fn scene(&self, row: usize, col: usize) -> i8 {
+        self.scene_columns[col][row]
+    }
+
+    /// The sprite code at `row`, `col` of the field (0 for none).
+    #[inline(always)]
+    pub fn sprite(&self, row: usize, col: usize) -> i8 {
+        self.sprite_columns[col][row]
+    }
+
     /// The merged grid cell: a sprite code where there is one, else the scene code.
     pub fn merged(&self, row: usize, col: usize) -> i8 {
-        match self.sprites[row][col] {
-            0 => self.scene[row][col],
+        match self.sprite(row, col) {
+            0 => self.scene(row, col),
             s => s,
         }
     }
 }
 
-const SCENE_Z1: [i8; ALL_TILES.len()] = {
-    let mut t = [0i8; ALL_TILES.len()];
-    let mut i = 0;
-    while i < ALL_TILES.len() {
-        t[i] = ALL_TILES[i].scene_code_z1();
-        i += 1;
-    }
-    t
-};
-
 impl World {
     /// Fill `obs` with what Mario sees now.
     pub fn observe(&self, obs: &mut Observation) {
-        self.observe_scene(&mut obs.scene);
-        self.observe_sprites(&mut obs.sprites);
+        self.observe_scene(&mut obs.scene_columns);
+        self.observe_sprites(&mut obs.sprite_columns);
         self.observe_enemies(&mut obs.enemies);
         obs.mario = self.mario_state();
         obs.mario_x = self.mario.x;
@@ -108,38 +112,23 @@ impl World {
     }
 
     /// The scene grid. Cells outside the map, and columns past the exit, read 0.
-    pub fn observe_scene(&self, scene: &mut [[i8; FIELD]; FIELD]) {
-        let (w, h) = (self.level.width() as i32, self.level.height() as i32);
+    pub fn observe_scene(&self, columns: &mut [[i8; FIELD]; FIELD]) {
+        let w = self.width;
         let last_col = (self.level.exit().0).min(w - 1);
         let (mx, my) = (self.mario.map_x, self.mario.map_y);
         let y0 = my - EGO as i32;
-        // Rows of the field that fall inside the map, the same for every column.
-        let r0 = (-y0).clamp(0, FIELD as i32) as usize;
-        let r1 = (h - y0).clamp(0, FIELD as i32) as usize;
-        for (c, x) in (mx - EGO as i32..).take(FIELD).enumerate() {
-            if x < 0 || x > last_col || r0 >= r1 {
-                for row in scene.iter_mut() {
-                    row[c] = 0;
-                }
-                continue;
-            }
-            let column = &self.tiles[(x * h) as usize..((x + 1) * h) as usize];
-            for row in &mut scene[..r0] {
-                row[c] = 0;
-            }
-            let cells = &column[(y0 + r0 as i32) as usize..(y0 + r1 as i32) as usize];
-            for (row, tile) in scene[r0..r1].iter_mut().zip(cells) {
-                row[c] = SCENE_Z1[*tile as usize];
-            }
-            for row in &mut scene[r1..] {
-                row[c] = 0;
-            }
+        for (column, x) in columns.iter_mut().zip(mx - EGO as i32..) {
+            *column = if x < 0 || x > last_col {
+                [0; FIELD]
+            } else {
+                self.scene_column(x, y0)
+            };
         }
     }
 
     /// The sprite grid: each live sprite at its cell.
-    pub fn observe_sprites(&self, grid: &mut [[i8; FIELD]; FIELD]) {
-        *grid = [[0; FIELD]; FIELD];
+    pub fn observe_sprites(&self, columns: &mut [[i8; FIELD]; FIELD]) {
+        *columns = [[0; FIELD]; FIELD];
         let (mx, my) = (self.mario.map_x, self.mario.map_y);
         for s in self.sprites.iter() {
             if s.is_dying() {
@@ -148,7 +137,7 @@ impl World {
             let c = s.map_x - mx + EGO as i32;
             let r = s.map_y - my + EGO as i32;
             if (0..FIELD as i32).contains(&c) && (0..FIELD as i32).contains(&r) {
-                grid[r as usize][c as usize] = s.kind.code_z1();
+                columns[c as usize][r as usize] = s.kind.code_z1();
             }
         }
     }

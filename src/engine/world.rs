@@ -8,8 +8,9 @@ use rand_chacha::ChaCha8Rng;
 
 use super::buttons::Buttons;
 use super::events::{DeathCause, TickEvents, Totals};
-use super::level::{CELL, Level, tile_clamped};
+use super::level::{CELL, Level};
 use super::mario::{Mario, Mode, Status};
+use super::observation::FIELD;
 use super::sprite::{NO_TEMPLATE, Sprite, SpriteKind};
 use super::tile::Tile;
 
@@ -66,8 +67,15 @@ pub(crate) struct TemplateState {
 #[derive(Clone, Debug)]
 pub struct World {
     pub(crate) level: Arc<Level>,
-    /// The map as play has changed it (coins taken, bricks broken, blocks spent).
+    /// The map as play has changed it (coins taken, bricks broken, blocks spent),
+    /// column-major like the level's, with its size kept here for quick lookups.
     pub(crate) tiles: Vec<Tile>,
+    /// The observation's scene code of each tile, kept beside the map: column by column,
+    /// each padded with a field's height of zeros above and below, so that a column of
+    /// the receptive field is one fixed-size copy.
+    pub(crate) scene_codes: Vec<i8>,
+    pub(crate) width: i32,
+    pub(crate) height: i32,
     /// Coins left in each multi-coin block, parallel to `level.block_coins()`.
     pub(crate) block_coins_left: Vec<u8>,
     pub(crate) templates: Vec<TemplateState>,
@@ -106,6 +114,9 @@ impl World {
         let time_left = config.time_limit.min(i32::MAX as u32) as i32;
         World {
             tiles: level.tiles().to_vec(),
+            scene_codes: padded_scene_codes(&level),
+            width: level.width() as i32,
+            height: height as i32,
             block_coins_left: level.block_coins().iter().map(|b| b.coins).collect(),
             templates: vec![
                 TemplateState {
@@ -162,12 +173,22 @@ impl World {
         }
         self.mario_tick();
         for i in (0..self.sprites.len()).rev() {
-            self.with_sprite(i, |w, s| w.sprite_collide(s));
+            if self.may_touch_mario(&self.sprites[i]) {
+                self.with_sprite(i, |w, s| w.sprite_collide(s));
+            }
         }
         self.check_shells();
         self.check_fireballs();
         self.end_tick();
         self.events
+    }
+
+    /// Whether a sprite is near enough to Mario for its contact check to do anything:
+    /// every check needs |dx| < 16 and an overlap in height.
+    #[inline(always)]
+    fn may_touch_mario(&self, s: &Sprite) -> bool {
+        let (dx, dy) = (self.mario.x - s.x, self.mario.y - s.y);
+        dx > -16.0 && dx < 16.0 && dy > -(s.height as f32) && dy < self.mario.height as f32
     }
 
     /// Run `f` on sprite `i` taken out of the list, then put it back.
@@ -181,7 +202,7 @@ impl World {
     }
 
     fn update_camera(&mut self) {
-        let max = (self.level.width() as i32 * CELL - VIEW_WIDTH) as f32;
+        let max = (self.width * CELL - VIEW_WIDTH) as f32;
         let mut cam = self.mario.x - 160.0;
         if cam < 0.0 {
             cam = 0.0;
@@ -342,13 +363,36 @@ impl World {
 
     #[inline(always)]
     pub(crate) fn tile(&self, x: i32, y: i32) -> Tile {
-        tile_clamped(&self.tiles, self.level.width(), self.level.height(), x, y)
+        if y < 0 {
+            return Tile::Empty;
+        }
+        let x = x.clamp(0, self.width - 1);
+        let y = y.min(self.height - 1);
+        self.tiles[(x * self.height + y) as usize]
     }
 
     pub(crate) fn set_tile(&mut self, x: i32, y: i32, t: Tile) {
-        let (w, h) = (self.level.width() as i32, self.level.height() as i32);
-        if x >= 0 && y >= 0 && x < w && y < h {
-            self.tiles[(x * h + y) as usize] = t;
+        if x >= 0 && y >= 0 && x < self.width && y < self.height {
+            self.tiles[(x * self.height + y) as usize] = t;
+            let stride = self.height + 2 * FIELD as i32;
+            self.scene_codes[(x * stride + FIELD as i32 + y) as usize] = t.scene_code_z1();
+        }
+    }
+
+    /// The scene codes of column `x` (inside the map), rows `y0..y0 + FIELD`; rows off
+    /// the map read 0.
+    #[inline(always)]
+    pub(crate) fn scene_column(&self, x: i32, y0: i32) -> [i8; FIELD] {
+        let f = FIELD as i32;
+        let stride = self.height + 2 * f;
+        if y0 >= -f && y0 <= self.height {
+            let start = (x * stride + f + y0) as usize;
+            let mut column = [0; FIELD];
+            column.copy_from_slice(&self.scene_codes[start..start + FIELD]);
+            column
+        } else {
+            // Far above or below the map: nothing of it in view.
+            [0; FIELD]
         }
     }
 
@@ -456,6 +500,21 @@ impl World {
         h.u32(self.time_left as u32);
         h.0
     }
+}
+
+/// Scene codes column by column, each column padded with `FIELD` zeros at both ends.
+fn padded_scene_codes(level: &Level) -> Vec<i8> {
+    let stride = level.height() + 2 * FIELD;
+    let mut codes = vec![0; level.width() * stride];
+    for (padded, column) in codes
+        .chunks_exact_mut(stride)
+        .zip(level.tiles().chunks_exact(level.height()))
+    {
+        for (code, tile) in padded[FIELD..].iter_mut().zip(column) {
+            *code = tile.scene_code_z1();
+        }
+    }
+    codes
 }
 
 /// 64-bit FNV-1a, enough to tell states apart in tests.

@@ -128,10 +128,12 @@ impl Creatures {
     /// cell and a flower on a pipe's top-left cell. One the jitter pushed into something
     /// solid goes back to the cell it was meant for when that is empty and free; otherwise
     /// it is dropped (in the original it would start stuck inside the wall).
-    pub fn into_spawns(mut self, tiles: &[Tile]) -> Vec<EnemySpawn> {
+    pub fn into_spawns(mut self, tiles: &mut [Tile]) -> Vec<EnemySpawn> {
+        // A hill's background is passable scenery: a creature there plays as in the
+        // original, and its cell is cleared so that the level prints as text.
         let fits = |tile: Tile, kind: EnemyKind| match kind {
             EnemyKind::Flower => tile == Tile::PipeTopLeft,
-            _ => tile == Tile::Empty,
+            _ => matches!(tile, Tile::Empty | Tile::PlatformBack),
         };
         // A cleared cell may be listed twice; sorting also makes the order below the map's.
         self.used.sort_unstable();
@@ -161,6 +163,9 @@ impl Creatures {
         self.used
             .iter()
             .filter_map(|&i| {
+                if self.cells[i].is_some_and(|w| w.kind != EnemyKind::Flower) {
+                    tiles[i] = Tile::Empty;
+                }
                 self.cells[i].take().map(|w| EnemySpawn {
                     x: i as i32 / height,
                     y: i as i32 % height,

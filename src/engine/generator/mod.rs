@@ -24,11 +24,10 @@
 //!   [`Tile::Ground`]. The exit's princess tile becomes an empty cell.
 //! * The x-jitter can leave a creature inside ground, a block or a pipe. Such a creature
 //!   goes back to the cell it was meant for if that is empty and free, and is dropped
-//!   otherwise. Over seeds 0–499 this drops 2.1 (d=0), 6.5 (d=1) and 8.5 (d=3) creatures
-//!   per level: at d ≥ 1 mostly ones buried in ground (a dead end builds nothing, so the
-//!   next zone's ground covers the creatures put in its column), and 0.9–1.8 per level
-//!   standing in a hill's background, which is passable in the original but where a
-//!   [`Level`] admits no creature.
+//!   otherwise (see [`creatures`]). This removes creatures the original starts stuck in walls
+//!   (about 6 a level at difficulty 1, 8 at difficulty 3, none at 0). A creature in front of
+//!   a hill's background keeps its place and the background cell under it is left empty,
+//!   so that every cell holds one thing and the level prints as text.
 //! * Seeds: the benchmark's seed is a Java `int`. Seeds 0 ≤ s < 2³¹ − 2 give exactly its
 //!   levels (a negative Java seed s is 2⁶⁴ + s here); other seeds are used as a 64-bit
 //!   Java seed, of which `Random` keeps 48 bits.
@@ -139,7 +138,7 @@ fn lay_out(p: &GenParams) -> (Builder, (i32, i32)) {
 /// survived, and spawns cleaned of creatures stuck in solid cells.
 fn finish(p: &GenParams, b: Builder, exit: (i32, i32)) -> Level {
     let Builder {
-        tiles,
+        mut tiles,
         mut multi_coins,
         creatures,
         ..
@@ -150,7 +149,7 @@ fn finish(p: &GenParams, b: Builder, exit: (i32, i32)) -> Level {
         // A block holding N yields a coin per hit until the counter passes zero: N+1 coins.
         c.coins += 1;
     }
-    let spawns = creatures.into_spawns(&tiles);
+    let spawns = creatures.into_spawns(&mut tiles);
     Level::new(
         p.length,
         p.height,

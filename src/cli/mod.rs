@@ -1,0 +1,61 @@
+//! The command line: one subcommand per job, each a thin call into the layers.
+
+mod bench;
+mod levels;
+mod trace;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "mario-pca",
+    version,
+    about = "Q(λ) agents learning Infinite Mario in a PCA-projected state space"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Replay a key script on a level and print Mario's state after every tick as CSV.
+    Trace(trace::TraceArgs),
+    /// Check, print or measure levels.
+    #[command(subcommand)]
+    Levels(levels::LevelsCommand),
+    /// Measure how fast the engine runs on this machine.
+    Bench(bench::BenchArgs),
+}
+
+/// Run the command line; errors go to stderr with a non-zero exit.
+pub fn run() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Some(Command::Trace(args)) => trace::run(&args),
+        Some(Command::Levels(cmd)) => levels::run(&cmd),
+        Some(Command::Bench(args)) => bench::run(&args),
+        // Until the terminal app lands, the main job is the engine benchmark.
+        None => bench::run(&bench::BenchArgs::default()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn command_line_definition_is_consistent() {
+        Cli::command().debug_assert();
+    }
+}

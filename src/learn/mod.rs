@@ -1,0 +1,4 @@
+//! The paper's agent: its state features, actions and reward, PCA, the tabular Q(λ)
+//! learner, and the built-in demonstrators. It knows the engine, never the terminal.
+
+pub mod demonstrators;
