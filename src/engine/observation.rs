@@ -195,6 +195,16 @@ impl World {
         self.mario.fire && self.mario.able_to_shoot && in_view < 2
     }
 
+    /// The scene code of map cell (x, y) as the observation reports it: 0 outside the
+    /// map and in columns past the exit.
+    pub fn scene_code_at(&self, x: i32, y: i32) -> i8 {
+        let last_col = (self.level.exit().0).min(self.width - 1);
+        if x < 0 || x > last_col || y < 0 || y >= self.height {
+            return 0;
+        }
+        self.tile(x, y).scene_code_z1()
+    }
+
     /// Mario's feet cell as the observation centres it.
     pub fn mario_cell(&self) -> (i32, i32) {
         (self.mario.map_x, self.mario.map_y)

@@ -1,4 +1,7 @@
 //! The paper's agent: its state features, actions and reward, PCA, the tabular Q(λ)
 //! learner, and the built-in demonstrators. It knows the engine, never the terminal.
 
+pub mod actions;
 pub mod demonstrators;
+pub mod features;
+pub mod reward;
