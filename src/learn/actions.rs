@@ -72,10 +72,9 @@ mod tests {
         assert_eq!(buttons(11), Buttons::RIGHT | Buttons::JUMP | Buttons::SPEED);
         let all: std::collections::BTreeSet<u8> = (0..N_ACTIONS).map(|a| buttons(a).0).collect();
         assert_eq!(all.len(), 12, "all distinct");
-        for a in 0..N_ACTIONS {
+        for (a, name) in ACTION_NAMES.iter().enumerate() {
             assert!(!buttons(a).has(Buttons::DOWN) && !buttons(a).has(Buttons::UP));
             assert_eq!(action_of(buttons(a)), a);
-            let name = ACTION_NAMES[a];
             assert_eq!(name.contains("left"), buttons(a).has(Buttons::LEFT));
             assert_eq!(name.contains("right"), buttons(a).has(Buttons::RIGHT));
             assert_eq!(name.contains("jump"), buttons(a).has(Buttons::JUMP));
