@@ -3,5 +3,6 @@
 
 pub mod actions;
 pub mod demonstrators;
+pub mod env;
 pub mod features;
 pub mod reward;
