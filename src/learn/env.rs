@@ -16,7 +16,9 @@ use rand::{Rng, RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::engine::generator::{GenParams, generate};
-use crate::engine::{DeathCause, Level, Mode, Status, Theme, TickEvents, World, WorldConfig};
+use crate::engine::{
+    Buttons, DeathCause, Level, Mode, Status, Theme, TickEvents, World, WorldConfig,
+};
 use crate::engine::{LevelTextError, level_text};
 use crate::learn::actions::buttons;
 use crate::learn::features::{FeatureTracker, Features};
@@ -250,7 +252,12 @@ impl Env {
 
     /// Play one tick with action `a` (0..12).
     pub fn step(&mut self, a: usize) -> Step {
-        let events = self.world.step(buttons(a));
+        self.step_buttons(buttons(a))
+    }
+
+    /// Play one tick with any buttons held (a person's or a recording's).
+    pub fn step_buttons(&mut self, b: Buttons) -> Step {
+        let events = self.world.step(b);
         let features = self.tracker.update(&self.world);
         let reward = self.config.reward.reward(&events);
         let info = &mut self.info;
