@@ -5,4 +5,6 @@ pub mod actions;
 pub mod demonstrators;
 pub mod env;
 pub mod features;
+pub mod qlambda;
+pub mod qtable;
 pub mod reward;

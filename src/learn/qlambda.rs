@@ -1,0 +1,361 @@
+//! Watkins' Q(λ) over a tabular (or tile-coded) state: eligibility traces that decay by
+//! γλ after a greedy action and are cut after an exploratory one (agent-facts §1; Curran's
+//! own trace code). A state is a set of active rows of the Q-table: one for a plain
+//! table, one per tiling with tile coding, where a state's value is the sum over its tiles
+//! and each tile learns at α/N.
+
+use rand::{Rng, RngExt};
+
+use super::actions::N_ACTIONS;
+use super::qtable::{QTable, Row};
+
+/// The most tilings a state can have.
+pub const MAX_TILINGS: usize = 32;
+
+/// How a visited state-action's trace is set.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TraceKind {
+    /// e ← e + 1 (Curran's code; the default).
+    Accumulating,
+    /// e ← 1.
+    Replacing,
+}
+
+/// The learner's parameters; the defaults are the paper's.
+#[derive(Copy, Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct QLambdaParams {
+    pub alpha: f64,
+    pub gamma: f64,
+    pub lambda: f64,
+    pub epsilon: f64,
+    pub traces: TraceKind,
+    /// Traces smaller than this are dropped.
+    pub cutoff: f64,
+}
+
+impl Default for QLambdaParams {
+    fn default() -> Self {
+        QLambdaParams {
+            alpha: 0.01,
+            gamma: 0.9,
+            lambda: 0.5,
+            epsilon: 0.05,
+            traces: TraceKind::Accumulating,
+            cutoff: 0.01,
+        }
+    }
+}
+
+/// A state's active rows.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Tiles {
+    rows: [u32; MAX_TILINGS],
+    n: u8,
+}
+
+impl Tiles {
+    pub fn one(row: u32) -> Tiles {
+        let mut rows = [0; MAX_TILINGS];
+        rows[0] = row;
+        Tiles { rows, n: 1 }
+    }
+
+    pub fn from_rows(rows_in: &[u32]) -> Tiles {
+        assert!(!rows_in.is_empty() && rows_in.len() <= MAX_TILINGS);
+        let mut rows = [0; MAX_TILINGS];
+        rows[..rows_in.len()].copy_from_slice(rows_in);
+        Tiles {
+            rows,
+            n: rows_in.len() as u8,
+        }
+    }
+
+    #[inline(always)]
+    pub fn rows(&self) -> &[u32] {
+        &self.rows[..self.n as usize]
+    }
+}
+
+/// An action chosen in a state, whether it was a greedy one, and the state's best value.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Choice {
+    pub action: usize,
+    pub greedy: bool,
+    pub best: f32,
+}
+
+/// Pick the greedy action of `q` (ties broken at random) or, with probability `epsilon`,
+/// any action at random.
+pub fn choose(q: &Row, epsilon: f64, rng: &mut impl Rng) -> Choice {
+    let best = q.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    if epsilon > 0.0 && rng.random_bool(epsilon) {
+        let action = rng.random_range(0..N_ACTIONS);
+        return Choice {
+            action,
+            greedy: q[action] == best,
+            best,
+        };
+    }
+    let ties = q.iter().filter(|&&v| v == best).count();
+    let mut pick = if ties > 1 {
+        rng.random_range(0..ties)
+    } else {
+        0
+    };
+    let action = q
+        .iter()
+        .position(|&v| {
+            if v == best {
+                if pick == 0 {
+                    return true;
+                }
+                pick -= 1;
+            }
+            false
+        })
+        .expect("the best value is one of the values");
+    Choice {
+        action,
+        greedy: true,
+        best,
+    }
+}
+
+/// One eligibility trace: a row, an action, its weight.
+#[derive(Copy, Clone, Debug, PartialEq)]
+struct Trace {
+    row: u32,
+    action: u8,
+    e: f32,
+}
+
+/// The learner: its table and its traces.
+#[derive(Clone, Debug)]
+pub struct QLambda {
+    pub params: QLambdaParams,
+    pub table: QTable,
+    traces: Vec<Trace>,
+}
+
+impl QLambda {
+    pub fn new(params: QLambdaParams, table: QTable) -> QLambda {
+        QLambda {
+            params,
+            table,
+            traces: Vec::with_capacity(64),
+        }
+    }
+
+    /// A state's action values: the sum over its tiles.
+    #[inline]
+    pub fn values(&self, s: &Tiles) -> Row {
+        let rows = s.rows();
+        let mut q = *self.table.row(rows[0]);
+        for &r in &rows[1..] {
+            for (v, w) in q.iter_mut().zip(self.table.row(r)) {
+                *v += w;
+            }
+        }
+        q
+    }
+
+    /// Learn from taking `a` in `s` for reward `r`. `next` is the next state and the
+    /// action chosen there, or `None` when the episode ended (nothing to bootstrap from).
+    pub fn update(&mut self, s: &Tiles, a: usize, r: f64, next: Option<Choice>) {
+        let p = self.params;
+        let q_sa = self.values(s)[a] as f64;
+        let target = r + next.map_or(0.0, |c| p.gamma * c.best as f64);
+        let delta = target - q_sa;
+        for &row in s.rows() {
+            match self
+                .traces
+                .iter_mut()
+                .find(|t| t.row == row && t.action as usize == a)
+            {
+                Some(t) => {
+                    t.e = match p.traces {
+                        TraceKind::Accumulating => t.e + 1.0,
+                        TraceKind::Replacing => 1.0,
+                    }
+                }
+                None => self.traces.push(Trace {
+                    row,
+                    action: a as u8,
+                    e: 1.0,
+                }),
+            }
+        }
+        let step = p.alpha / s.rows().len() as f64 * delta;
+        for t in &self.traces {
+            self.table.row_mut(t.row)[t.action as usize] += (step * t.e as f64) as f32;
+        }
+        match next {
+            // After a greedy action the traces fade; small ones are dropped.
+            Some(c) if c.greedy => {
+                let decay = (p.gamma * p.lambda) as f32;
+                let cutoff = p.cutoff as f32;
+                self.traces.retain_mut(|t| {
+                    t.e *= decay;
+                    t.e >= cutoff
+                });
+            }
+            // After an exploratory action (or the end) the past no longer leads here.
+            _ => self.traces.clear(),
+        }
+    }
+
+    pub fn end_episode(&mut self) {
+        self.traces.clear();
+    }
+
+    /// Traces alive now.
+    pub fn active_traces(&self) -> usize {
+        self.traces.len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    fn learner(traces: TraceKind) -> QLambda {
+        let params = QLambdaParams {
+            alpha: 0.5,
+            gamma: 0.9,
+            lambda: 0.5,
+            epsilon: 0.0,
+            traces,
+            cutoff: 0.01,
+        };
+        QLambda::new(params, QTable::new())
+    }
+
+    fn greedy(q: &QLambda, s: &Tiles) -> Choice {
+        let v = q.values(s);
+        Choice {
+            action: 2,
+            greedy: true,
+            best: v.iter().copied().fold(f32::NEG_INFINITY, f32::max),
+        }
+    }
+
+    /// A two-step chain: A —(a=2, r=0)→ B —(a=2, r=1)→ end, learned twice by hand.
+    #[test]
+    fn q_lambda_matches_hand_computed_values_on_a_chain() {
+        let mut q = learner(TraceKind::Accumulating);
+        let a_row = q.table.visit(100);
+        let b_row = q.table.visit(200);
+        let (sa, sb) = (Tiles::one(a_row), Tiles::one(b_row));
+        // Episode 1. δ₁ = 0; then δ₂ = 1 reaches A through e = γλ = 0.45.
+        let c = greedy(&q, &sb);
+        q.update(&sa, 2, 0.0, Some(c));
+        q.update(&sb, 2, 1.0, None);
+        assert!((q.values(&sa)[2] - 0.225).abs() < 1e-7);
+        assert!((q.values(&sb)[2] - 0.5).abs() < 1e-7);
+        assert_eq!(q.active_traces(), 0, "traces end with the episode");
+        // Episode 2. δ₁ = 0.9·0.5 − 0.225 = 0.225 → Q(A) = 0.3375;
+        // δ₂ = 1 − 0.5 = 0.5 → Q(A) += 0.5·0.5·0.45, Q(B) += 0.25.
+        let c = greedy(&q, &sb);
+        q.update(&sa, 2, 0.0, Some(c));
+        assert!((q.values(&sa)[2] - 0.3375).abs() < 1e-7);
+        q.update(&sb, 2, 1.0, None);
+        assert!((q.values(&sa)[2] - 0.45).abs() < 1e-7);
+        assert!((q.values(&sb)[2] - 0.75).abs() < 1e-7);
+        // The other actions never moved.
+        assert_eq!(q.values(&sa)[0], 0.0);
+    }
+
+    #[test]
+    fn an_exploratory_action_cuts_the_traces() {
+        let mut q = learner(TraceKind::Accumulating);
+        let (sa, sb) = (Tiles::one(q.table.visit(1)), Tiles::one(q.table.visit(2)));
+        let explore = Choice {
+            action: 5,
+            greedy: false,
+            best: 0.0,
+        };
+        q.update(&sa, 2, 0.0, Some(explore));
+        assert_eq!(q.active_traces(), 0);
+        q.update(&sb, 5, 1.0, None);
+        assert_eq!(
+            q.values(&sa)[2],
+            0.0,
+            "the reward does not flow back past exploration"
+        );
+        assert_eq!(q.values(&sb)[5], 0.5);
+    }
+
+    #[test]
+    fn accumulating_traces_add_up_and_replacing_ones_reset() {
+        for (kind, want) in [(TraceKind::Accumulating, 1.45), (TraceKind::Replacing, 1.0)] {
+            let mut q = learner(kind);
+            let s = Tiles::one(q.table.visit(1));
+            let stay = Choice {
+                action: 0,
+                greedy: true,
+                best: 0.0,
+            };
+            // Taking action 0 twice in the same state with no reward leaves e at
+            // 1·γλ + 1 (accumulating) or 1 (replacing); a reward of 1 then shows e.
+            q.update(&s, 0, 0.0, Some(stay));
+            let before = q.values(&s)[0] as f64;
+            q.update(&s, 0, 1.0 - before, None);
+            let got = q.values(&s)[0] as f64 - before;
+            assert!((got - 0.5 * 1.0 * want).abs() < 1e-6, "{kind:?}: {got}");
+        }
+    }
+
+    #[test]
+    fn traces_fade_below_the_cutoff_and_tiles_share_the_step() {
+        let mut q = learner(TraceKind::Accumulating);
+        let states: Vec<Tiles> = (0..10).map(|k| Tiles::one(q.table.visit(k))).collect();
+        let go = Choice {
+            action: 1,
+            greedy: true,
+            best: 0.0,
+        };
+        for s in &states {
+            q.update(s, 1, 0.0, Some(go));
+        }
+        // Each update decays every trace by γλ = 0.45 once; 0.45ⁿ ≥ 0.01 only for n ≤ 5.
+        assert_eq!(q.active_traces(), 5);
+
+        let mut q = learner(TraceKind::Accumulating);
+        let rows = [
+            q.table.visit(1),
+            q.table.visit(2),
+            q.table.visit(3),
+            q.table.visit(4),
+        ];
+        let s = Tiles::from_rows(&rows);
+        q.update(&s, 3, 1.0, None);
+        // Each of 4 tiles moves α/4·δ = 0.125; the state's value moves by α·δ.
+        assert!((q.values(&s)[3] - 0.5).abs() < 1e-7);
+        assert_eq!(q.table.row(rows[0])[3], 0.125);
+    }
+
+    #[test]
+    fn choices_break_ties_at_random_and_explore_at_epsilon() {
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut q = [0.0f32; N_ACTIONS];
+        let mut seen = [0; N_ACTIONS];
+        for _ in 0..1200 {
+            seen[choose(&q, 0.0, &mut rng).action] += 1;
+        }
+        assert!(
+            seen.iter().all(|&n| n > 50),
+            "all tied actions come up: {seen:?}"
+        );
+        q[7] = 1.0;
+        let c = choose(&q, 0.0, &mut rng);
+        assert_eq!((c.action, c.greedy, c.best), (7, true, 1.0));
+        let explored = (0..10_000)
+            .filter(|_| choose(&q, 0.05, &mut rng).action != 7)
+            .count();
+        // ε = 0.05 picks among all 12, so 11/12 of explorations leave action 7.
+        assert!((350..570).contains(&explored), "{explored}");
+    }
+}
