@@ -3,6 +3,7 @@
 
 pub mod actions;
 pub mod demonstrators;
+pub mod discretize;
 pub mod env;
 pub mod features;
 pub mod qlambda;

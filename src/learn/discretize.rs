@@ -1,0 +1,269 @@
+//! From features to table keys. The full-state baseline keys on the 9 raw integers. A
+//! PCA state is the k projected coordinates cut into B bins per component over the range
+//! the demonstrations span (values outside clamp to the end bins), or, as an option, tile
+//! coded: N grids, each shifted by a fraction of a bin, whose tiles are summed.
+
+use super::features::{Features, N_FEATURES};
+use super::qlambda::MAX_TILINGS;
+
+/// How projected coordinates become discrete.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+pub enum Discretization {
+    /// One grid of `bins` per component.
+    Grid { bins: u32 },
+    /// `tilings` grids of `bins` per component, each offset by a fraction of a bin.
+    Tiles { tilings: u32, bins: u32 },
+}
+
+impl Default for Discretization {
+    fn default() -> Self {
+        Discretization::Grid { bins: 10 }
+    }
+}
+
+impl Discretization {
+    pub fn tilings(&self) -> usize {
+        match self {
+            Discretization::Grid { .. } => 1,
+            Discretization::Tiles { tilings, .. } => *tilings as usize,
+        }
+    }
+
+    pub fn bins(&self) -> u32 {
+        match self {
+            Discretization::Grid { bins } | Discretization::Tiles { bins, .. } => *bins,
+        }
+    }
+
+    /// Why these settings cannot work, if they cannot.
+    pub fn problem(&self) -> Option<String> {
+        if self.bins() == 0 {
+            return Some("bins must be at least 1".into());
+        }
+        let t = self.tilings();
+        if t == 0 || t > MAX_TILINGS {
+            return Some(format!("tilings must be 1 to {MAX_TILINGS}, not {t}"));
+        }
+        None
+    }
+}
+
+/// An affine map from the 9 features to k coordinates: `y = rows · x + offsets`.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Linear {
+    pub rows: Vec<[f64; N_FEATURES]>,
+    pub offsets: Vec<f64>,
+}
+
+impl Linear {
+    pub fn k(&self) -> usize {
+        self.rows.len()
+    }
+
+    #[inline]
+    pub fn apply(&self, f: &Features, out: &mut [f64]) {
+        let x = f.as_f64();
+        for ((o, row), c) in out.iter_mut().zip(&self.rows).zip(&self.offsets) {
+            *o = row.iter().zip(&x).map(|(w, v)| w * v).sum::<f64>() + c;
+        }
+    }
+}
+
+/// Turns features into the keys of the table rows that make up their state.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Encoder {
+    Full,
+    Projected(Projected),
+}
+
+/// The projection folded with the bin scaling: `u = rows · x + offsets` is in bin units
+/// (0 at the low end of the demonstrations' range, `bins` at the high end).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Projected {
+    to_bins: Linear,
+    bins: u32,
+    tilings: usize,
+}
+
+impl Encoder {
+    /// An encoder for coordinates `linear` (k of them), binned over `ranges` (the low and
+    /// high ends of each coordinate over the demonstrations).
+    pub fn projected(linear: &Linear, ranges: &[(f64, f64)], disc: Discretization) -> Encoder {
+        assert_eq!(linear.k(), ranges.len());
+        let bins = disc.bins().max(1);
+        let mut to_bins = Linear {
+            rows: Vec::with_capacity(linear.k()),
+            offsets: Vec::with_capacity(linear.k()),
+        };
+        for ((row, c), &(lo, hi)) in linear.rows.iter().zip(&linear.offsets).zip(ranges) {
+            let width = (hi - lo) / bins as f64;
+            if !(width.is_finite() && width > 0.0) {
+                // A coordinate the demonstrations never vary: one bin.
+                to_bins.rows.push([0.0; N_FEATURES]);
+                to_bins.offsets.push(0.0);
+            } else {
+                to_bins.rows.push(row.map(|w| w / width));
+                to_bins.offsets.push((c - lo) / width);
+            }
+        }
+        Encoder::Projected(Projected {
+            to_bins,
+            bins,
+            tilings: disc.tilings().clamp(1, MAX_TILINGS),
+        })
+    }
+
+    /// How many keys (tiles) a state has.
+    pub fn tilings(&self) -> usize {
+        match self {
+            Encoder::Full => 1,
+            Encoder::Projected(p) => p.tilings,
+        }
+    }
+
+    /// Write the keys of `f`'s tiles into `out`; returns how many.
+    #[inline]
+    pub fn keys(&self, f: &Features, out: &mut [u64; MAX_TILINGS]) -> usize {
+        match self {
+            Encoder::Full => {
+                out[0] = f.key();
+                1
+            }
+            Encoder::Projected(p) => {
+                let mut u = [0.0; N_FEATURES];
+                let k = p.to_bins.k();
+                p.to_bins.apply(f, &mut u[..k]);
+                for (t, key) in out.iter_mut().take(p.tilings).enumerate() {
+                    let mut h = mix(t as u64 + 1);
+                    for (i, &ui) in u[..k].iter().enumerate() {
+                        h = mix(h ^ p.bin(ui, t, i) as u64);
+                    }
+                    *key = h;
+                }
+                p.tilings
+            }
+        }
+    }
+
+    /// The cell of the first tiling, per component, for display.
+    pub fn cell(&self, f: &Features) -> Vec<u32> {
+        match self {
+            Encoder::Full => f.0.iter().map(|&v| v as u32).collect(),
+            Encoder::Projected(p) => {
+                let k = p.to_bins.k();
+                let mut u = [0.0; N_FEATURES];
+                p.to_bins.apply(f, &mut u[..k]);
+                (0..k).map(|i| p.bin(u[i], 0, i)).collect()
+            }
+        }
+    }
+}
+
+impl Projected {
+    /// The bin of coordinate `i` (in bin units) in tiling `t`. Tiling t is shifted by
+    /// t·(2i+1)/N of a bin in component i, Sutton's asymmetric offsets; a shifted grid has
+    /// one more bin so that the whole range stays covered.
+    #[inline(always)]
+    fn bin(&self, u: f64, t: usize, i: usize) -> u32 {
+        if self.tilings == 1 {
+            return (u.floor().max(0.0) as u32).min(self.bins - 1);
+        }
+        let shift = ((t * (2 * i + 1)) % self.tilings) as f64 / self.tilings as f64;
+        ((u + shift).floor().max(0.0) as u32).min(self.bins)
+    }
+}
+
+/// A 64-bit mixer (SplitMix64's finalizer) to combine bin indices into one key.
+#[inline(always)]
+fn mix(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One coordinate: the value of feature 3 (direction), ranging 0..=8 in the demos.
+    fn direction_only(disc: Discretization) -> Encoder {
+        let mut row = [0.0; N_FEATURES];
+        row[3] = 1.0;
+        let linear = Linear {
+            rows: vec![row],
+            offsets: vec![0.0],
+        };
+        Encoder::projected(&linear, &[(0.0, 8.0)], disc)
+    }
+
+    fn with_direction(d: u8) -> Features {
+        let mut f = Features::default();
+        f.0[3] = d;
+        f
+    }
+
+    #[test]
+    fn a_grid_cuts_the_demonstrated_range_into_bins_and_clamps() {
+        let e = direction_only(Discretization::Grid { bins: 4 });
+        let cells: Vec<u32> = (0..=8).map(|d| e.cell(&with_direction(d))[0]).collect();
+        assert_eq!(
+            cells,
+            vec![0, 0, 1, 1, 2, 2, 3, 3, 3],
+            "the top value clamps into bin 3"
+        );
+        let mut keys = [0; MAX_TILINGS];
+        let key = |d| {
+            let mut k = [0; MAX_TILINGS];
+            e.keys(&with_direction(d), &mut k);
+            k[0]
+        };
+        assert_eq!(key(0), key(1));
+        assert_ne!(key(1), key(2));
+        assert_eq!(e.keys(&with_direction(20), &mut keys), 1);
+        assert_eq!(keys[0], key(8), "beyond the range clamps to the end bin");
+    }
+
+    #[test]
+    fn tilings_are_offset_so_neighbours_share_some_tiles() {
+        let e = direction_only(Discretization::Tiles {
+            tilings: 4,
+            bins: 2,
+        });
+        let keys = |d| {
+            let mut k = [0; MAX_TILINGS];
+            assert_eq!(e.keys(&with_direction(d), &mut k), 4);
+            k
+        };
+        let (a, b, far) = (keys(3), keys(4), keys(8));
+        let shared =
+            |x: [u64; MAX_TILINGS], y: [u64; MAX_TILINGS]| (0..4).filter(|&t| x[t] == y[t]).count();
+        assert!(shared(a, b) > 0 && shared(a, b) < 4, "{}", shared(a, b));
+        assert_eq!(shared(a, far), 0);
+        assert_eq!(shared(a, keys(3)), 4);
+    }
+
+    #[test]
+    fn a_constant_coordinate_is_one_bin_and_the_full_state_keys_on_raw_values() {
+        let linear = Linear {
+            rows: vec![[1.0; N_FEATURES]],
+            offsets: vec![0.0],
+        };
+        let e = Encoder::projected(&linear, &[(5.0, 5.0)], Discretization::default());
+        assert_eq!(e.cell(&with_direction(7)), vec![0]);
+        let mut k = [0; MAX_TILINGS];
+        assert_eq!(Encoder::Full.keys(&with_direction(7), &mut k), 1);
+        assert_eq!(k[0], with_direction(7).key());
+        assert!(
+            Discretization::Tiles {
+                tilings: 0,
+                bins: 3
+            }
+            .problem()
+            .is_some()
+        );
+        assert!(Discretization::Grid { bins: 0 }.problem().is_some());
+        assert!(Discretization::default().problem().is_none());
+    }
+}
