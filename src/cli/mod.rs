@@ -2,6 +2,8 @@
 
 mod bench;
 mod levels;
+mod pca;
+mod record;
 mod trace;
 
 use std::process::ExitCode;
@@ -28,6 +30,11 @@ pub enum Command {
     Levels(levels::LevelsCommand),
     /// Measure how fast the engine runs on this machine.
     Bench(bench::BenchArgs),
+    /// Record a built-in agent's episodes as a demonstration file.
+    Record(record::RecordArgs),
+    /// Fit a PCA basis on demonstrations, or show one.
+    #[command(subcommand)]
+    Pca(pca::PcaCommand),
 }
 
 /// Run the command line; errors go to stderr with a non-zero exit.
@@ -37,6 +44,8 @@ pub fn run() -> ExitCode {
         Some(Command::Trace(args)) => trace::run(&args),
         Some(Command::Levels(cmd)) => levels::run(&cmd),
         Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Record(args)) => record::run(&args),
+        Some(Command::Pca(cmd)) => pca::run(&cmd),
         // Until the terminal app lands, the main job is the engine benchmark.
         None => bench::run(&bench::BenchArgs::default()),
     };

@@ -2,10 +2,12 @@
 //! learner, and the built-in demonstrators. It knows the engine, never the terminal.
 
 pub mod actions;
+pub mod demo;
 pub mod demonstrators;
 pub mod discretize;
 pub mod env;
 pub mod features;
+pub mod pca;
 pub mod qlambda;
 pub mod qtable;
 pub mod reward;

@@ -1,0 +1,300 @@
+//! Principal component analysis of the 9 state features (the paper's §3): fit a basis on
+//! demonstrated states, then project each tick's features onto its first k components.
+//!
+//! The basis is reproducible: components are sorted by variance (ties by the order the
+//! eigensolver returns them), and each is signed so its largest loading is positive.
+
+use std::path::Path;
+
+use nalgebra::{DMatrix, SymmetricEigen};
+
+use crate::files::{self, FileError, Kind};
+use crate::learn::features::{Features, N_FEATURES};
+
+const N: usize = N_FEATURES;
+
+const KIND: Kind = Kind {
+    tag: *b"PCA ",
+    version: 1,
+    name: "PCA basis",
+};
+
+/// How each feature is scaled after centring, before the covariance is taken.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Scaling {
+    /// Divide by the standard deviation (z-scores), as Curran's libpca `do_normalize`.
+    #[default]
+    Standard,
+    /// Divide by the range, max − min.
+    Range,
+    /// Centre only.
+    None,
+}
+
+impl Scaling {
+    pub const ALL: [Scaling; 3] = [Scaling::Standard, Scaling::Range, Scaling::None];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Scaling::Standard => "standard",
+            Scaling::Range => "range",
+            Scaling::None => "none",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Scaling> {
+        Scaling::ALL.into_iter().find(|m| m.name() == s)
+    }
+}
+
+/// Why a basis could not be fitted.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum PcaError {
+    #[error("PCA needs at least 2 samples, got {0}")]
+    TooFewSamples(usize),
+    #[error("sample {0} holds a value that is not a finite number")]
+    NotFinite(usize),
+}
+
+/// A fitted basis.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Pca {
+    pub scaling: Scaling,
+    pub mean: [f64; N],
+    /// What each centred feature is divided by (1 for a feature that never changes).
+    pub scale: [f64; N],
+    /// Row i is component i, in order of decreasing variance.
+    pub components: [[f64; N]; N],
+    /// The variance along each component (the covariance's eigenvalues).
+    pub variances: [f64; N],
+    /// How many samples it was fitted on.
+    pub samples: usize,
+    /// What the samples were (a demonstration set's name, file names); empty if unknown.
+    pub source: String,
+}
+
+impl Pca {
+    /// Fit on `samples` (one row of features each): centre, scale, and take the
+    /// eigenvectors of the sample covariance (divided by n − 1).
+    pub fn fit(samples: &[[f64; N]], scaling: Scaling) -> Result<Pca, PcaError> {
+        let n = samples.len();
+        if n < 2 {
+            return Err(PcaError::TooFewSamples(n));
+        }
+        if let Some(i) = samples
+            .iter()
+            .position(|r| r.iter().any(|v| !v.is_finite()))
+        {
+            return Err(PcaError::NotFinite(i));
+        }
+        let (mean, scale, constant) = centre_and_scale(samples, scaling);
+        let mut components = [[0.0; N]; N];
+        let mut variances = [0.0; N];
+        for (i, (variance, v)) in principal_axes(samples, &mean, &scale, &constant)
+            .into_iter()
+            .enumerate()
+        {
+            variances[i] = variance;
+            // Signed so the largest loading (the first of equals) is positive.
+            let top = (1..N).fold(0, |t, j| if v[j].abs() > v[t].abs() { j } else { t });
+            let sign = if v[top] < 0.0 { -1.0 } else { 1.0 };
+            components[i] = v.map(|x| x * sign);
+        }
+        Ok(Pca {
+            scaling,
+            mean,
+            scale,
+            components,
+            variances,
+            samples: n,
+            source: String::new(),
+        })
+    }
+
+    /// The share of the total variance each component carries (all 0 if there is none).
+    pub fn explained_ratio(&self) -> [f64; N] {
+        let total: f64 = self.variances.iter().sum();
+        if total > 0.0 {
+            self.variances.map(|v| v / total)
+        } else {
+            [0.0; N]
+        }
+    }
+
+    /// A sample centred and scaled as the basis was fitted.
+    pub fn scale_sample(&self, x: &[f64; N]) -> [f64; N] {
+        std::array::from_fn(|j| (x[j] - self.mean[j]) / self.scale[j])
+    }
+
+    /// The first `out.len()` (at most 9) coordinates of `x` in the basis. The training
+    /// loop uses [`Projection`], which does the same with the scale folded in.
+    pub fn project(&self, x: &[f64; N], out: &mut [f64]) {
+        let z = self.scale_sample(x);
+        let k = out.len();
+        for (o, w) in out.iter_mut().zip(&self.components[..k]) {
+            *o = dot(w, &z);
+        }
+    }
+
+    /// The projection onto the first `k` components, ready to apply every tick.
+    pub fn projection(&self, k: usize) -> Projection {
+        assert!(k <= N, "a projection has at most {N} components, not {k}");
+        let mut rows = [[0.0; N]; N];
+        for (row, w) in rows.iter_mut().zip(&self.components[..k]) {
+            *row = std::array::from_fn(|j| w[j] / self.scale[j]);
+        }
+        Projection {
+            k,
+            mean: self.mean,
+            rows,
+        }
+    }
+
+    /// The smallest and largest value of each of the first `k` coordinates over
+    /// `samples` (`(+∞, −∞)` each if there are none).
+    pub fn range_of(&self, samples: &[[f64; N]], k: usize) -> Vec<(f64, f64)> {
+        let p = self.projection(k);
+        let mut range = vec![(f64::INFINITY, f64::NEG_INFINITY); k];
+        let mut out = [0.0; N];
+        for x in samples {
+            p.apply_row(x, &mut out);
+            for (r, &v) in range.iter_mut().zip(&out) {
+                *r = (r.0.min(v), r.1.max(v));
+            }
+        }
+        range
+    }
+
+    pub fn save(&self, path: &Path) -> Result<(), FileError> {
+        files::save(path, KIND, self)
+    }
+
+    pub fn load(path: &Path) -> Result<Pca, FileError> {
+        files::load(path, KIND).map(|(_, pca)| pca)
+    }
+}
+
+/// Each feature's mean and scale, and whether it never changes. A constant feature is
+/// centred exactly (its mean is its value, so no round-off is left to divide by a zero
+/// spread) and left unscaled.
+fn centre_and_scale(samples: &[[f64; N]], scaling: Scaling) -> ([f64; N], [f64; N], [bool; N]) {
+    let (mut lo, mut hi, mut sum) = ([f64::INFINITY; N], [f64::NEG_INFINITY; N], [0.0; N]);
+    for row in samples {
+        for j in 0..N {
+            lo[j] = lo[j].min(row[j]);
+            hi[j] = hi[j].max(row[j]);
+            sum[j] += row[j];
+        }
+    }
+    let n = samples.len() as f64;
+    let constant: [bool; N] = std::array::from_fn(|j| lo[j] == hi[j]);
+    let mean: [f64; N] = std::array::from_fn(|j| if constant[j] { lo[j] } else { sum[j] / n });
+    let mut scale = match scaling {
+        Scaling::Standard => {
+            let mut sq = [0.0; N];
+            for row in samples {
+                for j in 0..N {
+                    sq[j] += (row[j] - mean[j]).powi(2);
+                }
+            }
+            sq.map(|s| (s / (n - 1.0)).sqrt())
+        }
+        Scaling::Range => std::array::from_fn(|j| hi[j] - lo[j]),
+        Scaling::None => [1.0; N],
+    };
+    for j in 0..N {
+        if constant[j] {
+            scale[j] = 1.0;
+        }
+    }
+    (mean, scale, constant)
+}
+
+/// The eigenpairs (variance, unit vector) of the scaled samples' covariance, by
+/// decreasing variance. Only the features that vary enter the eigenproblem; each
+/// constant one gets its own axis with exactly zero variance, last, so no round-off of
+/// theirs reaches the other components.
+fn principal_axes(
+    samples: &[[f64; N]],
+    mean: &[f64; N],
+    scale: &[f64; N],
+    constant: &[bool; N],
+) -> Vec<(f64, [f64; N])> {
+    let live: Vec<usize> = (0..N).filter(|&j| !constant[j]).collect();
+    let m = live.len();
+    let mut cov = DMatrix::<f64>::zeros(m, m);
+    let mut z = [0.0; N];
+    for row in samples {
+        for (z, &j) in z.iter_mut().zip(&live) {
+            *z = (row[j] - mean[j]) / scale[j];
+        }
+        for a in 0..m {
+            for b in a..m {
+                cov[(a, b)] += z[a] * z[b];
+            }
+        }
+    }
+    let n = samples.len() as f64;
+    for a in 0..m {
+        for b in a..m {
+            cov[(a, b)] /= n - 1.0;
+            cov[(b, a)] = cov[(a, b)];
+        }
+    }
+    let mut axes: Vec<(f64, [f64; N])> = Vec::with_capacity(N);
+    if m > 0 {
+        let eigen = SymmetricEigen::new(cov);
+        for c in 0..m {
+            let mut v = [0.0; N];
+            for (a, &j) in live.iter().enumerate() {
+                v[j] = eigen.eigenvectors[(a, c)];
+            }
+            // Round-off can leave a zero eigenvalue slightly negative.
+            axes.push((eigen.eigenvalues[c].max(0.0), v));
+        }
+    }
+    // A stable sort keeps equal variances in the solver's (deterministic) order.
+    axes.sort_by(|a, b| b.0.total_cmp(&a.0));
+    axes.extend((0..N).filter(|&j| constant[j]).map(|j| {
+        let mut v = [0.0; N];
+        v[j] = 1.0;
+        (0.0, v)
+    }));
+    axes
+}
+
+/// Projection onto the first `k` components, the scale folded into the rows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Projection {
+    k: usize,
+    mean: [f64; N],
+    /// Component i divided by the scale, feature by feature; rows past `k` are unused.
+    rows: [[f64; N]; N],
+}
+
+impl Projection {
+    pub fn k(&self) -> usize {
+        self.k
+    }
+
+    /// Write the `k` coordinates of `features` to the front of `out`.
+    #[inline]
+    pub fn apply(&self, features: &Features, out: &mut [f64; N]) {
+        self.apply_row(&features.as_f64(), out);
+    }
+
+    /// [`Projection::apply`] for a row of numbers.
+    #[inline]
+    pub fn apply_row(&self, x: &[f64; N], out: &mut [f64; N]) {
+        let c: [f64; N] = std::array::from_fn(|j| x[j] - self.mean[j]);
+        for (o, w) in out.iter_mut().zip(&self.rows[..self.k]) {
+            *o = dot(w, &c);
+        }
+    }
+}
+
+#[inline]
+fn dot(a: &[f64; N], b: &[f64; N]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
