@@ -6,5 +6,6 @@
 pub mod bench;
 pub mod cli;
 pub mod engine;
+pub mod experiment;
 pub mod files;
 pub mod learn;

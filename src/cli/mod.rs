@@ -1,6 +1,8 @@
 //! The command line: one subcommand per job, each a thin call into the layers.
 
 mod bench;
+mod config;
+mod experiment;
 mod levels;
 mod pca;
 mod record;
@@ -30,6 +32,10 @@ pub enum Command {
     Levels(levels::LevelsCommand),
     /// Measure how fast the engine runs on this machine.
     Bench(bench::BenchArgs),
+    /// Run the paper's experiment headless (every k × trials × episodes), or merge shards.
+    Experiment(experiment::ExperimentArgs),
+    /// Print the experiment's configuration as TOML: the default, or a file's, checked.
+    Config(config::ConfigArgs),
     /// Record a built-in agent's episodes as a demonstration file.
     Record(record::RecordArgs),
     /// Fit a PCA basis on demonstrations, or show one.
@@ -44,6 +50,8 @@ pub fn run() -> ExitCode {
         Some(Command::Trace(args)) => trace::run(&args),
         Some(Command::Levels(cmd)) => levels::run(&cmd),
         Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Experiment(args)) => experiment::run(&args),
+        Some(Command::Config(args)) => config::run(&args),
         Some(Command::Record(args)) => record::run(&args),
         Some(Command::Pca(cmd)) => pca::run(&cmd),
         // Until the terminal app lands, the main job is the engine benchmark.

@@ -1,0 +1,129 @@
+//! `mario-pca experiment`: run the paper's experiment headless into a results folder, or
+//! merge the folders of a sharded run.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Result;
+use clap::{Args, Subcommand};
+
+use super::config::{Overrides, effective_config};
+use crate::experiment::config::hex;
+use crate::experiment::{self, ExperimentConfig, RunOptions, Shard, trial};
+
+#[derive(Args, Debug)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct ExperimentArgs {
+    #[command(subcommand)]
+    pub command: Option<ExperimentCommand>,
+    #[command(flatten)]
+    pub run: RunArgs,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum ExperimentCommand {
+    /// Join the results folders of a sharded run into the folder one unsharded run makes.
+    Merge(MergeArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct RunArgs {
+    /// Configuration file (TOML); `mario-pca config` prints the default one.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Results folder [default: saves/runs/NAME-HASH: the config file's name, or
+    /// `default`, and the configuration's hash, so the same command finds its folder again].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Worker threads [default: one per core].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub threads: Option<u32>,
+    /// Run only the jobs numbered I modulo N (0 ≤ I < N), e.g. one node's share.
+    #[arg(long, value_name = "I/N", default_value_t = Shard::ALL)]
+    pub shard: Shard,
+    #[command(flatten)]
+    pub overrides: Overrides,
+}
+
+#[derive(Args, Debug)]
+pub struct MergeArgs {
+    /// The shards' results folders.
+    #[arg(required = true, value_name = "DIR")]
+    pub dirs: Vec<PathBuf>,
+    /// The merged results folder (may be one of the shards').
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+pub fn run(args: &ExperimentArgs) -> Result<()> {
+    match &args.command {
+        Some(ExperimentCommand::Merge(m)) => merge(m),
+        None => run_experiment(&args.run),
+    }
+}
+
+fn run_experiment(args: &RunArgs) -> Result<()> {
+    let config = effective_config(args.config.as_deref(), &args.overrides)?;
+    let out = match &args.out {
+        Some(dir) => dir.clone(),
+        None => default_out(args.config.as_deref(), &config),
+    };
+    let e = &config.experiment;
+    let spaces: Vec<String> = e.spaces.iter().map(|s| s.to_string()).collect();
+    eprintln!(
+        "experiment {}: k {} × {} trials × {} episodes{} → {}",
+        hex(config.hash()),
+        spaces.join(","),
+        e.trials,
+        e.episodes,
+        if args.shard == Shard::ALL {
+            String::new()
+        } else {
+            format!(", shard {}", args.shard)
+        },
+        out.display()
+    );
+    eprintln!(
+        "each finished trial is saved at once: after an interruption, rerun the same command to resume"
+    );
+    let options = RunOptions {
+        threads: args.threads.map(|n| n as usize),
+        shard: args.shard,
+        progress: true,
+    };
+    let loadings = trial::loadings(&config)?;
+    let report =
+        experiment::run_experiment(&config, &out, &options, loadings.as_ref(), trial::run_trial)?;
+    eprintln!(
+        "played {} trials in {:.0} s; {} of {} are in {}",
+        report.trials_this_time,
+        report.wall_seconds,
+        report.trials_in_folder,
+        report.trials_total,
+        out.display()
+    );
+    if report.complete {
+        eprintln!("wrote episodes.csv, summary.csv and curves.svg");
+    } else if args.shard != Shard::ALL {
+        eprintln!("when every shard is done: mario-pca experiment merge SHARD_DIRS... --out DIR");
+    }
+    Ok(())
+}
+
+/// `saves/runs/NAME-HASH`: the same configuration always finds the same folder.
+fn default_out(file: Option<&Path>, config: &ExperimentConfig) -> PathBuf {
+    let name = file
+        .and_then(Path::file_stem)
+        .map_or("default".into(), |s| s.to_string_lossy().into_owned());
+    Path::new("saves/runs").join(format!("{name}-{}", hex(config.hash())))
+}
+
+fn merge(args: &MergeArgs) -> Result<()> {
+    let report = experiment::merge(&args.dirs, &args.out)?;
+    eprintln!(
+        "merged {} trials from {} folders into {}: wrote episodes.csv, summary.csv and curves.svg",
+        report.trials_total,
+        args.dirs.len(),
+        args.out.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,353 @@
+//! The experiment's configuration: a TOML file with the sections `[experiment]`,
+//! `[episode]` (with `[episode.reward]`), `[learner]` and `[pca]`. Every key has a default
+//! (the paper's setup), so an empty file is the paper's experiment.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::experiment::Space;
+use crate::experiment::validation;
+pub use crate::experiment::validation::Problem;
+use crate::learn::discretize::Discretization;
+use crate::learn::env::{EpisodeConfig, content_hash};
+use crate::learn::pca::Scaling;
+use crate::learn::qlambda::TraceKind;
+
+/// The whole configuration.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ExperimentConfig {
+    pub experiment: ExperimentSection,
+    pub episode: EpisodeConfig,
+    pub learner: LearnerConfig,
+    pub pca: PcaConfig,
+}
+
+/// `[experiment]`: what to run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ExperimentSection {
+    /// The master seed; every trial's seed derives from it (see `jobs::trial_seed`).
+    pub seed: u64,
+    /// Trials per state space.
+    pub trials: u32,
+    /// Episodes per trial.
+    pub episodes: u32,
+    /// The state spaces, in the order of the outputs; `k` in the file.
+    #[serde(rename = "k")]
+    pub spaces: Vec<Space>,
+    /// Episodes per summary window. 100 gives 50 points per curve over the paper's 5000
+    /// episodes, each the mean of 100 episodes × 100 trials, which smooths out the
+    /// level-to-level noise while still showing the first few hundred episodes' rise.
+    pub window: u32,
+}
+
+impl Default for ExperimentSection {
+    fn default() -> Self {
+        ExperimentSection {
+            seed: 2015,
+            trials: 100,
+            episodes: 5000,
+            spaces: Space::all(),
+            window: 100,
+        }
+    }
+}
+
+/// `[learner]`: tabular Watkins Q(λ) with ε-greedy exploration; the paper's values.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LearnerConfig {
+    /// Step size α, in (0, 1]. With tile coding each of the `tilings` tiles moves by
+    /// α / tilings, so that their sum moves by α.
+    pub alpha: f64,
+    /// Discount γ, in [0, 1].
+    pub gamma: f64,
+    /// Trace decay λ, in [0, 1]; traces decay by γλ per step and are cut to zero after an
+    /// exploratory action (Watkins).
+    pub lambda: f64,
+    /// Probability ε of a uniformly random action, in [0, 1].
+    pub epsilon: f64,
+    /// What a visit does to its trace: `accumulating` (e ← e + 1) or `replacing` (e ← 1).
+    pub traces: TraceKind,
+    /// Traces below this are dropped, in [0, 1).
+    pub trace_cutoff: f64,
+    /// How a projected state becomes table entries (the full state keys on its 9
+    /// integers as they are).
+    pub discretization: Discretization,
+}
+
+impl Default for LearnerConfig {
+    fn default() -> Self {
+        LearnerConfig {
+            alpha: 0.01,
+            gamma: 0.9,
+            lambda: 0.5,
+            epsilon: 0.05,
+            traces: TraceKind::Accumulating,
+            trace_cutoff: 0.01,
+            discretization: Discretization::Grid { bins: 10 },
+        }
+    }
+}
+
+/// `[pca]`: how the basis is fitted.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PcaConfig {
+    /// How each variable is scaled before the eigendecomposition.
+    pub scaling: Scaling,
+    /// Demonstration files to fit on (paths from the working folder); empty for the
+    /// built-in default set.
+    pub demos: Vec<PathBuf>,
+}
+
+/// A configuration that cannot be used; every message names where it came from.
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    // The messages include the underlying error's, so it is not also a `source`.
+    #[error("{path}: {error}")]
+    Read {
+        path: PathBuf,
+        error: std::io::Error,
+    },
+    /// toml's message already gives the line and column and shows the line.
+    #[error("{origin}: {}", error.to_string().trim_end())]
+    Parse {
+        origin: String,
+        error: toml::de::Error,
+    },
+    #[error("{}", validation::describe(origin, problems))]
+    Invalid {
+        origin: String,
+        problems: Vec<Problem>,
+    },
+}
+
+impl ExperimentConfig {
+    /// Read, parse and check a configuration file.
+    pub fn load(path: &Path) -> Result<ExperimentConfig, ConfigError> {
+        let text = std::fs::read_to_string(path).map_err(|error| ConfigError::Read {
+            path: path.to_path_buf(),
+            error,
+        })?;
+        ExperimentConfig::from_toml(&text, &path.display().to_string())
+    }
+
+    /// Parse and check a configuration; `origin` names it in messages. A value out of
+    /// range is reported with its line.
+    pub fn from_toml(text: &str, origin: &str) -> Result<ExperimentConfig, ConfigError> {
+        let config: ExperimentConfig =
+            toml::from_str(text).map_err(|error| ConfigError::Parse {
+                origin: origin.to_string(),
+                error,
+            })?;
+        let mut problems = validation::problems(&config);
+        if problems.is_empty() {
+            return Ok(config);
+        }
+        validation::locate(&mut problems, text);
+        Err(ConfigError::Invalid {
+            origin: origin.to_string(),
+            problems,
+        })
+    }
+
+    /// Check the ranges, e.g. after command-line overrides.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let problems = validation::problems(self);
+        if problems.is_empty() {
+            Ok(())
+        } else {
+            Err(ConfigError::Invalid {
+                origin: "the configuration".into(),
+                problems,
+            })
+        }
+    }
+
+    /// The configuration as TOML, each key under a short comment. It parses back to
+    /// `self`. For a checked configuration (TOML has no integer above 2^63 − 1).
+    pub fn to_toml(&self) -> String {
+        let plain = toml::to_string(self).expect("a checked configuration is valid TOML");
+        comment(&plain)
+    }
+
+    /// A hash of the whole configuration, written in the outputs.
+    pub fn hash(&self) -> u64 {
+        json_hash(self)
+    }
+
+    /// A hash of what makes a trial what it is: the master seed and the `[episode]`,
+    /// `[learner]` and `[pca]` sections; not the numbers of trials and episodes, the
+    /// spaces or the summary window. Trials with the same trial hash, number and
+    /// episodes are the same trial, so a results folder may be extended with more
+    /// trials, spaces or a different window.
+    pub fn trial_hash(&self) -> u64 {
+        json_hash(&(
+            self.experiment.seed,
+            &self.episode,
+            &self.learner,
+            &self.pca,
+        ))
+    }
+}
+
+/// A hash as written in files.
+pub fn hex(hash: u64) -> String {
+    format!("{hash:016x}")
+}
+
+/// FNV-1a over the canonical JSON: stable across runs, platforms and thread counts (struct
+/// fields in declaration order, floats in their shortest exact form).
+fn json_hash<T: Serialize>(value: &T) -> u64 {
+    content_hash(&serde_json::to_vec(value).expect("configurations serialize to JSON"))
+}
+
+/// One comment per section and key of the printed configuration.
+const DOCS: &[(&str, &str)] = &[
+    (
+        "experiment",
+        "What to run: `trials` trials of `episodes` episodes in each state space.",
+    ),
+    (
+        "experiment.seed",
+        "Master seed. With [episode], [learner] and [pca] it fixes every trial's seed.",
+    ),
+    (
+        "experiment.trials",
+        "Trials per state space (the paper: 100).",
+    ),
+    (
+        "experiment.episodes",
+        "Episodes per trial (the paper: 5000).",
+    ),
+    (
+        "experiment.k",
+        "State spaces: PCA dimensions 1 to 9, and \"full\" for the 9 variables as they are.",
+    ),
+    (
+        "experiment.window",
+        "Episodes per point of summary.csv and curves.svg.",
+    ),
+    (
+        "episode",
+        "Each episode's level and starting mode; level_file = \"PATH\" plays one level file.",
+    ),
+    ("episode.difficulty", "Difficulty of generated levels."),
+    (
+        "episode.theme",
+        "Type of generated levels: overground, underground or castle.",
+    ),
+    ("episode.length", "Length of generated levels, in tiles."),
+    (
+        "episode.level_seeds",
+        "Level seeds are drawn uniformly from 0..=level_seeds.",
+    ),
+    (
+        "episode.modes",
+        "Starting modes, one drawn per episode: small, large, fire.",
+    ),
+    (
+        "episode.time_limit",
+        "Ticks before a time-out (24 a second); 0 for none.",
+    ),
+    ("episode.reward", "Points per event (the paper's)."),
+    (
+        "learner",
+        "Tabular Watkins Q(λ), ε-greedy (the paper's values).",
+    ),
+    ("learner.alpha", "Step size, in (0, 1]."),
+    ("learner.gamma", "Discount, in [0, 1]."),
+    ("learner.lambda", "Trace decay, in [0, 1]."),
+    (
+        "learner.epsilon",
+        "Probability of a random action, in [0, 1].",
+    ),
+    (
+        "learner.traces",
+        "\"accumulating\" (e += 1) or \"replacing\" (e = 1).",
+    ),
+    ("learner.trace_cutoff", "Traces below this are dropped."),
+    (
+        "learner.discretization",
+        "kind = \"grid\" (bins per component) or \"tiles\" (tilings offset grids of bins).",
+    ),
+    ("pca", "How the PCA basis is fitted."),
+    (
+        "pca.scaling",
+        "Before fitting: \"standard\" (z-score), \"range\" (divide by range) or \"none\".",
+    ),
+    (
+        "pca.demos",
+        "Demonstration files to fit on; empty for the built-in set.",
+    ),
+];
+
+/// Put the comment of `DOCS` above each section and key of `plain` (toml's output: one
+/// `[section]` header or `key = value` per line).
+fn comment(plain: &str) -> String {
+    let mut out = String::new();
+    let mut section = String::new();
+    for line in plain.lines() {
+        let path = if let Some(name) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+            section = name.to_string();
+            Some(section.clone())
+        } else {
+            line.split_once(" = ")
+                .map(|(key, _)| format!("{section}.{key}"))
+        };
+        if let Some(doc) = path.and_then(|p| DOCS.iter().find(|(k, _)| *k == p)) {
+            out.push_str("# ");
+            out.push_str(doc.1);
+            out.push('\n');
+        }
+        out.push_str(line);
+        out.push('\n');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_prints_with_comments_and_parses_back() {
+        let default = ExperimentConfig::default();
+        let text = default.to_toml();
+        assert_eq!(
+            ExperimentConfig::from_toml(&text, "default").unwrap(),
+            default
+        );
+        assert!(
+            text.contains("k = [1, 2, 3, 4, 5, 6, 7, 8, 9, \"full\"]"),
+            "{text}"
+        );
+        for (key, doc) in DOCS {
+            assert!(text.contains(doc), "the comment of {key} is printed");
+        }
+        assert_eq!(ExperimentConfig::from_toml("", "empty").unwrap(), default);
+    }
+
+    #[test]
+    fn the_trial_hash_ignores_what_only_selects_or_summarises_trials() {
+        let a = ExperimentConfig::default();
+        let mut b = a.clone();
+        b.experiment.trials = 7;
+        b.experiment.episodes = 9;
+        b.experiment.window = 3;
+        b.experiment.spaces = vec![Space::Full];
+        assert_eq!(a.trial_hash(), b.trial_hash());
+        assert_ne!(a.hash(), b.hash());
+        b.experiment.seed += 1;
+        assert_ne!(a.trial_hash(), b.trial_hash());
+        let mut c = a.clone();
+        c.learner.discretization = Discretization::Tiles {
+            tilings: 8,
+            bins: 10,
+        };
+        assert_ne!(a.trial_hash(), c.trial_hash());
+    }
+}

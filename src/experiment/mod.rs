@@ -1,0 +1,31 @@
+//! The paper's experiment, headless: every state space × trial × episode, run on a rayon
+//! pool, checkpointed trial by trial, summarised as CSV and drawn as SVG (Figures 2 and 3).
+//!
+//! The layer is generic over the function that plays one trial (a `TrialFn`), so it knows
+//! nothing of the learner; `trial::run_trial` is the one the CLI plugs in.
+//!
+//! A results folder holds `trials/` (one CSV per finished trial: the checkpoint),
+//! `config.toml`, and, once every trial is there, `episodes.csv`, `summary.csv`,
+//! `curves.svg`; `loadings.svg` when a PCA basis is given; `run.json` (timings).
+//! Everything but `run.json` depends only on the configuration, byte for byte.
+
+pub mod checkpoint;
+pub mod config;
+pub mod jobs;
+pub mod merge;
+pub mod outputs;
+mod progress;
+pub mod records;
+pub mod runner;
+pub mod summary;
+pub mod svg;
+pub mod trial;
+mod validation;
+
+pub use config::{ConfigError, ExperimentConfig, LearnerConfig, PcaConfig};
+pub use jobs::{Job, Shard, Space};
+pub use merge::merge;
+pub use outputs::RunReport;
+pub use records::EpisodeRecord;
+pub use runner::{RunOptions, TrialFn, run_experiment};
+pub use svg::loadings::Loadings;

@@ -1,0 +1,162 @@
+//! A results folder's outputs. Once every trial is in, `episodes.csv`, `summary.csv` and
+//! `curves.svg` are built from the trial files in job order, one trial in memory at a
+//! time, so they are the same bytes however the trials were run, split or resumed.
+
+use std::fmt::Write as _;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use serde::Serialize;
+
+use crate::experiment::checkpoint::{TrialKey, read_trial};
+use crate::experiment::config::hex;
+use crate::experiment::jobs::jobs;
+use crate::experiment::summary::{summarize, summary_csv, trial_windows};
+use crate::experiment::svg::curves::curves_svg;
+use crate::experiment::{ExperimentConfig, Job};
+use crate::files::write_atomic;
+
+pub const CONFIG: &str = "config.toml";
+pub const EPISODES: &str = "episodes.csv";
+pub const SUMMARY: &str = "summary.csv";
+pub const CURVES: &str = "curves.svg";
+pub const LOADINGS: &str = "loadings.svg";
+pub const RUN_INFO: &str = "run.json";
+/// The outputs made from the trials.
+pub const DERIVED: [&str; 3] = [EPISODES, SUMMARY, CURVES];
+
+/// The columns of `episodes.csv`: the space, the trial, then `EpisodeRecord`'s.
+pub const EPISODES_HEADER: &str = "k,trial,episode,reward,win,distance,kills,coins,ticks,states";
+
+/// Write the outputs made from the trials into `dir`, reading each job's trial from
+/// `trial_file(job)`.
+pub fn write_outputs(
+    dir: &Path,
+    config: &ExperimentConfig,
+    trial_file: impl Fn(&Job) -> PathBuf,
+) -> Result<()> {
+    let key = TrialKey::of(config);
+    let e = &config.experiment;
+    let all = jobs(config);
+    let mut episodes = StreamingFile::create(&dir.join(EPISODES))?;
+    episodes.write(EPISODES_HEADER)?;
+    episodes.write("\n")?;
+    let mut summaries = Vec::with_capacity(e.spaces.len());
+    let mut row = String::new();
+    for &space in &e.spaces {
+        let mut windows = Vec::with_capacity(e.trials as usize);
+        for job in all.iter().filter(|j| j.space == space) {
+            let records = read_trial(&trial_file(job), key, job)?;
+            for r in &records {
+                row.clear();
+                let _ = write!(row, "{},{},", job.space, job.trial);
+                r.write_csv(&mut row);
+                row.push('\n');
+                episodes.write(&row)?;
+            }
+            windows.push(trial_windows(&records, e.window));
+        }
+        summaries.push(summarize(space, &windows, e.window, e.episodes));
+    }
+    episodes.commit()?;
+    write_atomic(&dir.join(SUMMARY), summary_csv(&summaries).as_bytes())?;
+    write_atomic(
+        &dir.join(CURVES),
+        curves_svg(&summaries, e.episodes).as_bytes(),
+    )?;
+    Ok(())
+}
+
+/// `run.json`: what made the folder's outputs, and how long it took. The one output that
+/// differs between runs of the same configuration.
+#[derive(Clone, Debug, Serialize)]
+pub struct RunReport {
+    /// `experiment` or `experiment merge`.
+    pub command: &'static str,
+    pub mario_pca_version: &'static str,
+    pub config_hash: String,
+    pub trial_hash: String,
+    /// Trials in the whole experiment.
+    pub trials_total: usize,
+    /// Trials this command played (for a merge, copied).
+    pub trials_this_time: usize,
+    /// Trials in the folder now.
+    pub trials_in_folder: usize,
+    /// Whether the folder holds every trial, and so the outputs.
+    pub complete: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shard: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub threads: Option<usize>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub merged_from: Vec<PathBuf>,
+    pub wall_seconds: f64,
+}
+
+impl RunReport {
+    /// The fields every command fills in the same way.
+    pub fn new(command: &'static str, config: &ExperimentConfig) -> RunReport {
+        RunReport {
+            command,
+            mario_pca_version: env!("CARGO_PKG_VERSION"),
+            config_hash: hex(config.hash()),
+            trial_hash: hex(config.trial_hash()),
+            trials_total: jobs(config).len(),
+            trials_this_time: 0,
+            trials_in_folder: 0,
+            complete: false,
+            shard: None,
+            threads: None,
+            merged_from: Vec::new(),
+            wall_seconds: 0.0,
+        }
+    }
+
+    pub fn write(&self, dir: &Path) -> Result<()> {
+        let mut json = serde_json::to_string_pretty(self).context("encoding run.json")?;
+        json.push('\n');
+        Ok(write_atomic(&dir.join(RUN_INFO), json.as_bytes())?)
+    }
+}
+
+/// A file too large to build in memory, written as `files::write_atomic` writes: into a
+/// temporary file beside it, synced, then renamed into place by `commit`.
+struct StreamingFile {
+    path: PathBuf,
+    out: BufWriter<tempfile::NamedTempFile>,
+}
+
+impl StreamingFile {
+    fn create(path: &Path) -> Result<StreamingFile> {
+        let dir = path.parent().unwrap_or(Path::new("."));
+        let tmp = tempfile::NamedTempFile::new_in(dir)
+            .with_context(|| format!("{}: cannot create a temporary file", dir.display()))?;
+        Ok(StreamingFile {
+            path: path.to_path_buf(),
+            out: BufWriter::with_capacity(1 << 20, tmp),
+        })
+    }
+
+    fn write(&mut self, text: &str) -> Result<()> {
+        self.out
+            .write_all(text.as_bytes())
+            .with_context(|| self.path.display().to_string())
+    }
+
+    fn commit(self) -> Result<()> {
+        let path = self.path;
+        let tmp = self
+            .out
+            .into_inner()
+            .map_err(|e| e.into_error())
+            .with_context(|| path.display().to_string())?;
+        tmp.as_file()
+            .sync_all()
+            .with_context(|| path.display().to_string())?;
+        tmp.persist(&path)
+            .map_err(|e| e.error)
+            .with_context(|| path.display().to_string())?;
+        Ok(())
+    }
+}

@@ -1,0 +1,173 @@
+//! Range checks of a parsed configuration, and finding the line of an offending key.
+
+use toml::de::{DeTable, DeValue};
+
+use crate::experiment::ExperimentConfig;
+
+/// One value out of range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    /// The dotted key, e.g. `learner.alpha`.
+    pub key: String,
+    /// For a list, which element.
+    pub index: Option<usize>,
+    /// The line in the file, when the value came from one.
+    pub line: Option<usize>,
+    pub message: String,
+}
+
+/// Every problem of `config`, without lines.
+pub fn problems(config: &ExperimentConfig) -> Vec<Problem> {
+    let mut out = Vec::new();
+    let mut check = |ok: bool, key: &str, message: String| {
+        if !ok {
+            out.push(Problem {
+                key: key.to_string(),
+                index: None,
+                line: None,
+                message,
+            });
+        }
+    };
+    let e = &config.experiment;
+    check(
+        e.seed <= i64::MAX as u64,
+        "experiment.seed",
+        "must be at most 2^63 − 1 (TOML's largest integer)".into(),
+    );
+    for (key, value) in [
+        ("experiment.trials", e.trials),
+        ("experiment.episodes", e.episodes),
+        ("experiment.window", e.window),
+    ] {
+        check(value >= 1, key, "must be at least 1".into());
+    }
+    check(
+        !e.spaces.is_empty(),
+        "experiment.k",
+        "lists no state space".into(),
+    );
+
+    let ep = &config.episode;
+    check(
+        !ep.modes.is_empty(),
+        "episode.modes",
+        "lists no starting mode".into(),
+    );
+    for (name, weight) in ep.reward.entries() {
+        check(
+            weight.is_finite(),
+            &format!("episode.reward.{name}"),
+            format!("must be a finite number, not {weight}"),
+        );
+    }
+
+    let l = &config.learner;
+    let unit = |x: f64| (0.0..=1.0).contains(&x);
+    check(
+        l.alpha > 0.0 && l.alpha <= 1.0,
+        "learner.alpha",
+        format!("is {}; it must be in (0, 1]", l.alpha),
+    );
+    for (key, value) in [
+        ("learner.gamma", l.gamma),
+        ("learner.lambda", l.lambda),
+        ("learner.epsilon", l.epsilon),
+    ] {
+        check(
+            unit(value),
+            key,
+            format!("is {value}; it must be in [0, 1]"),
+        );
+    }
+    check(
+        (0.0..1.0).contains(&l.trace_cutoff),
+        "learner.trace_cutoff",
+        format!("is {}; it must be in [0, 1)", l.trace_cutoff),
+    );
+    let discretization = l.discretization.problem();
+    check(
+        discretization.is_none(),
+        "learner.discretization",
+        discretization.unwrap_or_default(),
+    );
+
+    for (i, space) in e.spaces.iter().enumerate() {
+        if e.spaces[..i].contains(space) {
+            out.push(Problem {
+                key: "experiment.k".into(),
+                index: Some(i),
+                line: None,
+                message: format!("lists {space} twice"),
+            });
+        }
+    }
+    out
+}
+
+/// Fill in the line of each problem whose key is in `text`.
+pub fn locate(problems: &mut [Problem], text: &str) {
+    let Ok(doc) = DeTable::parse(text) else {
+        return;
+    };
+    for p in problems {
+        p.line = span_of(doc.get_ref(), &p.key, p.index)
+            .map(|start| text[..start].matches('\n').count() + 1);
+    }
+}
+
+/// Where the value of a dotted key (or one element of it) starts.
+fn span_of(table: &DeTable<'_>, key: &str, index: Option<usize>) -> Option<usize> {
+    let (head, rest) = match key.split_once('.') {
+        Some((head, rest)) => (head, Some(rest)),
+        None => (key, None),
+    };
+    let value = table.get(head)?;
+    match (rest, value.get_ref()) {
+        (Some(rest), DeValue::Table(inner)) => span_of(inner, rest, index),
+        (Some(_), _) => None,
+        (None, DeValue::Array(items)) if index.is_some() => Some(items.get(index?)?.span().start),
+        (None, _) => Some(value.span().start),
+    }
+}
+
+/// The problems, one a line, as `origin:line: key: message`.
+pub fn describe(origin: &str, problems: &[Problem]) -> String {
+    problems
+        .iter()
+        .map(|p| match p.line {
+            Some(line) => format!("{origin}:{line}: {}: {}", p.key, p.message),
+            None => format!("{origin}: {}: {}", p.key, p.message),
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn problems_name_the_key_and_its_line() {
+        let text = "[experiment]\ntrials = 0\nk = [1, 2, 1]\n\n[learner]\nalpha = 0.0\n\
+                    discretization = { kind = \"tiles\", tilings = 0, bins = 4 }\n";
+        let err = ExperimentConfig::from_toml(text, "x.toml")
+            .unwrap_err()
+            .to_string();
+        let lines: Vec<&str> = err.lines().collect();
+        assert_eq!(
+            lines,
+            [
+                "x.toml:2: experiment.trials: must be at least 1",
+                "x.toml:6: learner.alpha: is 0; it must be in (0, 1]",
+                "x.toml:7: learner.discretization: tilings must be 1 to 32, not 0",
+                "x.toml:3: experiment.k: lists 1 twice",
+            ]
+        );
+    }
+
+    #[test]
+    fn a_valid_configuration_has_no_problems() {
+        assert!(problems(&ExperimentConfig::default()).is_empty());
+    }
+}

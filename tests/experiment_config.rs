@@ -1,0 +1,111 @@
+//! Configuration files: every good fixture loads, every bad one fails with a message that
+//! names its line; `mario-pca config` prints a configuration that parses back.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use mario_pca::experiment::ExperimentConfig;
+
+fn fixtures(kind: &str) -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/configs")
+        .join(kind);
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    assert!(!files.is_empty());
+    files
+}
+
+#[test]
+fn every_good_configuration_loads() {
+    for path in fixtures("good") {
+        if let Err(e) = ExperimentConfig::load(&path) {
+            panic!("{e}");
+        }
+    }
+    let paper = ExperimentConfig::load(&fixtures("good")[2]).unwrap();
+    assert_eq!(
+        paper,
+        ExperimentConfig::default(),
+        "paper.toml is the default"
+    );
+}
+
+/// Each bad fixture's first line says where and what: `# error at line N: TEXT`.
+#[test]
+fn every_bad_configuration_fails_naming_its_line() {
+    for path in fixtures("bad") {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let expect = text
+            .lines()
+            .next()
+            .unwrap()
+            .strip_prefix("# error at line ");
+        let (line, what) = expect
+            .and_then(|e| e.split_once(": "))
+            .unwrap_or_else(|| panic!("{}: no `# error at line N: …` line", path.display()));
+        let err = match ExperimentConfig::load(&path) {
+            Ok(_) => panic!("{} loaded", path.display()),
+            Err(e) => e.to_string(),
+        };
+        let name = path.display().to_string();
+        assert!(err.starts_with(&name), "names the file: {err}");
+        assert!(
+            err.contains(&format!("at line {line},")) || err.contains(&format!("{name}:{line}: ")),
+            "{name}: expected line {line} in:\n{err}"
+        );
+        assert!(err.contains(what), "{name}: expected `{what}` in:\n{err}");
+    }
+}
+
+fn mario_pca(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_mario-pca"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn the_printed_default_parses_back() {
+    let out = mario_pca(&["config"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(
+        ExperimentConfig::from_toml(&text, "printed").unwrap(),
+        ExperimentConfig::default()
+    );
+    assert!(text.contains("# "), "with comments");
+}
+
+#[test]
+fn command_line_overrides_apply_and_are_checked() {
+    let out = mario_pca(&["config", "--trials", "5", "--k", "1,4,full", "--seed", "9"]);
+    assert!(out.status.success());
+    let config =
+        ExperimentConfig::from_toml(&String::from_utf8(out.stdout).unwrap(), "printed").unwrap();
+    assert_eq!(config.experiment.trials, 5);
+    assert_eq!(config.experiment.seed, 9);
+    assert_eq!(config.experiment.spaces.len(), 3);
+
+    for bad in [
+        &["config", "--k", "1,1"][..],
+        &["config", "--k", "0"],
+        &["config", "--trials", "0"],
+        &["experiment", "--shard", "4/4"],
+    ] {
+        let out = mario_pca(bad);
+        assert!(!out.status.success(), "{bad:?}");
+    }
+    let out = mario_pca(&["config", "--k", "2,2"]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("experiment.k: lists 2 twice"));
+
+    let bad =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/configs/bad/alpha_zero.toml");
+    let out = mario_pca(&["config", "--config", bad.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("alpha_zero.toml:3: learner.alpha"), "{err}");
+}
