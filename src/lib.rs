@@ -3,6 +3,7 @@
 //! Layers, each using only those below it: `engine` (the game), then the agent and
 //! experiment layers, then the terminal front end. See ARCHITECTURE.md.
 
+pub mod app;
 pub mod bench;
 pub mod cli;
 pub mod engine;

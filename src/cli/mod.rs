@@ -5,6 +5,7 @@ mod config;
 mod experiment;
 mod levels;
 mod pca;
+mod play;
 mod record;
 mod trace;
 
@@ -25,6 +26,8 @@ pub struct Cli {
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
+    /// Open the terminal app on the Play screen (plain `mario-pca` opens its menu).
+    Play(play::PlayArgs),
     /// Replay a key script on a level and print Mario's state after every tick as CSV.
     Trace(trace::TraceArgs),
     /// Check, print or measure levels.
@@ -47,6 +50,7 @@ pub enum Command {
 pub fn run() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Some(Command::Play(args)) => play::run(&args),
         Some(Command::Trace(args)) => trace::run(&args),
         Some(Command::Levels(cmd)) => levels::run(&cmd),
         Some(Command::Bench(args)) => bench::run(&args),
@@ -54,8 +58,7 @@ pub fn run() -> ExitCode {
         Some(Command::Config(args)) => config::run(&args),
         Some(Command::Record(args)) => record::run(&args),
         Some(Command::Pca(cmd)) => pca::run(&cmd),
-        // Until the terminal app lands, the main job is the engine benchmark.
-        None => bench::run(&bench::BenchArgs::default()),
+        None => play::menu(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

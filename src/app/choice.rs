@@ -1,0 +1,116 @@
+//! What the player picked: a level (generated or a file) and how Mario starts.
+
+use std::path::{Path, PathBuf};
+
+use crate::engine::generator::{GenParams, generate};
+use crate::engine::{Level, Mode, Theme, level_text};
+
+use super::clock::NORMAL_SPEED;
+
+/// A level to play.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LevelChoice {
+    /// The benchmark generator's level for these parameters.
+    Generated(GenParams),
+    /// A level file in the text format.
+    File(PathBuf),
+}
+
+impl LevelChoice {
+    pub fn generated(seed: u64, difficulty: u32, theme: Theme) -> LevelChoice {
+        LevelChoice::Generated(GenParams {
+            seed,
+            difficulty,
+            theme,
+            ..GenParams::default()
+        })
+    }
+
+    /// How lists and the HUD name it.
+    pub fn label(&self) -> String {
+        match self {
+            LevelChoice::Generated(p) => format!(
+                "seed {} · difficulty {} · {}",
+                p.seed,
+                p.difficulty,
+                p.theme.name()
+            ),
+            LevelChoice::File(path) => path.display().to_string(),
+        }
+    }
+
+    /// A short name fit for a file name, e.g. `gen-s1-d0-overground` or `gentle`.
+    pub fn slug(&self) -> String {
+        let raw = match self {
+            LevelChoice::Generated(p) => {
+                format!("gen-s{}-d{}-{}", p.seed, p.difficulty, p.theme.name())
+            }
+            LevelChoice::File(path) => path
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "level".into()),
+        };
+        raw.chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect()
+    }
+
+    /// Build the level, or say why it cannot be built.
+    pub fn level(&self) -> Result<Level, String> {
+        match self {
+            LevelChoice::Generated(p) => Ok(generate(p)),
+            LevelChoice::File(path) => level_text::parse_file(path).map_err(|e| e.to_string()),
+        }
+    }
+}
+
+/// Everything the Play screen needs to start, remembered between plays.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlayChoices {
+    pub level: LevelChoice,
+    pub mode: Mode,
+    /// Index into [`super::clock::SPEEDS`].
+    pub speed: usize,
+}
+
+impl Default for PlayChoices {
+    fn default() -> Self {
+        PlayChoices {
+            level: LevelChoice::generated(1, 0, Theme::Overground),
+            mode: Mode::Fire,
+            speed: NORMAL_SPEED,
+        }
+    }
+}
+
+/// The level files in `dir` (`*.txt`), sorted by name; none if it cannot be read.
+pub fn level_files(dir: &Path) -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map(|entries| {
+            entries
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "txt"))
+                .collect()
+        })
+        .unwrap_or_default();
+    files.sort();
+    files
+}
+
+/// Generated levels offered beside the files.
+pub fn presets() -> Vec<LevelChoice> {
+    vec![
+        LevelChoice::generated(1, 0, Theme::Overground),
+        LevelChoice::generated(2, 0, Theme::Overground),
+        LevelChoice::generated(3, 1, Theme::Overground),
+        LevelChoice::generated(4, 1, Theme::Underground),
+        LevelChoice::generated(5, 2, Theme::Castle),
+        LevelChoice::generated(6, 3, Theme::Overground),
+    ]
+}

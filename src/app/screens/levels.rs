@@ -1,0 +1,177 @@
+//! The Levels screen: the level files in `levels/` and the generated presets, with a
+//! preview of the one selected, or why it does not load.
+
+use std::path::Path;
+
+use ratatui::buffer::Buffer;
+use ratatui::crossterm::event::{KeyCode, KeyEvent};
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, List, ListState, Paragraph, StatefulWidget, Widget, Wrap};
+
+use super::Action;
+use crate::app::choice::{LevelChoice, PlayChoices, level_files, presets};
+use crate::app::theme::THEME;
+use crate::app::widgets::key_hints::Hint;
+use crate::app::widgets::minimap::Minimap;
+use crate::engine::Level;
+
+pub struct LevelsState {
+    entries: Vec<LevelChoice>,
+    selected: usize,
+    preview: Result<Level, String>,
+    /// The app's remembered choices; a pick replaces the level.
+    choices: PlayChoices,
+}
+
+pub const HINTS: &[Hint] = &[
+    ("↑↓", "choose"),
+    ("Enter", "play"),
+    ("E", "set up"),
+    ("?", "keys"),
+    ("Esc", "back"),
+];
+
+pub const KEYS: &[Hint] = &[
+    ("↑ ↓ / K J", "choose a level"),
+    ("Home End", "first / last"),
+    ("Enter", "play it with the remembered mode"),
+    ("E", "open it in the Play set-up (mode, seed)"),
+    ("Esc Q", "back to the menu"),
+];
+
+pub const MIN_SIZE: (u16, u16) = (60, 16);
+
+impl LevelsState {
+    /// List the files of `dir` (read now; it is small) and the presets.
+    pub fn new(dir: &Path, choices: PlayChoices) -> LevelsState {
+        let mut entries: Vec<LevelChoice> = level_files(dir)
+            .into_iter()
+            .map(LevelChoice::File)
+            .collect();
+        entries.extend(presets());
+        let selected = entries
+            .iter()
+            .position(|e| *e == choices.level)
+            .unwrap_or(0);
+        let mut s = LevelsState {
+            entries,
+            selected,
+            preview: Err(String::new()),
+            choices,
+        };
+        s.load_preview();
+        s
+    }
+
+    fn load_preview(&mut self) {
+        self.preview = self.entries[self.selected].level();
+    }
+
+    fn picked(&self) -> PlayChoices {
+        PlayChoices {
+            level: self.entries[self.selected].clone(),
+            ..self.choices.clone()
+        }
+    }
+
+    pub fn on_key(&mut self, key: KeyEvent) -> Action {
+        let n = self.entries.len();
+        let before = self.selected;
+        match key.code {
+            KeyCode::Up | KeyCode::Char('k') => self.selected = (self.selected + n - 1) % n,
+            KeyCode::Down | KeyCode::Char('j') => self.selected = (self.selected + 1) % n,
+            KeyCode::Home => self.selected = 0,
+            KeyCode::End => self.selected = n - 1,
+            KeyCode::Enter if self.preview.is_ok() => return Action::Play(self.picked()),
+            KeyCode::Char('e') => return Action::OpenSetup(self.picked()),
+            KeyCode::Esc | KeyCode::Char('q') => return Action::Back,
+            _ => {}
+        }
+        if self.selected != before {
+            self.load_preview();
+        }
+        Action::None
+    }
+}
+
+impl Widget for &LevelsState {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let [list_area, preview_area] = area.layout(&Layout::horizontal([
+            Constraint::Length(36),
+            Constraint::Fill(1),
+        ]));
+        let items: Vec<Line> = self
+            .entries
+            .iter()
+            .map(|e| match e {
+                LevelChoice::File(path) => Line::from(vec![
+                    Span::styled("file  ", THEME.dim),
+                    Span::styled(
+                        path.file_name()
+                            .map_or_else(String::new, |n| n.to_string_lossy().into_owned()),
+                        THEME.text,
+                    ),
+                ]),
+                LevelChoice::Generated(p) => Line::from(vec![
+                    Span::styled("gen   ", THEME.dim),
+                    Span::styled(
+                        format!("seed {} d{} {}", p.seed, p.difficulty, p.theme.name()),
+                        THEME.text,
+                    ),
+                ]),
+            })
+            .collect();
+        let list = List::new(items)
+            .block(
+                Block::bordered()
+                    .border_style(THEME.border)
+                    .title(Span::styled(" Levels ", THEME.title)),
+            )
+            .highlight_style(THEME.selected);
+        let mut state = ListState::default().with_selected(Some(self.selected));
+        StatefulWidget::render(list, list_area, buf, &mut state);
+
+        let block = Block::bordered()
+            .border_style(THEME.border)
+            .title(Span::styled(
+                format!(" {} ", self.entries[self.selected].label()),
+                THEME.title,
+            ));
+        let inner = block.inner(preview_area);
+        block.render(preview_area, buf);
+        match &self.preview {
+            Ok(level) => {
+                let [info, map] = inner.layout(&Layout::vertical([
+                    Constraint::Length(3),
+                    Constraint::Fill(1),
+                ]));
+                Paragraph::new(vec![
+                    Line::styled(
+                        format!(
+                            "{}×{} tiles · {} creatures · {}",
+                            level.width(),
+                            level.height(),
+                            level.enemies().len(),
+                            level.theme().name()
+                        ),
+                        THEME.text,
+                    ),
+                    Line::styled(
+                        format!("start {:?} · exit {:?}", level.start(), level.exit()),
+                        THEME.dim,
+                    ),
+                ])
+                .render(info, buf);
+                Minimap(level).render(map, buf);
+            }
+            Err(e) => Paragraph::new(vec![
+                Line::styled("This level does not load:", THEME.error),
+                Line::default(),
+                Line::styled(e.as_str(), THEME.error),
+            ])
+            .wrap(Wrap { trim: false })
+            .render(inner, buf),
+        }
+    }
+}

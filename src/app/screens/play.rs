@@ -1,0 +1,393 @@
+//! The Play screen: a level in real time, driven by the keyboard, recorded tick by tick.
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant, SystemTime};
+
+use ratatui::buffer::Buffer;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind};
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Widget;
+
+use super::Action;
+use crate::app::choice::PlayChoices;
+use crate::app::clock::{SPEEDS, TickClock};
+use crate::app::demo_file::demo_path;
+use crate::app::input::{HeldKeys, InputMode};
+use crate::app::theme::THEME;
+use crate::app::widgets::hud::Hud;
+use crate::app::widgets::key_hints::Hint;
+use crate::app::widgets::popup::Popup;
+use crate::app::widgets::world_view::WorldView;
+use crate::engine::world::TICKS_PER_SECOND as GAME_TICKS_PER_SECOND;
+use crate::engine::{DeathCause, Status};
+use crate::learn::demo::{self, Demo, DemoEpisode, Recorder};
+use crate::learn::env::{Env, EpisodeConfig, EpisodeSpec, Info, LevelSource};
+
+/// How an episode ended.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Ending {
+    Won,
+    Died(DeathCause),
+    /// The player stopped it.
+    Stopped,
+}
+
+impl Ending {
+    fn headline(self) -> &'static str {
+        match self {
+            Ending::Won => "Level complete!",
+            Ending::Died(DeathCause::Enemy) => "Mario was hit",
+            Ending::Died(DeathCause::Pit) => "Mario fell into a pit",
+            Ending::Died(DeathCause::TimeOut) => "Time is up",
+            Ending::Stopped => "Stopped",
+        }
+    }
+}
+
+/// An ended episode, for the summary.
+#[derive(Clone, Debug)]
+pub struct Summary {
+    pub ending: Ending,
+    pub info: Info,
+    pub states: usize,
+    /// Where the session's demonstration was saved, or why it was not.
+    pub saved: Result<PathBuf, String>,
+}
+
+pub struct PlayState {
+    pub choices: PlayChoices,
+    label: String,
+    env: Env,
+    keys: HeldKeys,
+    clock: TickClock,
+    paused: bool,
+    recorder: Recorder,
+    /// Episodes finished on this screen, oldest first; all go into one file.
+    episodes: Vec<DemoEpisode>,
+    demo_path: PathBuf,
+    summary: Option<Summary>,
+}
+
+pub const HINTS: &[Hint] = &[
+    ("←→ AD", "move"),
+    ("↓ S", "duck"),
+    ("Space Z K", "jump"),
+    ("X J", "run/fire"),
+    ("P", "pause"),
+    ("R", "restart"),
+    ("+ -", "speed"),
+    ("?", "keys"),
+    ("Q", "stop"),
+];
+
+pub const SUMMARY_HINTS: &[Hint] = &[("Enter R", "play again"), ("Q Esc", "back"), ("?", "keys")];
+
+/// The full key list, for the help screen.
+pub const KEYS: &[Hint] = &[
+    ("← → / A D", "walk left / right"),
+    ("↓ / S", "duck (large Mario)"),
+    ("Space Z K ↑ W", "jump (hold for a higher jump)"),
+    ("X J", "run; throw a fireball in fire mode"),
+    ("P", "pause / resume"),
+    (". N", "one tick while paused"),
+    ("+ / -", "faster / slower (0.25× to 2×)"),
+    ("R", "restart the level"),
+    ("Q Esc", "stop: show the summary"),
+];
+
+/// Smallest area the screen draws in.
+pub const MIN_SIZE: (u16, u16) = (40, 12);
+
+impl PlayState {
+    /// Load the chosen level and start; the error says why a level does not load.
+    /// Episodes are saved as one demonstration in `demos_dir`.
+    pub fn new(
+        choices: PlayChoices,
+        input: InputMode,
+        demos_dir: &Path,
+        now: Instant,
+    ) -> Result<PlayState, String> {
+        let mut config = EpisodeConfig {
+            modes: vec![choices.mode],
+            ..EpisodeConfig::default()
+        };
+        if let crate::app::choice::LevelChoice::File(path) = &choices.level {
+            config.level_file = Some(path.clone());
+        }
+        let time_limit = config.time_limit;
+        let mut env = Env::new(config).map_err(|e| e.to_string())?;
+        if let crate::app::choice::LevelChoice::Generated(p) = &choices.level {
+            let spec = EpisodeSpec {
+                level: LevelSource::Generated(*p),
+                mode: choices.mode,
+                time_limit,
+            };
+            env.reset_to(spec).map_err(|e| e.to_string())?;
+        }
+        let spec = env.spec().clone();
+        let demo_path = demo_path(
+            demos_dir,
+            &choices.level.slug(),
+            choices.mode,
+            SystemTime::now(),
+        );
+        Ok(PlayState {
+            label: choices.level.label(),
+            clock: TickClock::new(SPEEDS[choices.speed], now),
+            choices,
+            env,
+            keys: HeldKeys::new(input),
+            paused: false,
+            recorder: Recorder::new(spec),
+            episodes: Vec::new(),
+            demo_path,
+            summary: None,
+        })
+    }
+
+    pub fn world(&self) -> &crate::engine::World {
+        self.env.world()
+    }
+
+    pub fn summary(&self) -> Option<&Summary> {
+        self.summary.as_ref()
+    }
+
+    pub fn episodes(&self) -> &[DemoEpisode] {
+        &self.episodes
+    }
+
+    /// Whether ticks are being played.
+    pub fn running(&self) -> bool {
+        !self.paused && self.summary.is_none()
+    }
+
+    pub fn hints(&self) -> &'static [Hint] {
+        if self.summary.is_some() {
+            SUMMARY_HINTS
+        } else {
+            HINTS
+        }
+    }
+
+    /// How long the loop may sleep before this screen needs it again.
+    pub fn timeout(&self, now: Instant) -> Option<Duration> {
+        self.running().then(|| self.clock.until_next(now))
+    }
+
+    /// Play the ticks that are due.
+    pub fn advance(&mut self, now: Instant) {
+        if !self.running() {
+            return;
+        }
+        for _ in 0..self.clock.due(now) {
+            self.tick(now);
+            if self.summary.is_some() {
+                break;
+            }
+        }
+    }
+
+    /// Time stood still (help shown, terminal too small): no ticks are owed for it.
+    pub fn hold_clock(&mut self, now: Instant) {
+        self.clock.restart(now);
+        self.keys.release_all();
+    }
+
+    fn tick(&mut self, now: Instant) {
+        let buttons = self.keys.sample(now);
+        let step = self.env.step_buttons(buttons);
+        self.recorder.record(buttons, step.features);
+        if step.done() {
+            let ending = match step.info.death {
+                _ if step.info.won => Ending::Won,
+                Some(cause) => Ending::Died(cause),
+                None => Ending::Stopped,
+            };
+            self.end_episode(ending);
+        }
+    }
+
+    /// Close the episode in play and save the session's demonstration with it; an
+    /// episode stopped before its first tick adds nothing.
+    fn end_episode(&mut self, ending: Ending) {
+        let fresh = Recorder::new(self.env.spec().clone());
+        let episode = std::mem::replace(&mut self.recorder, fresh).finish();
+        let states = episode.buttons.len();
+        if states > 0 {
+            self.episodes.push(episode);
+        }
+        let saved = if self.episodes.is_empty() {
+            Err("nothing was played".into())
+        } else {
+            self.save()
+        };
+        self.summary = Some(Summary {
+            ending,
+            info: *self.env.info(),
+            states,
+            saved,
+        });
+        self.keys.release_all();
+    }
+
+    /// Write every episode of this session to its file (small: a few bytes a tick).
+    fn save(&self) -> Result<PathBuf, String> {
+        let demo = Demo {
+            source: "human".into(),
+            input: match self.keys.mode() {
+                InputMode::Exact => demo::InputMode::Exact,
+                InputMode::Heuristic => demo::InputMode::Heuristic,
+            },
+            episodes: self.episodes.clone(),
+        };
+        demo.save(&self.demo_path)
+            .map(|()| self.demo_path.clone())
+            .map_err(|e| e.to_string())
+    }
+
+    /// The player leaves the app: the episode in play ends here.
+    pub fn stop(&mut self) {
+        if self.summary.is_none() {
+            self.end_episode(Ending::Stopped);
+        }
+    }
+
+    fn restart(&mut self, now: Instant) {
+        self.env
+            .reset_to(self.env.spec().clone())
+            .expect("the level loaded when the screen opened");
+        self.recorder = Recorder::new(self.env.spec().clone());
+        self.summary = None;
+        self.paused = false;
+        self.hold_clock(now);
+    }
+
+    fn change_speed(&mut self, faster: bool, now: Instant) {
+        let s = self.choices.speed;
+        self.choices.speed = if faster {
+            (s + 1).min(SPEEDS.len() - 1)
+        } else {
+            s.saturating_sub(1)
+        };
+        self.clock.set_speed(SPEEDS[self.choices.speed], now);
+    }
+
+    pub fn on_key(&mut self, key: KeyEvent, now: Instant) -> Action {
+        if self.summary.is_some() {
+            if key.kind != KeyEventKind::Press {
+                return Action::None;
+            }
+            return match key.code {
+                KeyCode::Enter | KeyCode::Char('r') | KeyCode::Char('R') => {
+                    self.restart(now);
+                    Action::None
+                }
+                KeyCode::Char('q') | KeyCode::Char('Q') | KeyCode::Esc => Action::Back,
+                _ => Action::None,
+            };
+        }
+        if self.keys.key(key.code, key.kind, now) || key.kind != KeyEventKind::Press {
+            return Action::None;
+        }
+        match key.code {
+            KeyCode::Char('p') | KeyCode::Char('P') => {
+                self.paused = !self.paused;
+                self.hold_clock(now);
+            }
+            KeyCode::Char('.') | KeyCode::Char('n') | KeyCode::Char('N') if self.paused => {
+                self.tick(now);
+            }
+            KeyCode::Char('r') | KeyCode::Char('R') => {
+                self.end_episode(Ending::Stopped);
+                self.restart(now);
+            }
+            KeyCode::Char('+') | KeyCode::Char('=') => self.change_speed(true, now),
+            KeyCode::Char('-') | KeyCode::Char('_') => self.change_speed(false, now),
+            KeyCode::Char('q') | KeyCode::Char('Q') | KeyCode::Esc => {
+                self.end_episode(Ending::Stopped)
+            }
+            _ => {}
+        }
+        Action::None
+    }
+}
+
+impl Widget for &PlayState {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let [hud, world] = area.layout(&Layout::vertical([
+            Constraint::Length(2),
+            Constraint::Fill(1),
+        ]));
+        let w = self.env.world();
+        let m = w.mario();
+        Hud {
+            level: &self.label,
+            reward: self.env.info().total_reward,
+            coins: self.env.info().coins,
+            time_left: w.time_left().map(|t| t.div_ceil(GAME_TICKS_PER_SECOND)),
+            mode: m.mode(),
+            x: m.x,
+            recorded: self
+                .summary
+                .as_ref()
+                .map_or(self.env.info().ticks as usize, |s| s.states),
+            input: self.keys.mode(),
+            speed: SPEEDS[self.choices.speed],
+            paused: self.paused,
+        }
+        .render(hud, buf);
+        WorldView { world: w }.render(world, buf);
+        if let Some(summary) = &self.summary {
+            render_summary(summary, w.status(), world, buf);
+        }
+    }
+}
+
+fn render_summary(s: &Summary, status: Status, area: Rect, buf: &mut Buffer) {
+    let seconds = s.info.ticks as f64 / crate::app::clock::TICKS_PER_SECOND;
+    let headline_style = if status == Status::Won {
+        THEME.good
+    } else {
+        THEME.error
+    };
+    let row = |k: &str, v: String| {
+        Line::from(vec![
+            Span::styled(format!("{k:>16} "), THEME.dim),
+            Span::styled(v, THEME.text),
+        ])
+    };
+    let mut lines = vec![
+        Line::styled(s.ending.headline(), headline_style).centered(),
+        Line::default(),
+        row("reward", format!("{}", s.info.total_reward)),
+        row("distance", format!("{:.0} px", s.info.distance)),
+        row("coins", s.info.coins.to_string()),
+        row("kills", s.info.kills.to_string()),
+        row("time", format!("{} ticks ({seconds:.1} s)", s.info.ticks)),
+        row("states recorded", s.states.to_string()),
+        Line::default(),
+    ];
+    match &s.saved {
+        Ok(path) => {
+            // Left-aligned, so that the path's length moves nothing else.
+            let folder = path
+                .parent()
+                .map_or_else(String::new, |p| p.display().to_string());
+            let name = path
+                .file_name()
+                .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+            lines.push(Line::styled("  demonstration saved to", THEME.dim));
+            lines.push(Line::styled(format!("  {folder}/"), THEME.good));
+            lines.push(Line::styled(format!("  {name}"), THEME.good));
+        }
+        Err(e) => lines.push(Line::styled(format!("  not saved: {e}"), THEME.error)),
+    }
+    Popup {
+        title: " summary ".into(),
+        lines,
+        width: 64,
+    }
+    .render(area, buf);
+}

@@ -1,0 +1,297 @@
+//! Setting up a play: a generated level (seed, difficulty, type) or a level file, and
+//! the mode Mario starts in, with a preview of the level.
+
+use std::path::PathBuf;
+
+use ratatui::buffer::Buffer;
+use ratatui::crossterm::event::{KeyCode, KeyEvent};
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
+
+use super::Action;
+use crate::app::choice::{LevelChoice, PlayChoices};
+use crate::app::theme::THEME;
+use crate::app::widgets::key_hints::Hint;
+use crate::app::widgets::minimap::Minimap;
+use crate::engine::generator::GenParams;
+use crate::engine::{Level, Mode, Theme};
+
+/// The rows of the form.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+enum Field {
+    Source,
+    Seed,
+    Difficulty,
+    Type,
+    File,
+    Mode,
+    Start,
+}
+
+const THEMES: [Theme; 3] = [Theme::Overground, Theme::Underground, Theme::Castle];
+/// Highest difficulty offered; the generator goes on, but play gets unfair well before.
+const MAX_DIFFICULTY: u32 = 10;
+
+pub struct SetupState {
+    choices: PlayChoices,
+    from_file: bool,
+    params: GenParams,
+    path: String,
+    focus: Field,
+    preview: Result<Level, String>,
+    /// Why the last start failed.
+    pub error: Option<String>,
+}
+
+pub const HINTS: &[Hint] = &[
+    ("↑↓", "field"),
+    ("←→", "change"),
+    ("Enter", "play"),
+    ("?", "keys"),
+    ("Esc", "back"),
+];
+
+pub const KEYS: &[Hint] = &[
+    ("↑ ↓ / Tab", "move between fields"),
+    ("← →", "change the value"),
+    ("0-9 Backspace", "type the seed"),
+    ("any text", "type the level file's path"),
+    ("Enter", "start playing"),
+    ("Esc", "back to the menu"),
+];
+
+pub const MIN_SIZE: (u16, u16) = (50, 16);
+
+impl SetupState {
+    pub fn new(choices: PlayChoices) -> SetupState {
+        let (from_file, params, path) = match &choices.level {
+            LevelChoice::Generated(p) => (false, *p, String::new()),
+            LevelChoice::File(path) => (true, GenParams::default(), path.display().to_string()),
+        };
+        let mut s = SetupState {
+            choices,
+            from_file,
+            params,
+            path,
+            focus: Field::Start,
+            preview: Err(String::new()),
+            error: None,
+        };
+        s.refresh();
+        s
+    }
+
+    fn fields(&self) -> &'static [Field] {
+        if self.from_file {
+            &[Field::Source, Field::File, Field::Mode, Field::Start]
+        } else {
+            &[
+                Field::Source,
+                Field::Seed,
+                Field::Difficulty,
+                Field::Type,
+                Field::Mode,
+                Field::Start,
+            ]
+        }
+    }
+
+    fn level_choice(&self) -> LevelChoice {
+        if self.from_file {
+            LevelChoice::File(PathBuf::from(self.path.trim()))
+        } else {
+            LevelChoice::Generated(self.params)
+        }
+    }
+
+    /// Rebuild the choices and the preview after a change.
+    fn refresh(&mut self) {
+        self.choices.level = self.level_choice();
+        self.preview = if self.from_file && self.path.trim().is_empty() {
+            Err("type the path of a level file".into())
+        } else {
+            self.choices.level.level()
+        };
+        self.error = None;
+    }
+
+    pub fn on_key(&mut self, key: KeyEvent) -> Action {
+        let fields = self.fields();
+        let at = fields.iter().position(|f| *f == self.focus).unwrap_or(0);
+        match key.code {
+            KeyCode::Esc => return Action::Back,
+            KeyCode::Enter => return Action::Play(self.choices.clone()),
+            KeyCode::Up | KeyCode::BackTab => {
+                self.focus = fields[(at + fields.len() - 1) % fields.len()]
+            }
+            KeyCode::Down | KeyCode::Tab => self.focus = fields[(at + 1) % fields.len()],
+            KeyCode::Left => self.change(-1),
+            KeyCode::Right => self.change(1),
+            KeyCode::Backspace => match self.focus {
+                Field::Seed => {
+                    self.params.seed /= 10;
+                    self.refresh();
+                }
+                Field::File => {
+                    self.path.pop();
+                    self.refresh();
+                }
+                _ => {}
+            },
+            KeyCode::Char(c) => match self.focus {
+                Field::Seed => {
+                    if let Some(d) = c.to_digit(10) {
+                        self.params.seed = self
+                            .params
+                            .seed
+                            .checked_mul(10)
+                            .and_then(|s| s.checked_add(d as u64))
+                            .unwrap_or(self.params.seed);
+                        self.refresh();
+                    }
+                }
+                Field::File => {
+                    self.path.push(c);
+                    self.refresh();
+                }
+                _ => {}
+            },
+            _ => {}
+        }
+        Action::None
+    }
+
+    /// Whether keys are being typed into a text field (so `?` and `q` are text).
+    pub fn typing(&self) -> bool {
+        self.focus == Field::File
+    }
+
+    fn change(&mut self, by: i64) {
+        let step = |i: usize, n: usize| (i as i64 + by).rem_euclid(n as i64) as usize;
+        match self.focus {
+            Field::Source => self.from_file = !self.from_file,
+            Field::Seed => self.params.seed = self.params.seed.saturating_add_signed(by),
+            Field::Difficulty => {
+                self.params.difficulty =
+                    (self.params.difficulty as i64 + by).clamp(0, MAX_DIFFICULTY as i64) as u32
+            }
+            Field::Type => {
+                let i = THEMES
+                    .iter()
+                    .position(|t| *t == self.params.theme)
+                    .unwrap_or(0);
+                self.params.theme = THEMES[step(i, THEMES.len())];
+            }
+            Field::Mode => {
+                let i = Mode::ALL
+                    .iter()
+                    .position(|m| *m == self.choices.mode)
+                    .unwrap_or(0);
+                self.choices.mode = Mode::ALL[step(i, Mode::ALL.len())];
+            }
+            Field::File | Field::Start => return,
+        }
+        self.refresh();
+    }
+
+    fn value(&self, field: Field) -> String {
+        match field {
+            Field::Source => {
+                if self.from_file {
+                    "level file".into()
+                } else {
+                    "generated".into()
+                }
+            }
+            Field::Seed => self.params.seed.to_string(),
+            Field::Difficulty => self.params.difficulty.to_string(),
+            Field::Type => self.params.theme.name().into(),
+            Field::File => format!("{}▏", self.path),
+            Field::Mode => self.choices.mode.name().into(),
+            Field::Start => "press Enter".into(),
+        }
+    }
+}
+
+fn field_name(field: Field) -> &'static str {
+    match field {
+        Field::Source => "level",
+        Field::Seed => "seed",
+        Field::Difficulty => "difficulty",
+        Field::Type => "type",
+        Field::File => "file",
+        Field::Mode => "start as",
+        Field::Start => "play",
+    }
+}
+
+impl Widget for &SetupState {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let block = Block::bordered()
+            .border_style(THEME.border)
+            .title(Span::styled(" Play: set up ", THEME.title));
+        let inner = block.inner(area);
+        block.render(area, buf);
+        let fields = self.fields();
+        let [form, _, preview, message] = inner.layout(&Layout::vertical([
+            Constraint::Length(fields.len() as u16),
+            Constraint::Length(1),
+            Constraint::Length(9),
+            Constraint::Fill(1),
+        ]));
+        let lines: Vec<Line> = fields
+            .iter()
+            .map(|&f| {
+                let style = if f == self.focus {
+                    THEME.selected
+                } else {
+                    THEME.text
+                };
+                let arrows = matches!(
+                    f,
+                    Field::Source | Field::Seed | Field::Difficulty | Field::Type | Field::Mode
+                );
+                let value = if arrows && f == self.focus {
+                    format!("◀ {} ▶", self.value(f))
+                } else {
+                    self.value(f)
+                };
+                Line::from(vec![
+                    Span::styled(format!("{:>12}  ", field_name(f)), THEME.dim),
+                    Span::styled(format!(" {value} "), style),
+                ])
+            })
+            .collect();
+        Paragraph::new(lines).render(form, buf);
+        match &self.preview {
+            Ok(level) => {
+                let [info, map] = preview.layout(&Layout::vertical([
+                    Constraint::Length(1),
+                    Constraint::Fill(1),
+                ]));
+                Line::styled(
+                    format!(
+                        "preview: {}×{} tiles, {} creatures",
+                        level.width(),
+                        level.height(),
+                        level.enemies().len()
+                    ),
+                    THEME.dim,
+                )
+                .render(info, buf);
+                Minimap(level).render(map, buf);
+            }
+            Err(e) => Paragraph::new(e.as_str())
+                .style(THEME.error)
+                .wrap(Wrap { trim: false })
+                .render(preview, buf),
+        }
+        if let Some(e) = &self.error {
+            Paragraph::new(e.as_str())
+                .style(THEME.error)
+                .wrap(Wrap { trim: false })
+                .render(message, buf);
+        }
+    }
+}

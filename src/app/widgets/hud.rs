@@ -1,0 +1,61 @@
+//! The line above the world: what the episode has earned so far and how it is played.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Widget;
+
+use crate::app::input::InputMode;
+use crate::app::theme::THEME;
+use crate::engine::Mode;
+
+/// What the HUD shows.
+pub struct Hud<'a> {
+    pub level: &'a str,
+    pub reward: f64,
+    pub coins: u32,
+    /// Game-seconds left, if there is a limit.
+    pub time_left: Option<u32>,
+    pub mode: Mode,
+    /// Mario's x in pixels.
+    pub x: f32,
+    pub recorded: usize,
+    pub input: InputMode,
+    pub speed: f64,
+    pub paused: bool,
+}
+
+impl Widget for Hud<'_> {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let [first, second] = area.layout(&ratatui::layout::Layout::vertical([1, 1]));
+        let time = self
+            .time_left
+            .map_or_else(|| "∞".to_string(), |t| t.to_string());
+        let mut stats = vec![
+            Span::styled(" reward ", THEME.dim),
+            Span::styled(format!("{:<6}", self.reward), THEME.text),
+            Span::styled(" coins ", THEME.dim),
+            Span::styled(format!("{:<3}", self.coins), THEME.text),
+            Span::styled(" time ", THEME.dim),
+            Span::styled(format!("{time:<4}"), THEME.text),
+            Span::styled(" mode ", THEME.dim),
+            Span::styled(format!("{:<6}", self.mode.name()), THEME.text),
+            Span::styled(" x ", THEME.dim),
+            Span::styled(format!("{:<6}", self.x.round() as i32), THEME.text),
+            Span::styled(format!(" ● REC {} states ", self.recorded), THEME.recording),
+        ];
+        if self.paused {
+            stats.push(Span::styled(" PAUSED ", THEME.paused));
+        }
+        Line::from(stats).render(first, buf);
+        Line::from(vec![
+            Span::styled(" ", THEME.dim),
+            Span::styled(self.level.to_string(), THEME.title),
+            Span::styled("   input ", THEME.dim),
+            Span::styled(self.input.describe(), THEME.text),
+            Span::styled("   speed ", THEME.dim),
+            Span::styled(format!("{}×", self.speed), THEME.text),
+        ])
+        .render(second, buf);
+    }
+}

@@ -1,0 +1,211 @@
+//! The real binary in a pseudo-terminal: open Play, hold right, see Mario move, quit,
+//! and find the terminal restored. Once as a legacy terminal (repeated presses), once
+//! with the kitty keyboard protocol (a press, then a release a second later).
+
+use std::io::{Read, Write};
+use std::num::NonZeroU16;
+use std::sync::mpsc::{Receiver, channel};
+use std::time::{Duration, Instant};
+
+use portable_pty::{CommandBuilder, PtySize, native_pty_system};
+
+const ROWS: NonZeroU16 = NonZeroU16::new(32).unwrap();
+const COLS: NonZeroU16 = NonZeroU16::new(100).unwrap();
+
+/// The app running in a pseudo-terminal, its output read on a thread.
+struct Running {
+    child: Box<dyn portable_pty::Child + Send + Sync>,
+    writer: Box<dyn Write + Send>,
+    output: Receiver<Vec<u8>>,
+    raw: Vec<u8>,
+    screen: vt100::Parser,
+    _dir: tempfile::TempDir,
+}
+
+impl Running {
+    fn start(args: &[&str]) -> Running {
+        let pty = native_pty_system()
+            .openpty(PtySize {
+                rows: ROWS.get(),
+                cols: COLS.get(),
+                pixel_width: 0,
+                pixel_height: 0,
+            })
+            .expect("a pseudo-terminal");
+        // Run in an empty folder, so that nothing the app writes lands in the project.
+        let dir = tempfile::tempdir().unwrap();
+        let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_mario-pca"));
+        cmd.args(args);
+        cmd.cwd(dir.path());
+        cmd.env("TERM", "xterm-256color");
+        let child = pty.slave.spawn_command(cmd).expect("the app starts");
+        drop(pty.slave);
+        let mut reader = pty.master.try_clone_reader().unwrap();
+        let writer = pty.master.take_writer().unwrap();
+        let (tx, output) = channel();
+        std::thread::spawn(move || {
+            let mut buf = [0u8; 8192];
+            while let Ok(n) = reader.read(&mut buf) {
+                if n == 0 || tx.send(buf[..n].to_vec()).is_err() {
+                    break;
+                }
+            }
+        });
+        // Keep the master open for as long as the child runs.
+        std::mem::forget(pty.master);
+        Running {
+            child,
+            writer,
+            output,
+            raw: Vec::new(),
+            screen: vt100::Parser::new(ROWS, COLS, 0),
+            _dir: dir,
+        }
+    }
+
+    /// Take what the app has drawn so far.
+    fn pump(&mut self) {
+        while let Ok(bytes) = self.output.try_recv() {
+            self.screen.process(&bytes);
+            self.raw.extend_from_slice(&bytes);
+        }
+    }
+
+    fn send(&mut self, bytes: &[u8]) {
+        self.writer.write_all(bytes).unwrap();
+        self.writer.flush().unwrap();
+    }
+
+    /// Wait until the screen shows `what` (a few seconds at most).
+    fn wait_for(&mut self, what: &str) {
+        let deadline = Instant::now() + Duration::from_secs(10);
+        loop {
+            self.pump();
+            if self.screen.screen().contents().contains(what) {
+                return;
+            }
+            assert!(
+                Instant::now() < deadline,
+                "`{what}` never appeared; the screen:\n{}",
+                self.screen.screen().contents()
+            );
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+
+    /// Mario's x as the HUD shows it.
+    fn mario_x(&mut self) -> i32 {
+        self.pump();
+        let contents = self.screen.screen().contents();
+        let hud = contents.lines().next().unwrap_or_default();
+        let after = hud
+            .split(" x ")
+            .nth(1)
+            .unwrap_or_else(|| panic!("no x in the HUD: {hud}"));
+        after.split_whitespace().next().unwrap().parse().unwrap()
+    }
+
+    /// Quit with Ctrl-C and wait for the process to end; returns all it wrote.
+    fn quit(mut self) -> Vec<u8> {
+        self.send(b"\x03");
+        let deadline = Instant::now() + Duration::from_secs(10);
+        loop {
+            if let Some(status) = self.child.try_wait().unwrap() {
+                assert!(status.success(), "the app exits cleanly: {status:?}");
+                break;
+            }
+            assert!(Instant::now() < deadline, "the app did not quit");
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        // The reader thread ends when the terminal closes; take the rest.
+        let until = Instant::now() + Duration::from_secs(2);
+        while Instant::now() < until {
+            match self.output.recv_timeout(Duration::from_millis(200)) {
+                Ok(bytes) => self.raw.extend_from_slice(&bytes),
+                Err(_) => break,
+            }
+        }
+        self.raw
+    }
+}
+
+fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
+    hay.windows(needle.len()).rposition(|w| w == needle)
+}
+
+/// The terminal was put back: the alternate screen left and the cursor shown, after
+/// the last frame was drawn, with raw mode's keyboard flags popped if they were pushed.
+fn assert_restored(raw: &[u8], flags_pushed: bool) {
+    let leave = find(raw, b"\x1b[?1049l").expect("the alternate screen is left");
+    let enter = find(raw, b"\x1b[?1049h").expect("the alternate screen was entered");
+    assert!(leave > enter);
+    let shown = find(raw, b"\x1b[?25h").expect("the cursor is shown again");
+    let hidden = find(raw, b"\x1b[?25l").unwrap_or(0);
+    assert!(
+        shown > hidden,
+        "the cursor is shown after it was last hidden"
+    );
+    if flags_pushed {
+        let pop = find(raw, b"\x1b[<1u").expect("the keyboard flags are popped");
+        assert!(find(raw, b"\x1b[>").unwrap() < pop);
+    }
+    // Nothing is drawn after the leave: what follows is only the cursor being shown.
+    let tail = &raw[leave..];
+    assert!(
+        tail.len() < 32,
+        "output after leaving: {:?}",
+        String::from_utf8_lossy(tail)
+    );
+}
+
+#[test]
+fn legacy_terminal_repeated_presses_move_mario_and_quitting_restores_the_terminal() {
+    let mut app = Running::start(&["play", "--seed", "1", "--input", "legacy"]);
+    app.wait_for("REC");
+    app.wait_for("legacy");
+    // Let Mario land first.
+    std::thread::sleep(Duration::from_millis(600));
+    let before = app.mario_x();
+    // A held key in a legacy terminal: one press, then auto-repeats at about 30 Hz.
+    let start = Instant::now();
+    while start.elapsed() < Duration::from_secs(1) {
+        app.send(b"\x1b[C");
+        std::thread::sleep(Duration::from_millis(33));
+    }
+    let after = app.mario_x();
+    assert!(
+        after > before + 48,
+        "Mario walked right while the key was held: {before} -> {after}"
+    );
+    let raw = app.quit();
+    assert_restored(&raw, false);
+}
+
+#[test]
+fn kitty_protocol_press_and_release_hold_right_for_exactly_that_long() {
+    let mut app = Running::start(&["play", "--seed", "1", "--input", "kitty"]);
+    app.wait_for("REC");
+    app.wait_for("key releases");
+    std::thread::sleep(Duration::from_millis(600));
+    let before = app.mario_x();
+    // Right arrow pressed (event type 1), held a second with no repeats, released (3).
+    app.send(b"\x1b[1;1:1C");
+    std::thread::sleep(Duration::from_secs(1));
+    app.send(b"\x1b[1;1:3C");
+    let after = app.mario_x();
+    assert!(
+        after > before + 48,
+        "Mario walked right while the key was held: {before} -> {after}"
+    );
+    // Released: he slides to a stop (speed × 0.89 a tick, about 20 ticks).
+    std::thread::sleep(Duration::from_millis(1200));
+    let stopped = app.mario_x();
+    std::thread::sleep(Duration::from_millis(300));
+    assert_eq!(
+        app.mario_x(),
+        stopped,
+        "Mario stands still once the key is up"
+    );
+    let raw = app.quit();
+    assert_restored(&raw, true);
+}
