@@ -115,6 +115,40 @@ fn without_releases_a_jump_press_is_a_full_jump_and_holding_it_is_one_jump() {
 }
 
 #[test]
+fn without_releases_a_key_held_when_another_is_pressed_is_carried_by_it() {
+    let t0 = Instant::now();
+    let mut keys = HeldKeys::new(InputMode::Heuristic);
+    // Right held and repeating...
+    let mut t = 0;
+    keys.key(KeyCode::Right, PRESS, ms(t0, t));
+    t = 500;
+    while t < 1000 {
+        keys.key(KeyCode::Right, PRESS, ms(t0, t));
+        t += 33;
+    }
+    // ...then X pressed and held too: the terminal now repeats only X.
+    keys.key(KeyCode::Char('x'), PRESS, ms(t0, t));
+    let x_down = t;
+    assert_eq!(keys.sample(ms(t0, t + 20)), Buttons::RIGHT | Buttons::SPEED);
+    t += 500;
+    while t < 3000 {
+        keys.key(KeyCode::Char('x'), PRESS, ms(t0, t));
+        assert_eq!(
+            keys.sample(ms(t0, t + 20)),
+            Buttons::RIGHT | Buttons::SPEED,
+            "at {t} ms"
+        );
+        t += 33;
+    }
+    assert!(t - x_down > 1000);
+    // X let go: no more events at all, and both go.
+    assert_eq!(keys.sample(ms(t0, t - 33) + REPEAT_LINGER), Buttons::NONE);
+    // A later press of X alone does not bring Right back.
+    keys.key(KeyCode::Char('x'), PRESS, ms(t0, t + 1000));
+    assert_eq!(keys.sample(ms(t0, t + 1010)), Buttons::SPEED);
+}
+
+#[test]
 fn letting_go_of_everything_clears_held_keys() {
     let t0 = Instant::now();
     let mut keys = HeldKeys::new(InputMode::Exact);

@@ -5,7 +5,9 @@
 //! Legacy terminals only repeat the press while a key is down, so a key counts as held
 //! until no press has come for a while ([`InputMode::Heuristic`]): longer before the
 //! first auto-repeat, shorter once repeats flow. There a jump key gives a full jump,
-//! since its release cannot be seen in time to cut the jump short.
+//! since its release cannot be seen in time to cut the jump short. And since such a
+//! terminal repeats only the last key pressed, a key held when another is pressed is
+//! carried: it stays held for as long as the keys pressed after it are.
 //!
 //! Time is passed in, so the tracker is deterministic under test.
 
@@ -69,30 +71,37 @@ pub fn button_of(code: KeyCode) -> Option<Buttons> {
     KEYS.iter().find(|(k, _)| *k == code).map(|&(_, b)| b)
 }
 
-/// One key's state.
+/// Heuristic mode: when a key's last press or repeat came, and whether repeats started.
 #[derive(Copy, Clone, Debug, Default)]
-struct Key {
-    down: bool,
-    /// Pressed since the last sample, so that a tap between two ticks still counts.
-    tapped: bool,
-    /// Heuristic mode: when the last press or repeat came, and whether repeats started.
-    last_seen: Option<Instant>,
+struct Seen {
+    at: Option<Instant>,
     repeating: bool,
-    /// Heuristic mode, jump keys: ticks of JUMP left to hold.
-    jump_left: u32,
 }
 
-impl Key {
-    /// Heuristic mode: whether the key still counts as down at `now`.
+impl Seen {
+    /// Whether the key still counts as down at `now`.
     fn lingers(&self, now: Instant) -> bool {
         let linger = if self.repeating {
             REPEAT_LINGER
         } else {
             FIRST_LINGER
         };
-        self.last_seen
+        self.at
             .is_some_and(|t| now.saturating_duration_since(t) < linger)
     }
+}
+
+/// One key's state.
+#[derive(Copy, Clone, Debug, Default)]
+struct Key {
+    down: bool,
+    /// Pressed since the last sample, so that a tap between two ticks still counts.
+    tapped: bool,
+    seen: Seen,
+    /// Heuristic mode: still down when another key was pressed, so its repeats stopped.
+    carried: bool,
+    /// Heuristic mode, jump keys: ticks of JUMP left to hold.
+    jump_left: u32,
 }
 
 /// Tracks the keys that drive Mario and samples them once per tick.
@@ -100,6 +109,8 @@ impl Key {
 pub struct HeldKeys {
     mode: InputMode,
     keys: [Key; KEYS.len()],
+    /// Heuristic mode: the last press or repeat of any key.
+    last_any: Seen,
 }
 
 impl HeldKeys {
@@ -107,6 +118,7 @@ impl HeldKeys {
         HeldKeys {
             mode,
             keys: [Key::default(); KEYS.len()],
+            last_any: Seen::default(),
         }
     }
 
@@ -120,6 +132,9 @@ impl HeldKeys {
             return false;
         };
         let jump = KEYS[i].1 == Buttons::JUMP;
+        if self.mode == InputMode::Heuristic {
+            self.carry(i, now);
+        }
         let key = &mut self.keys[i];
         match (self.mode, kind) {
             (InputMode::Exact, KeyEventKind::Press) => {
@@ -130,25 +145,51 @@ impl HeldKeys {
             // Auto-repeat changes nothing when releases are reported.
             (InputMode::Exact, KeyEventKind::Repeat) => {}
             (InputMode::Heuristic, _) => {
-                if key.lingers(now) {
-                    key.repeating = true;
-                } else {
-                    key.repeating = false;
+                let repeat = key.seen.lingers(now);
+                if !repeat {
                     key.tapped = true;
                     if jump {
                         key.jump_left = FULL_JUMP_TICKS;
                     }
                 }
-                key.last_seen = Some(now);
+                key.seen = Seen {
+                    at: Some(now),
+                    repeating: repeat,
+                };
+                self.last_any = key.seen;
             }
         }
         true
     }
 
+    /// Heuristic mode, before an event of key `i`: if it is a fresh press, the keys
+    /// still down are carried by it; keys no longer carried by anything are let go.
+    fn carry(&mut self, i: usize, now: Instant) {
+        let others_active = self.last_any.lingers(now);
+        let fresh = !self.keys[i].seen.lingers(now);
+        for (j, key) in self.keys.iter_mut().enumerate() {
+            if j == i {
+                continue;
+            }
+            if !others_active {
+                key.carried = false;
+            } else if fresh && key.seen.lingers(now) {
+                key.carried = true;
+            }
+        }
+    }
+
+    /// Heuristic mode: whether a key counts as down at `now`.
+    fn held(&self, key: &Key, now: Instant) -> bool {
+        key.seen.lingers(now) || (key.carried && self.last_any.lingers(now))
+    }
+
     /// The buttons held for the tick about to be played at `now`. Call once per tick.
     pub fn sample(&mut self, now: Instant) -> Buttons {
         let mut held = Buttons::NONE;
-        for (key, &(_, button)) in self.keys.iter_mut().zip(KEYS.iter()) {
+        for (i, &(_, button)) in KEYS.iter().enumerate() {
+            let down = self.held(&self.keys[i], now);
+            let key = &mut self.keys[i];
             let on = match self.mode {
                 InputMode::Exact => key.down || key.tapped,
                 InputMode::Heuristic if button == Buttons::JUMP => {
@@ -156,7 +197,7 @@ impl HeldKeys {
                     key.jump_left = key.jump_left.saturating_sub(1);
                     on
                 }
-                InputMode::Heuristic => key.lingers(now) || key.tapped,
+                InputMode::Heuristic => down || key.tapped,
             };
             key.tapped = false;
             if on {
@@ -169,5 +210,6 @@ impl HeldKeys {
     /// Let go of everything (the game was paused or left).
     pub fn release_all(&mut self) {
         self.keys = [Key::default(); KEYS.len()];
+        self.last_any = Seen::default();
     }
 }
