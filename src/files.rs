@@ -16,11 +16,11 @@ const PREFIX: &[u8; 4] = b"MPCA";
 /// What went wrong with a save file; every message names the file.
 #[derive(Debug, thiserror::Error)]
 pub enum FileError {
-    #[error("{path}: {source}")]
+    /// The OS error is part of the message, not a separate cause, so that it prints once.
+    #[error("{path}: {error}")]
     Io {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        error: std::io::Error,
     },
     #[error("{path}: not a {what} file (it does not start with the {what} header)")]
     Foreign { path: PathBuf, what: &'static str },
@@ -66,26 +66,82 @@ fn checksum(bytes: &[u8]) -> u64 {
     })
 }
 
-/// Write `bytes` to `path` atomically: a reader sees the old file or the new one, never
-/// half of one. The folder is created if missing.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
-    let io = |source| FileError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    fs::create_dir_all(dir).map_err(io)?;
-    let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(io)?;
-    tmp.write_all(bytes).map_err(io)?;
-    tmp.as_file().sync_all().map_err(io)?;
-    tmp.persist(path).map_err(|e| io(e.error))?;
-    // Make the rename itself durable where the platform allows it.
-    if let Ok(d) = fs::File::open(dir) {
-        let _ = d.sync_all();
+/// A file written in pieces, put in place atomically by [`AtomicFile::commit`]: a
+/// reader sees the old file or the new one, never half of one. Dropped without a commit,
+/// it leaves nothing behind.
+pub struct AtomicFile {
+    path: PathBuf,
+    out: std::io::BufWriter<tempfile::NamedTempFile>,
+}
+
+impl AtomicFile {
+    /// Start writing `path` (its folder is created if missing).
+    pub fn create(path: &Path) -> Result<AtomicFile, FileError> {
+        let io = |error| FileError::Io {
+            path: path.to_path_buf(),
+            error,
+        };
+        let dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        fs::create_dir_all(dir).map_err(io)?;
+        let tmp = tempfile::NamedTempFile::new_in(dir).map_err(io)?;
+        readable_by_all(tmp.as_file()).map_err(io)?;
+        Ok(AtomicFile {
+            path: path.to_path_buf(),
+            out: std::io::BufWriter::with_capacity(1 << 16, tmp),
+        })
     }
+
+    pub fn write(&mut self, bytes: &[u8]) -> Result<(), FileError> {
+        self.out.write_all(bytes).map_err(|error| FileError::Io {
+            path: self.path.clone(),
+            error,
+        })
+    }
+
+    /// Flush, sync and rename into place.
+    pub fn commit(self) -> Result<(), FileError> {
+        let path = self.path;
+        let io = |error| FileError::Io {
+            path: path.clone(),
+            error,
+        };
+        let tmp = self.out.into_inner().map_err(|e| io(e.into_error()))?;
+        tmp.as_file().sync_all().map_err(io)?;
+        tmp.persist(&path).map_err(|e| io(e.error))?;
+        // Make the rename itself durable where the platform allows it.
+        if let Some(dir) = path.parent()
+            && let Ok(d) = fs::File::open(if dir.as_os_str().is_empty() {
+                Path::new(".")
+            } else {
+                dir
+            })
+        {
+            let _ = d.sync_all();
+        }
+        Ok(())
+    }
+}
+
+/// Write `bytes` to `path` atomically (see [`AtomicFile`]).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
+    let mut f = AtomicFile::create(path)?;
+    f.write(bytes)?;
+    f.commit()
+}
+
+/// Temporary files are private (0600); a save should be as readable as any file the
+/// user makes, e.g. for a group sharing a cluster's results folder.
+#[cfg(unix)]
+fn readable_by_all(f: &fs::File) -> std::io::Result<()> {
+    use std::os::unix::fs::PermissionsExt;
+    f.set_permissions(fs::Permissions::from_mode(0o644))
+}
+
+#[cfg(not(unix))]
+fn readable_by_all(_: &fs::File) -> std::io::Result<()> {
     Ok(())
 }
 
@@ -182,9 +238,9 @@ pub fn decode<T: DeserializeOwned>(
 
 /// Load a file of `kind` from `path`.
 pub fn load<T: DeserializeOwned>(path: &Path, kind: Kind) -> Result<(Header, T), FileError> {
-    let bytes = fs::read(path).map_err(|source| FileError::Io {
+    let bytes = fs::read(path).map_err(|error| FileError::Io {
         path: path.to_path_buf(),
-        source,
+        error,
     })?;
     decode(kind, &bytes, path)
 }

@@ -1,5 +1,6 @@
 //! `mario-pca experiment` end to end, with the learner that `experiment::trial` plugs in.
 
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn mario_pca(args: &[&str]) -> Output {
@@ -9,40 +10,98 @@ fn mario_pca(args: &[&str]) -> Output {
         .unwrap()
 }
 
-/// A tiny run either reports that there is no learner yet or writes every output.
-#[test]
-fn a_tiny_experiment_runs_the_plugged_in_learner() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("run");
-    let run = mario_pca(&[
+/// A short configuration: 2 trials × 3 episodes of at most 300 ticks, k = 2 and full.
+fn tiny_config(dir: &Path) -> PathBuf {
+    let path = dir.join("tiny.toml");
+    std::fs::write(
+        &path,
+        "[experiment]\ntrials = 2\nepisodes = 3\nk = [2, \"full\"]\nwindow = 1\n\n[episode]\ntime_limit = 300\n",
+    )
+    .unwrap();
+    path
+}
+
+fn run_into(config: &Path, out: &Path, extra: &[&str]) -> String {
+    let mut args = vec![
         "experiment",
-        "--trials",
-        "1",
-        "--episodes",
-        "2",
-        "--k",
-        "2,full",
-        "--threads",
-        "1",
+        "--config",
+        config.to_str().unwrap(),
         "--out",
         out.to_str().unwrap(),
-    ]);
-    let stderr = String::from_utf8_lossy(&run.stderr);
-    if !run.status.success() {
-        assert!(stderr.contains("the learner is not built yet"), "{stderr}");
-        return;
-    }
-    for name in [
+    ];
+    args.extend_from_slice(extra);
+    let run = mario_pca(&args);
+    let stderr = String::from_utf8_lossy(&run.stderr).into_owned();
+    assert!(run.status.success(), "{stderr}");
+    stderr
+}
+
+/// Every output but `run.json` (which holds the wall time).
+fn outputs(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    [
         "config.toml",
         "episodes.csv",
         "summary.csv",
         "curves.svg",
-        "run.json",
-    ] {
-        assert!(out.join(name).exists(), "{name}: {stderr}");
-    }
-    let episodes = std::fs::read_to_string(out.join("episodes.csv")).unwrap();
-    assert_eq!(episodes.lines().count(), 1 + 2 * 2);
+        "loadings.svg",
+    ]
+    .iter()
+    .map(|n| {
+        (
+            n.to_string(),
+            std::fs::read(dir.join(n)).unwrap_or_else(|e| panic!("{n}: {e}")),
+        )
+    })
+    .collect()
+}
+
+#[test]
+fn the_real_learner_gives_the_same_results_whatever_the_threads_shards_or_interruptions() {
+    let dir = tempfile::tempdir().unwrap();
+    let config = tiny_config(dir.path());
+    let one = dir.path().join("one");
+    run_into(&config, &one, &["--threads", "1"]);
+    let episodes = std::fs::read_to_string(one.join("episodes.csv")).unwrap();
+    assert_eq!(episodes.lines().count(), 1 + 2 * 2 * 3);
+    assert!(episodes.starts_with("k,trial,episode,reward,win,distance,kills,coins,ticks,states\n"));
+
+    let two = dir.path().join("two");
+    run_into(&config, &two, &["--threads", "2"]);
+    assert_eq!(outputs(&one), outputs(&two), "threads change nothing");
+
+    // Two shards merged give the unsharded run.
+    let (s0, s1) = (dir.path().join("s0"), dir.path().join("s1"));
+    run_into(&config, &s0, &["--shard", "0/2"]);
+    run_into(&config, &s1, &["--shard", "1/2"]);
+    let merged = dir.path().join("merged");
+    let run = mario_pca(&[
+        "experiment",
+        "merge",
+        s0.to_str().unwrap(),
+        s1.to_str().unwrap(),
+        "--out",
+        merged.to_str().unwrap(),
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    assert_eq!(
+        outputs(&one),
+        outputs(&merged),
+        "merged shards equal the whole"
+    );
+
+    // A run stopped after half its trials, run again, ends where an uninterrupted one does.
+    let resumed = dir.path().join("resumed");
+    run_into(&config, &resumed, &["--shard", "1/2"]);
+    let stderr = run_into(&config, &resumed, &[]);
+    assert_eq!(
+        outputs(&one),
+        outputs(&resumed),
+        "resumed equals uninterrupted: {stderr}"
+    );
 }
 
 #[test]

@@ -8,6 +8,7 @@ mod pca;
 mod play;
 mod record;
 mod trace;
+mod train;
 
 use std::process::ExitCode;
 
@@ -44,6 +45,10 @@ pub enum Command {
     /// Fit a PCA basis on demonstrations, or show one.
     #[command(subcommand)]
     Pca(pca::PcaCommand),
+    /// Train one agent headless and save it.
+    Train(train::TrainArgs),
+    /// Play a saved agent greedily and report wins, reward, distance, kills, coins.
+    Evaluate(train::EvaluateArgs),
 }
 
 /// Run the command line; errors go to stderr with a non-zero exit.
@@ -58,6 +63,8 @@ pub fn run() -> ExitCode {
         Some(Command::Config(args)) => config::run(&args),
         Some(Command::Record(args)) => record::run(&args),
         Some(Command::Pca(cmd)) => pca::run(&cmd),
+        Some(Command::Train(args)) => train::run(&args),
+        Some(Command::Evaluate(args)) => train::run_evaluate(&args),
         None => play::menu(),
     };
     match result {

@@ -3,7 +3,6 @@
 //! time, so they are the same bytes however the trials were run, split or resumed.
 
 use std::fmt::Write as _;
-use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
@@ -15,7 +14,7 @@ use crate::experiment::jobs::jobs;
 use crate::experiment::summary::{summarize, summary_csv, trial_windows};
 use crate::experiment::svg::curves::curves_svg;
 use crate::experiment::{ExperimentConfig, Job};
-use crate::files::write_atomic;
+use crate::files::{AtomicFile, write_atomic};
 
 pub const CONFIG: &str = "config.toml";
 pub const EPISODES: &str = "episodes.csv";
@@ -39,9 +38,9 @@ pub fn write_outputs(
     let key = TrialKey::of(config);
     let e = &config.experiment;
     let all = jobs(config);
-    let mut episodes = StreamingFile::create(&dir.join(EPISODES))?;
-    episodes.write(EPISODES_HEADER)?;
-    episodes.write("\n")?;
+    let mut episodes = AtomicFile::create(&dir.join(EPISODES))?;
+    episodes.write(EPISODES_HEADER.as_bytes())?;
+    episodes.write(b"\n")?;
     let mut summaries = Vec::with_capacity(e.spaces.len());
     let mut row = String::new();
     for &space in &e.spaces {
@@ -53,7 +52,7 @@ pub fn write_outputs(
                 let _ = write!(row, "{},{},", job.space, job.trial);
                 r.write_csv(&mut row);
                 row.push('\n');
-                episodes.write(&row)?;
+                episodes.write(row.as_bytes())?;
             }
             windows.push(trial_windows(&records, e.window));
         }
@@ -117,46 +116,5 @@ impl RunReport {
         let mut json = serde_json::to_string_pretty(self).context("encoding run.json")?;
         json.push('\n');
         Ok(write_atomic(&dir.join(RUN_INFO), json.as_bytes())?)
-    }
-}
-
-/// A file too large to build in memory, written as `files::write_atomic` writes: into a
-/// temporary file beside it, synced, then renamed into place by `commit`.
-struct StreamingFile {
-    path: PathBuf,
-    out: BufWriter<tempfile::NamedTempFile>,
-}
-
-impl StreamingFile {
-    fn create(path: &Path) -> Result<StreamingFile> {
-        let dir = path.parent().unwrap_or(Path::new("."));
-        let tmp = tempfile::NamedTempFile::new_in(dir)
-            .with_context(|| format!("{}: cannot create a temporary file", dir.display()))?;
-        Ok(StreamingFile {
-            path: path.to_path_buf(),
-            out: BufWriter::with_capacity(1 << 20, tmp),
-        })
-    }
-
-    fn write(&mut self, text: &str) -> Result<()> {
-        self.out
-            .write_all(text.as_bytes())
-            .with_context(|| self.path.display().to_string())
-    }
-
-    fn commit(self) -> Result<()> {
-        let path = self.path;
-        let tmp = self
-            .out
-            .into_inner()
-            .map_err(|e| e.into_error())
-            .with_context(|| path.display().to_string())?;
-        tmp.as_file()
-            .sync_all()
-            .with_context(|| path.display().to_string())?;
-        tmp.persist(&path)
-            .map_err(|e| e.error)
-            .with_context(|| path.display().to_string())?;
-        Ok(())
     }
 }

@@ -1,9 +1,67 @@
 //! Where the learner plugs into the experiment: the trial function the CLI runs, and the
 //! PCA basis it draws as `loadings.svg`.
 
-use anyhow::{Result, bail};
+use std::sync::{Arc, Mutex};
 
-use crate::experiment::{EpisodeRecord, ExperimentConfig, Job, Loadings};
+use anyhow::{Context, Result};
+
+use crate::experiment::config::{LearnerConfig, PcaConfig};
+use crate::experiment::{EpisodeRecord, ExperimentConfig, Job, Loadings, Space};
+use crate::learn::agent::{self, Agent};
+use crate::learn::features::FEATURE_NAMES;
+use crate::learn::pca::Pca;
+use crate::learn::qlambda::QLambdaParams;
+use crate::learn::setup::{DemoSet, SpaceChoice};
+use crate::learn::train::Trainer;
+
+/// The demonstrations and basis of the last `[pca]` section asked for: every trial of a
+/// run shares them, so they are fitted once.
+type Fitted = Arc<(DemoSet, Pca)>;
+static FITTED: Mutex<Option<(PcaConfig, Fitted)>> = Mutex::new(None);
+
+fn fitted(pca: &PcaConfig) -> Result<Fitted> {
+    let mut cache = FITTED.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((config, fitted)) = cache.as_ref()
+        && config == pca
+    {
+        return Ok(Arc::clone(fitted));
+    }
+    let demos = DemoSet::load(&pca.demos)?;
+    let basis = demos
+        .fit(pca.scaling)
+        .with_context(|| format!("fitting PCA on {}", demos.name))?;
+    let fitted = Arc::new((demos, basis));
+    *cache = Some((pca.clone(), Arc::clone(&fitted)));
+    Ok(fitted)
+}
+
+pub fn params(l: &LearnerConfig) -> QLambdaParams {
+    QLambdaParams {
+        alpha: l.alpha,
+        gamma: l.gamma,
+        lambda: l.lambda,
+        epsilon: l.epsilon,
+        traces: l.traces,
+        cutoff: l.trace_cutoff,
+    }
+}
+
+/// The agent a job starts from: an empty table in the job's state space.
+pub fn new_agent(config: &ExperimentConfig, job: &Job) -> Result<Agent> {
+    let space = match job.space {
+        Space::Full => agent::Space::Full,
+        Space::Pca(k) => {
+            let f = fitted(&config.pca)?;
+            SpaceChoice::Components(k).build(&f.1, &f.0, config.learner.discretization)
+        }
+    };
+    Ok(Agent::new(
+        space,
+        params(&config.learner),
+        config.episode.clone(),
+        job.seed,
+    ))
+}
 
 /// Play one trial: learn for `config.experiment.episodes` episodes in `job.space`, with
 /// everything random drawn from `job.seed`, calling `on_episode` after each episode (numbered
@@ -13,13 +71,38 @@ pub fn run_trial(
     job: &Job,
     on_episode: &mut dyn FnMut(&EpisodeRecord),
 ) -> Result<()> {
-    let _ = (config, job, on_episode);
-    bail!("the learner is not built yet")
+    let mut trainer = Trainer::new(new_agent(config, job)?)?;
+    for episode in 0..config.experiment.episodes {
+        let o = trainer.train_episode();
+        on_episode(&EpisodeRecord {
+            episode,
+            reward: o.reward,
+            win: o.win,
+            distance: o.distance,
+            kills: o.kills,
+            coins: o.coins,
+            ticks: o.ticks,
+            states: o.states,
+        });
+    }
+    Ok(())
 }
 
-/// The PCA basis the trials learn in, fitted as `config.pca` says; `None` draws no
-/// `loadings.svg`.
+/// The PCA basis the trials learn in, fitted as `config.pca` says; `None` when the run
+/// has no PCA space (only the full state).
 pub fn loadings(config: &ExperimentConfig) -> Result<Option<Loadings>> {
-    let _ = config;
-    Ok(None)
+    if !config
+        .experiment
+        .spaces
+        .iter()
+        .any(|s| matches!(s, Space::Pca(_)))
+    {
+        return Ok(None);
+    }
+    let f = fitted(&config.pca)?;
+    Ok(Some(Loadings {
+        components: f.1.components,
+        explained: f.1.explained_ratio(),
+        names: FEATURE_NAMES,
+    }))
 }

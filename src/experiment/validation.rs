@@ -160,7 +160,7 @@ mod tests {
             [
                 "x.toml:2: experiment.trials: must be at least 1",
                 "x.toml:6: learner.alpha: is 0; it must be in (0, 1]",
-                "x.toml:7: learner.discretization: tilings must be 1 to 32, not 0",
+                "x.toml:7: learner.discretization: tilings must be 1 to 16, not 0",
                 "x.toml:3: experiment.k: lists 1 twice",
             ]
         );

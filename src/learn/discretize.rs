@@ -6,9 +6,10 @@
 use super::features::{Features, N_FEATURES};
 use super::qlambda::MAX_TILINGS;
 
-/// How projected coordinates become discrete.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+/// How projected coordinates become discrete. In configuration files it reads
+/// `{ kind = "grid", bins = 10 }` or `{ kind = "tiles", tilings = 8, bins = 10 }`; binary
+/// saves store it as (bins, tilings), since postcard cannot read tagged enums.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum Discretization {
     /// One grid of `bins` per component.
     Grid { bins: u32 },
@@ -19,6 +20,45 @@ pub enum Discretization {
 impl Default for Discretization {
     fn default() -> Self {
         Discretization::Grid { bins: 10 }
+    }
+}
+
+/// The human-readable form.
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+enum Tagged {
+    Grid { bins: u32 },
+    Tiles { tilings: u32, bins: u32 },
+}
+
+impl serde::Serialize for Discretization {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        if s.is_human_readable() {
+            match *self {
+                Discretization::Grid { bins } => Tagged::Grid { bins },
+                Discretization::Tiles { tilings, bins } => Tagged::Tiles { tilings, bins },
+            }
+            .serialize(s)
+        } else {
+            (self.bins(), self.tilings() as u32).serialize(s)
+        }
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Discretization {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        if d.is_human_readable() {
+            Ok(match Tagged::deserialize(d)? {
+                Tagged::Grid { bins } => Discretization::Grid { bins },
+                Tagged::Tiles { tilings, bins } => Discretization::Tiles { tilings, bins },
+            })
+        } else {
+            let (bins, tilings) = <(u32, u32)>::deserialize(d)?;
+            Ok(match tilings {
+                1 => Discretization::Grid { bins },
+                tilings => Discretization::Tiles { tilings, bins },
+            })
+        }
     }
 }
 
@@ -63,9 +103,14 @@ impl Linear {
 
     #[inline]
     pub fn apply(&self, f: &Features, out: &mut [f64]) {
-        let x = f.as_f64();
+        self.apply_row(&f.as_f64(), out);
+    }
+
+    /// [`Linear::apply`] for a row of numbers.
+    #[inline]
+    pub fn apply_row(&self, x: &[f64; N_FEATURES], out: &mut [f64]) {
         for ((o, row), c) in out.iter_mut().zip(&self.rows).zip(&self.offsets) {
-            *o = row.iter().zip(&x).map(|(w, v)| w * v).sum::<f64>() + c;
+            *o = row.iter().zip(x).map(|(w, v)| w * v).sum::<f64>() + c;
         }
     }
 }
@@ -242,6 +287,31 @@ mod tests {
         assert!(shared(a, b) > 0 && shared(a, b) < 4, "{}", shared(a, b));
         assert_eq!(shared(a, far), 0);
         assert_eq!(shared(a, keys(3)), 4);
+    }
+
+    #[test]
+    fn it_reads_as_a_tagged_table_and_saves_as_two_numbers() {
+        let d: Discretization = toml::from_str("kind = \"tiles\"\ntilings = 8\nbins = 4").unwrap();
+        assert_eq!(
+            d,
+            Discretization::Tiles {
+                tilings: 8,
+                bins: 4
+            }
+        );
+        assert!(toml::from_str::<Discretization>("kind = \"grid\"\nbins = 4\nextra = 1").is_err());
+        for d in [
+            Discretization::Grid { bins: 7 },
+            Discretization::Tiles {
+                tilings: 3,
+                bins: 5,
+            },
+        ] {
+            let bytes = postcard::to_allocvec(&d).unwrap();
+            assert_eq!(postcard::from_bytes::<Discretization>(&bytes).unwrap(), d);
+            let text = toml::to_string(&d).unwrap();
+            assert_eq!(toml::from_str::<Discretization>(&text).unwrap(), d);
+        }
     }
 
     #[test]

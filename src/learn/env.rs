@@ -231,6 +231,12 @@ impl Env {
             .expect("drawn episodes use the loaded level or a generated one")
     }
 
+    /// Re-seed the episode stream without starting an episode: the next `reset(None)`
+    /// draws the stream's first episode.
+    pub fn reseed(&mut self, seed: u64) {
+        self.rng = ChaCha8Rng::seed_from_u64(seed);
+    }
+
     /// Start a given episode.
     pub fn reset_to(&mut self, spec: EpisodeSpec) -> Result<(Features, Info), EnvError> {
         let file = match (&spec.level, &self.file_level) {

@@ -91,6 +91,18 @@ fn direction_bit(dx: i32, dy: i32) -> u8 {
     }
 }
 
+/// `v.round() as i32` (halves away from zero) without the library call: in `f64` an
+/// `f32` plus one half is exact, so truncating it rounds correctly.
+#[inline(always)]
+fn round_half_away(v: f32) -> i32 {
+    let d = v as f64;
+    if d >= 0.0 {
+        (d + 0.5) as i32
+    } else {
+        -((-d + 0.5) as i32)
+    }
+}
+
 /// Scene codes that count as obstacles: bricks and "?" blocks, solids, pipes and cannons,
 /// ladders. Jump-through platforms do not.
 fn is_obstacle(code: i8) -> bool {
@@ -139,8 +151,8 @@ pub fn features(world: &World, last: (f32, f32)) -> Features {
         } else if dx.abs() <= 3 && up_down <= 3 {
             mid |= direction_bit(dx, dy);
         }
-        let cx = ((s.x - m.x) / 16.0).round() as i32;
-        let cy = ((s.y - m.y) / 16.0).round() as i32;
+        let cx = round_half_away((s.x - m.x) / 16.0);
+        let cy = round_half_away((s.y - m.y) / 16.0);
         if cx.abs() <= 10 && cy.abs() <= 10 {
             let d = cx * cx + cy * cy;
             if nearest.is_none_or(|(_, _, best)| d < best) {
@@ -182,6 +194,17 @@ mod tests {
         assert_eq!(direction(5.0, -3.0), 5);
         assert_eq!(direction(-5.0, -3.0), 6);
         assert_eq!(direction(-5.0, 3.0), 7);
+    }
+
+    #[test]
+    fn rounding_matches_the_library_round_everywhere_it_matters() {
+        let mut v = -200.0f32;
+        while v < 200.0 {
+            for x in [v, v.next_up(), v.next_down()] {
+                assert_eq!(round_half_away(x), x.round() as i32, "{x}");
+            }
+            v += 0.25;
+        }
     }
 
     #[test]

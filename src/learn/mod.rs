@@ -2,6 +2,7 @@
 //! learner, and the built-in demonstrators. It knows the engine, never the terminal.
 
 pub mod actions;
+pub mod agent;
 pub mod demo;
 pub mod demonstrators;
 pub mod discretize;
@@ -11,3 +12,5 @@ pub mod pca;
 pub mod qlambda;
 pub mod qtable;
 pub mod reward;
+pub mod setup;
+pub mod train;

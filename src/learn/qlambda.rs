@@ -10,7 +10,7 @@ use super::actions::N_ACTIONS;
 use super::qtable::{QTable, Row};
 
 /// The most tilings a state can have.
-pub const MAX_TILINGS: usize = 32;
+pub const MAX_TILINGS: usize = 16;
 
 /// How a visited state-action's trace is set.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -87,8 +87,16 @@ pub struct Choice {
 
 /// Pick the greedy action of `q` (ties broken at random) or, with probability `epsilon`,
 /// any action at random.
+#[inline]
 pub fn choose(q: &Row, epsilon: f64, rng: &mut impl Rng) -> Choice {
-    let best = q.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    let (mut best, mut first, mut ties) = (q[0], 0, 1);
+    for (i, &v) in q.iter().enumerate().skip(1) {
+        if v > best {
+            (best, first, ties) = (v, i, 1);
+        } else if v == best {
+            ties += 1;
+        }
+    }
     if epsilon > 0.0 && rng.random_bool(epsilon) {
         let action = rng.random_range(0..N_ACTIONS);
         return Choice {
@@ -97,24 +105,18 @@ pub fn choose(q: &Row, epsilon: f64, rng: &mut impl Rng) -> Choice {
             best,
         };
     }
-    let ties = q.iter().filter(|&&v| v == best).count();
-    let mut pick = if ties > 1 {
-        rng.random_range(0..ties)
+    let action = if ties == 1 {
+        first
     } else {
-        0
+        // The n-th of the tied best actions, n drawn uniformly.
+        let n = rng.random_range(0..ties);
+        q.iter()
+            .enumerate()
+            .filter(|&(_, &v)| v == best)
+            .nth(n)
+            .map(|(i, _)| i)
+            .expect("n counts tied actions")
     };
-    let action = q
-        .iter()
-        .position(|&v| {
-            if v == best {
-                if pick == 0 {
-                    return true;
-                }
-                pick -= 1;
-            }
-            false
-        })
-        .expect("the best value is one of the values");
     Choice {
         action,
         greedy: true,

@@ -45,6 +45,12 @@ impl QTable {
         row
     }
 
+    /// Count another visit of a row already found.
+    #[inline(always)]
+    pub fn revisit(&mut self, row: u32) {
+        self.visits[row as usize] = self.visits[row as usize].saturating_add(1);
+    }
+
     /// The row of `key` if the state was ever visited.
     #[inline]
     pub fn find(&self, key: u64) -> Option<u32> {

@@ -1,0 +1,261 @@
+//! `mario-pca train`: train one agent headless and save it; `mario-pca evaluate`: play a
+//! saved agent greedily and report how it does.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+
+use crate::learn::agent::Agent;
+use crate::learn::discretize::Discretization;
+use crate::learn::env::EpisodeConfig;
+use crate::learn::pca::Scaling;
+use crate::learn::qlambda::{QLambdaParams, TraceKind};
+use crate::learn::setup::{DemoSet, SpaceChoice};
+use crate::learn::train::{Trainer, evaluate};
+
+#[derive(Args, Debug)]
+pub struct TrainArgs {
+    /// Learn in the first K principal components (1–9).
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=9), conflicts_with = "full", required_unless_present = "full")]
+    pub k: Option<u8>,
+    /// Learn in the full 9-variable state.
+    #[arg(long)]
+    pub full: bool,
+    /// Episodes to train.
+    #[arg(long, default_value_t = 5000)]
+    pub episodes: u32,
+    /// Seeds the episodes and the agent's exploration.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Where to save the agent; default `saves/agents/k<K>-<N>ep-s<S>.agent`.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Go on training this saved agent instead of a new one.
+    #[arg(long)]
+    pub resume: Option<PathBuf>,
+    /// Demonstrations to fit PCA on; default: the built-in set.
+    #[arg(long, num_args = 1..)]
+    pub demos: Vec<PathBuf>,
+    #[arg(long, default_value = "standard", value_parser = parse_scaling)]
+    pub scaling: Scaling,
+    /// Bins per component.
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub bins: u32,
+    /// Tile coding with this many tilings (1 = a plain grid).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=16))]
+    pub tilings: u32,
+    #[arg(long, default_value_t = 0.01)]
+    pub alpha: f64,
+    #[arg(long, default_value_t = 0.9)]
+    pub gamma: f64,
+    #[arg(long, default_value_t = 0.5)]
+    pub lambda: f64,
+    #[arg(long, default_value_t = 0.05)]
+    pub epsilon: f64,
+    /// Replacing instead of accumulating traces.
+    #[arg(long)]
+    pub replacing: bool,
+    /// Generator difficulty of the training levels.
+    #[arg(long, default_value_t = 0)]
+    pub difficulty: u32,
+    /// Train on this level file in every episode.
+    #[arg(long)]
+    pub level: Option<PathBuf>,
+}
+
+fn parse_scaling(s: &str) -> Result<Scaling, String> {
+    Scaling::parse(s).ok_or_else(|| format!("`{s}` is not a scaling: use standard, range or none"))
+}
+
+impl TrainArgs {
+    fn params(&self) -> Result<QLambdaParams> {
+        for (name, v, lo_open) in [
+            ("alpha", self.alpha, true),
+            ("gamma", self.gamma, false),
+            ("lambda", self.lambda, false),
+            ("epsilon", self.epsilon, false),
+        ] {
+            if !(v.is_finite() && v <= 1.0 && (v > 0.0 || (!lo_open && v == 0.0))) {
+                bail!(
+                    "--{name} must be in {}0, 1], not {v}",
+                    if lo_open { "(" } else { "[" }
+                );
+            }
+        }
+        Ok(QLambdaParams {
+            alpha: self.alpha,
+            gamma: self.gamma,
+            lambda: self.lambda,
+            epsilon: self.epsilon,
+            traces: if self.replacing {
+                TraceKind::Replacing
+            } else {
+                TraceKind::Accumulating
+            },
+            ..QLambdaParams::default()
+        })
+    }
+
+    fn discretization(&self) -> Discretization {
+        match self.tilings {
+            1 => Discretization::Grid { bins: self.bins },
+            tilings => Discretization::Tiles {
+                tilings,
+                bins: self.bins,
+            },
+        }
+    }
+
+    fn choice(&self) -> SpaceChoice {
+        match self.k {
+            Some(k) if !self.full => SpaceChoice::Components(k as usize),
+            _ => SpaceChoice::Full,
+        }
+    }
+}
+
+pub fn run(args: &TrainArgs) -> Result<()> {
+    let mut agent = match &args.resume {
+        Some(path) => Agent::load(path)?,
+        None => new_agent(args)?,
+    };
+    let out = args.out.clone().unwrap_or_else(|| {
+        PathBuf::from(format!(
+            "saves/agents/k{}-{}ep-s{}.agent",
+            agent.space.label(),
+            agent.episodes() + args.episodes as usize,
+            args.seed
+        ))
+    });
+    agent.episode.level_file = args.level.clone().or(agent.episode.level_file.take());
+    let mut trainer = Trainer::new(agent)?;
+    let start = Instant::now();
+    let mut last_report = Instant::now();
+    let mut ticks = 0u64;
+    for e in 1..=args.episodes {
+        let o = trainer.train_episode();
+        ticks += o.ticks as u64;
+        if last_report.elapsed().as_secs_f64() > 1.0 || e == args.episodes {
+            last_report = Instant::now();
+            let secs = start.elapsed().as_secs_f64();
+            let a = &trainer.agent;
+            eprintln!(
+                "episode {e}/{}  mean reward (last 100) {:8.1}  wins {}  states {}  {:.0} episodes/s  {:.0} steps/s",
+                args.episodes,
+                a.recent_mean(100),
+                a.wins,
+                a.learner.table.len(),
+                e as f64 / secs,
+                ticks as f64 / secs,
+            );
+        }
+    }
+    trainer.agent.save(&out).context("saving the agent")?;
+    println!(
+        "trained k={} for {} episodes (total {}), saved to {}",
+        trainer.agent.space.label(),
+        args.episodes,
+        trainer.agent.episodes(),
+        out.display()
+    );
+    Ok(())
+}
+
+fn new_agent(args: &TrainArgs) -> Result<Agent> {
+    let choice = args.choice();
+    let disc = args.discretization();
+    let space = match choice {
+        SpaceChoice::Full => crate::learn::agent::Space::Full,
+        SpaceChoice::Components(_) => {
+            let demos = DemoSet::load(&args.demos)?;
+            eprintln!(
+                "fitting PCA on {} ({} states)",
+                demos.name,
+                demos.rows.len()
+            );
+            let pca = demos.fit(args.scaling)?;
+            choice.build(&pca, &demos, disc)
+        }
+    };
+    let episode = EpisodeConfig {
+        difficulty: args.difficulty,
+        level_file: args.level.clone(),
+        ..EpisodeConfig::default()
+    };
+    Ok(Agent::new(space, args.params()?, episode, args.seed))
+}
+
+#[derive(Args, Debug)]
+pub struct EvaluateArgs {
+    /// A saved agent.
+    pub file: PathBuf,
+    /// Greedy episodes to play.
+    #[arg(long, default_value_t = 100)]
+    pub episodes: u32,
+    /// Seeds the evaluation episodes (different from training's by default).
+    #[arg(long, default_value_t = 1_000_003)]
+    pub seed: u64,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// What `evaluate` reports.
+#[derive(Debug, serde::Serialize)]
+pub struct Evaluation {
+    pub agent: String,
+    pub space: String,
+    pub episodes_trained: usize,
+    pub episodes: u32,
+    pub wins: u32,
+    pub win_rate: f64,
+    pub mean_reward: f64,
+    pub mean_distance: f64,
+    pub mean_kills: f64,
+    pub mean_coins: f64,
+    pub mean_ticks: f64,
+}
+
+pub fn run_evaluate(args: &EvaluateArgs) -> Result<()> {
+    let agent = Agent::load(&args.file)?;
+    let outcomes = evaluate(&agent, args.episodes as usize, args.seed)?;
+    let n = outcomes.len().max(1) as f64;
+    let mean = |f: &dyn Fn(&crate::learn::agent::EpisodeOutcome) -> f64| {
+        outcomes.iter().map(f).sum::<f64>() / n
+    };
+    let wins = outcomes.iter().filter(|o| o.win).count() as u32;
+    let e = Evaluation {
+        agent: args.file.display().to_string(),
+        space: agent.space.label(),
+        episodes_trained: agent.episodes(),
+        episodes: args.episodes,
+        wins,
+        win_rate: wins as f64 / n,
+        mean_reward: mean(&|o| o.reward),
+        mean_distance: mean(&|o| o.distance as f64),
+        mean_kills: mean(&|o| o.kills as f64),
+        mean_coins: mean(&|o| o.coins as f64),
+        mean_ticks: mean(&|o| o.ticks as f64),
+    };
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&e)?);
+    } else {
+        println!(
+            "{} (k={}, {} episodes trained), {} greedy episodes:\n  wins {} ({:.1}%)\n  mean reward {:.1}\n  mean distance {:.0} px\n  mean kills {:.2}\n  mean coins {:.2}\n  mean length {:.0} ticks",
+            e.agent,
+            e.space,
+            e.episodes_trained,
+            e.episodes,
+            e.wins,
+            100.0 * e.win_rate,
+            e.mean_reward,
+            e.mean_distance,
+            e.mean_kills,
+            e.mean_coins,
+            e.mean_ticks
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,108 @@
+//! The learner learns, and what it learned is saved and loaded intact.
+
+use std::sync::OnceLock;
+
+use mario_pca::learn::agent::{Agent, Space};
+use mario_pca::learn::discretize::Discretization;
+use mario_pca::learn::env::EpisodeConfig;
+use mario_pca::learn::qlambda::QLambdaParams;
+use mario_pca::learn::setup::{DemoSet, SpaceChoice};
+use mario_pca::learn::train::{Trainer, evaluate};
+
+fn demos() -> &'static DemoSet {
+    static DEMOS: OnceLock<DemoSet> = OnceLock::new();
+    DEMOS.get_or_init(DemoSet::builtin)
+}
+
+fn agent(choice: SpaceChoice, seed: u64) -> Agent {
+    let demos = demos();
+    let pca = demos.fit(Default::default()).unwrap();
+    let space = choice.build(&pca, demos, Discretization::Grid { bins: 10 });
+    let episode = EpisodeConfig {
+        time_limit: 1000,
+        ..EpisodeConfig::default()
+    };
+    Agent::new(space, QLambdaParams::default(), episode, seed)
+}
+
+fn mean(v: &[f32]) -> f64 {
+    v.iter().map(|&r| r as f64).sum::<f64>() / v.len() as f64
+}
+
+/// On a short run the last episodes pay better than the first ones.
+fn learns(choice: SpaceChoice) {
+    let mut t = Trainer::new(agent(choice, 11)).unwrap();
+    for _ in 0..300 {
+        t.train_episode();
+    }
+    let curve = &t.agent.curve;
+    let (first, last) = (mean(&curve[..50]), mean(&curve[200..]));
+    assert!(
+        last > first + 50.0,
+        "k={}: first 50 episodes {first:.1}, last 100 {last:.1}",
+        choice.label()
+    );
+}
+
+#[test]
+fn an_agent_in_four_components_learns() {
+    learns(SpaceChoice::Components(4));
+}
+
+#[test]
+fn an_agent_in_the_full_state_learns() {
+    learns(SpaceChoice::Full);
+}
+
+#[test]
+fn a_saved_agent_loads_back_and_trains_on_exactly_as_before() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("agents").join("k3.agent");
+    let mut a = Trainer::new(agent(SpaceChoice::Components(3), 5)).unwrap();
+    for _ in 0..10 {
+        a.train_episode();
+    }
+    a.agent.save(&path).unwrap();
+    let loaded = Agent::load(&path).unwrap();
+    assert_eq!(loaded.curve, a.agent.curve);
+    assert_eq!(loaded.learner.table, a.agent.learner.table);
+    assert!(matches!(loaded.space, Space::Pca { k: 3, .. }));
+    // Both go on the same way: the file holds the exploration stream too, and the
+    // episode stream restarts from the number of episodes done.
+    let mut b = Trainer::new(loaded).unwrap();
+    let mut a2 = Trainer::new(a.agent.clone()).unwrap();
+    for _ in 0..5 {
+        assert_eq!(a2.train_episode(), b.train_episode());
+    }
+    // Evaluation learns nothing and is repeatable.
+    let before = b.agent.learner.table.clone();
+    let e1 = evaluate(&b.agent, 3, 77).unwrap();
+    let e2 = evaluate(&b.agent, 3, 77).unwrap();
+    assert_eq!(e1, e2);
+    assert_eq!(b.agent.learner.table, before);
+}
+
+#[test]
+fn damaged_or_foreign_agent_files_are_errors_that_name_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("a.agent");
+    let mut t = Trainer::new(agent(SpaceChoice::Full, 1)).unwrap();
+    t.train_episode();
+    t.agent.save(&path).unwrap();
+    let bytes = std::fs::read(&path).unwrap();
+    let name = path.display().to_string();
+    for (what, content) in [
+        ("truncated", bytes[..bytes.len() / 2].to_vec()),
+        ("corrupted", {
+            let mut b = bytes.clone();
+            let n = b.len();
+            b[n - 3] ^= 0x55;
+            b
+        }),
+        ("not a saved agent", b"hello".to_vec()),
+    ] {
+        std::fs::write(&path, content).unwrap();
+        let e = Agent::load(&path).unwrap_err().to_string();
+        assert!(e.contains(what) && e.starts_with(&name), "{what}: {e}");
+    }
+}
