@@ -5,6 +5,7 @@
 
 pub mod app;
 pub mod bench;
+pub mod bench_training;
 pub mod cli;
 pub mod engine;
 pub mod experiment;

@@ -5,7 +5,7 @@ use std::time::Duration;
 use anyhow::Result;
 use clap::Args;
 
-use crate::bench;
+use crate::{bench, bench_training};
 
 #[derive(Args, Debug)]
 pub struct BenchArgs {
@@ -32,9 +32,22 @@ impl Default for BenchArgs {
 
 pub fn run(args: &BenchArgs) -> Result<()> {
     let each = Duration::from_secs_f64(args.seconds.clamp(0.01, 60.0));
-    let f = bench::engine_figures(args.reps.clamp(1, 99), each);
+    let reps = args.reps.clamp(1, 99);
+    let f = bench::engine_figures(reps, each);
+    let t = bench_training::training_figures(reps, each);
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&f)?);
+        #[derive(serde::Serialize)]
+        struct All<'a> {
+            #[serde(flatten)]
+            engine: &'a bench::EngineFigures,
+            #[serde(flatten)]
+            training: &'a bench_training::TrainingFigures,
+        }
+        let all = All {
+            engine: &f,
+            training: &t,
+        };
+        println!("{}", serde_json::to_string_pretty(&all)?);
         return Ok(());
     }
     println!(
@@ -62,6 +75,24 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     println!(
         "  run-right episode length   {:>12.0} ticks",
         f.run_right_ticks_per_episode
+    );
+    println!("training (an engine tick, features, projection, discretization, Q(λ) update)");
+    println!(
+        "  k = 4 agent                {:>12.0} steps/s",
+        t.train_steps_per_s
+    );
+    println!(
+        "  full-state agent           {:>12.0} steps/s",
+        t.train_full_steps_per_s
+    );
+    println!(
+        "  episode length             {:>12.0} ticks",
+        t.train_ticks_per_episode
+    );
+    println!(
+        "  paper's experiment         {:>12.1} hours on {} cores (estimate)",
+        t.paper_experiment_estimate_s / 3600.0,
+        t.cores
     );
     Ok(())
 }
