@@ -1,7 +1,8 @@
 //! Every public level of the corpus plays for 3000 ticks under scripted players without
 //! a panic. The corpus is third-party data kept outside the project: without it, skip.
 
-use std::path::Path;
+mod common;
+
 use std::sync::Arc;
 
 use mario_pca::engine::{Mode, Status, World, WorldConfig, level_text};
@@ -9,17 +10,9 @@ use mario_pca::learn::demonstrators::{RandomButtons, RunRight};
 
 #[test]
 fn every_corpus_level_plays_3000_ticks() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/level-corpus");
-    let Ok(entries) = std::fs::read_dir(&dir) else {
-        println!("skipped: no level corpus at {}", dir.display());
+    let Some(files) = common::corpus_levels() else {
         return;
     };
-    let mut files: Vec<_> = entries
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "txt"))
-        .collect();
-    files.sort();
-    assert!(!files.is_empty());
     let (mut wins, mut episodes, mut furthest) = (0, 0, 0.0f32);
     for path in &files {
         let level = Arc::new(level_text::parse_file(path).unwrap_or_else(|e| panic!("{e}")));

@@ -1,6 +1,8 @@
 //! The level text format: legend, inference of start and exit, annotations, errors, round
 //! trips, the public corpus, and inputs that must never panic.
 
+mod common;
+
 use std::path::Path;
 
 use mario_pca::engine::level_text::{parse, parse_file, print};
@@ -279,17 +281,9 @@ fn an_unreadable_file_is_an_error_naming_it() {
 
 #[test]
 fn every_corpus_level_parses_at_200_by_16() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/level-corpus");
-    let Ok(entries) = std::fs::read_dir(&dir) else {
-        println!("skipped: no level corpus at {}", dir.display());
+    let Some(files) = common::corpus_levels() else {
         return;
     };
-    let mut files: Vec<_> = entries
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "txt"))
-        .collect();
-    files.sort();
-    assert!(!files.is_empty(), "no levels in {}", dir.display());
     for path in files {
         let l = parse_file(&path).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!((l.width(), l.height()), (200, 16), "{}", path.display());
