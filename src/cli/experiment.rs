@@ -90,6 +90,9 @@ fn run_experiment(args: &RunArgs) -> Result<()> {
         shard: args.shard,
         progress: true,
     };
+    if let Some((name, states)) = trial::demonstrations(&config)? {
+        eprintln!("PCA is fitted on {name} ({states} states)");
+    }
     let loadings = trial::loadings(&config)?;
     let report =
         experiment::run_experiment(&config, &out, &options, loadings.as_ref(), trial::run_trial)?;

@@ -88,15 +88,28 @@ pub fn run_trial(
     Ok(())
 }
 
-/// The PCA basis the trials learn in, fitted as `config.pca` says; `None` when the run
-/// has no PCA space (only the full state).
-pub fn loadings(config: &ExperimentConfig) -> Result<Option<Loadings>> {
-    if !config
+fn has_pca_space(config: &ExperimentConfig) -> bool {
+    config
         .experiment
         .spaces
         .iter()
         .any(|s| matches!(s, Space::Pca(_)))
-    {
+}
+
+/// Which demonstrations PCA is fitted on, and how many states they hold; `None` when the
+/// run has no PCA space.
+pub fn demonstrations(config: &ExperimentConfig) -> Result<Option<(String, usize)>> {
+    if !has_pca_space(config) {
+        return Ok(None);
+    }
+    let f = fitted(&config.pca)?;
+    Ok(Some((f.0.name.clone(), f.0.rows.len())))
+}
+
+/// The PCA basis the trials learn in, fitted as `config.pca` says; `None` when the run
+/// has no PCA space (only the full state).
+pub fn loadings(config: &ExperimentConfig) -> Result<Option<Loadings>> {
+    if !has_pca_space(config) {
         return Ok(None);
     }
     let f = fitted(&config.pca)?;
