@@ -5,7 +5,7 @@
 
 use rand::RngExt;
 
-use super::level::{CELL, EnemyKind};
+use super::level::{CELL, EnemyKind, cell, trunc_i32};
 use super::sprite::{NO_TEMPLATE, Sprite, SpriteKind};
 use super::tile::{Tile, bits};
 use super::world::{Slot, World};
@@ -13,12 +13,6 @@ use super::world::{Slot, World};
 const INERTIA: f32 = 0.89;
 const WALK_SPEED: f32 = 1.75;
 const CREATURE_GRAVITY: f32 = 2.0;
-
-/// The cell coordinate of a pixel coordinate (truncating, as the original's `(int)`).
-#[inline(always)]
-pub(crate) fn cell(v: f32) -> i32 {
-    (v / 16.0) as i32
-}
 
 /// `v *= c` where the original multiplies a float by a double constant.
 #[inline(always)]
@@ -31,7 +25,7 @@ impl World {
     pub(crate) fn sprite_move(&mut self, s: &mut Sprite, slot: Slot) {
         s.x_old = s.x;
         s.y_old = s.y;
-        s.map_y = (s.y / 16.0) as i32;
+        s.map_y = cell(s.y);
         match s.kind {
             SpriteKind::Enemy(EnemyKind::Flower) => self.flower_move(s),
             SpriteKind::Enemy(_) => self.enemy_move(s),
@@ -48,7 +42,7 @@ impl World {
                 }
             }
         }
-        s.map_x = (s.x / 16.0) as i32;
+        s.map_x = cell(s.x);
     }
 
     /// Shared by creatures knocked out of play: count down, fall off-screen if flying.
@@ -129,7 +123,7 @@ impl World {
         s.life += 1;
         if s.y >= s.y_start {
             s.y = s.y_start;
-            let xd = (self.mario.x - s.x).abs() as i32;
+            let xd = trunc_i32((self.mario.x - s.x).abs());
             s.rest_time += 1;
             s.ya = if s.rest_time > 40 && xd > 24 {
                 -8.0
@@ -287,13 +281,13 @@ impl World {
                 || (rows[2] != rows[1] && self.solid(own, (col, rows[2]), 0.0))
                 || (s.avoid_cliffs
                     && s.on_ground
-                    && !self.blocking(col, (y / 16.0 + 1.0) as i32, 1.0));
+                    && !self.blocking(col, trunc_i32(y / 16.0 + 1.0), 1.0));
         }
         if collide {
             s.x = if xa < 0.0 {
-                (((x - w) / 16.0) as i32 * 16 + s.width) as f32
+                (cell(x - w) * 16 + s.width) as f32
             } else {
-                ((((x + w) / 16.0 + 1.0) as i32) * 16 - s.width - 1) as f32
+                (trunc_i32((x + w) / 16.0 + 1.0) * 16 - s.width - 1) as f32
             };
             s.xa = 0.0;
             false
@@ -337,10 +331,10 @@ impl World {
         };
         if collide {
             if ya < 0.0 {
-                s.y = (((y - s.height as f32) / 16.0) as i32 * 16 + s.height) as f32;
+                s.y = (cell(y - s.height as f32) * 16 + s.height) as f32;
                 s.ya = 0.0;
             } else {
-                s.y = (((y / 16.0 + 1.0) as i32) * 16 - 1) as f32;
+                s.y = (trunc_i32(y / 16.0 + 1.0) * 16 - 1) as f32;
                 s.on_ground = true;
             }
             false
@@ -674,7 +668,7 @@ impl World {
             let mut s = self.sprites[j];
             let over = s.x + s.width as f32 > (x * CELL) as f32
                 && s.x - (s.width as f32) < (x * CELL + CELL) as f32
-                && y == ((s.y - 1.0) / 16.0) as i32;
+                && y == cell(s.y - 1.0);
             if !over {
                 continue;
             }

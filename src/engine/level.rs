@@ -6,6 +6,38 @@ use super::tile::Tile;
 /// Pixels per tile side.
 pub const CELL: i32 = 16;
 
+/// The cell coordinate of a pixel coordinate (truncating, as the original's `(int)`).
+#[inline(always)]
+pub(crate) fn cell(v: f32) -> i32 {
+    trunc_i32(v / 16.0)
+}
+
+/// `v as i32`: truncation toward zero, saturating, NaN to 0. Rust's `as` checks for NaN
+/// and overflow after the conversion, six instructions on x86-64 that the engine would
+/// pay some forty times a tick. The hardware conversion gives the same answer for every
+/// value that fits and `i32::MIN` for every other, so only that answer is checked (and
+/// then converted again the slow way): the result is that of `as` for every input.
+#[inline(always)]
+pub(crate) fn trunc_i32(v: f32) -> i32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_mm_cvttss_si32, _mm_set_ss};
+        // SAFETY: the intrinsics need SSE, which every x86-64 processor has; they have
+        // no other requirement.
+        let t = unsafe { _mm_cvttss_si32(_mm_set_ss(v)) };
+        if t != i32::MIN {
+            return t;
+        }
+    }
+    trunc_i32_saturating(v)
+}
+
+#[cold]
+#[inline(never)]
+fn trunc_i32_saturating(v: f32) -> i32 {
+    v as i32
+}
+
 /// A creature that waits in a cell of the map until the camera comes near.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum EnemyKind {

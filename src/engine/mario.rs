@@ -3,9 +3,8 @@
 //! one for one, in `f32`, so that trajectories match it bit for bit.
 
 use super::buttons::Buttons;
-use super::creatures::cell;
 use super::events::DeathCause;
-use super::level::CELL;
+use super::level::{CELL, cell, trunc_i32};
 use super::sprite::{Sprite, SpriteKind};
 use super::tile::Tile;
 use super::world::{Fnv, World};
@@ -112,8 +111,8 @@ impl Mario {
             ya: 0.0,
             x_old: x,
             y_old: y,
-            map_x: (x / 16.0) as i32,
-            map_y: (y / 16.0) as i32,
+            map_x: cell(x),
+            map_y: cell(y),
             facing: 1,
             large: false,
             fire: false,
@@ -207,9 +206,9 @@ impl World {
         let m = &mut self.mario;
         m.x_old = m.x;
         m.y_old = m.y;
-        m.map_y = (m.y / 16.0) as i32;
+        m.map_y = cell(m.y);
         self.mario_move();
-        self.mario.map_x = (self.mario.x / 16.0) as i32;
+        self.mario.map_x = cell(self.mario.x);
     }
 
     fn mario_move(&mut self) {
@@ -415,9 +414,9 @@ impl World {
         let m = &mut self.mario;
         if collide {
             m.x = if xa < 0.0 {
-                (((x - w) / 16.0) as i32 * 16 + HALF_WIDTH) as f32
+                (cell(x - w) * 16 + HALF_WIDTH) as f32
             } else {
-                ((((x + w) / 16.0 + 1.0) as i32) * 16 - HALF_WIDTH - 1) as f32
+                (trunc_i32((x + w) / 16.0 + 1.0) * 16 - HALF_WIDTH - 1) as f32
             };
             m.xa = 0.0;
             false
@@ -462,11 +461,11 @@ impl World {
         let m = &mut self.mario;
         if collide {
             if ya < 0.0 {
-                m.y = (((y - height as f32) / 16.0) as i32 * 16 + height) as f32;
+                m.y = (cell(y - height as f32) * 16 + height) as f32;
                 m.jump_time = 0;
                 m.ya = 0.0;
             } else {
-                m.y = ((((y - 1.0) / 16.0 + 1.0) as i32) * 16 - 1) as f32;
+                m.y = (trunc_i32((y - 1.0) / 16.0 + 1.0) * 16 - 1) as f32;
                 m.on_ground = true;
             }
             false
@@ -511,7 +510,7 @@ impl World {
         let dy = target_y - self.mario.y;
         self.mario_body_move(0.0, dy);
         let m = &mut self.mario;
-        m.map_y = m.y as i32 / 16;
+        m.map_y = trunc_i32(m.y) / 16;
         m.x_jump_speed = 0.0;
         m.y_jump_speed = JUMP_SPEED;
         m.jump_time = JUMP_TICKS + 1;

@@ -2,7 +2,7 @@
 //! bullet bills and items. One plain struct serves every kind, so the list is a `Vec`
 //! of `Copy` values that a snapshot clones in one go.
 
-use super::level::EnemyKind;
+use super::level::{EnemyKind, cell};
 
 /// What a sprite is.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Hash)]
@@ -123,8 +123,8 @@ impl Sprite {
             ya: 0.0,
             x_old: x,
             y_old: y,
-            map_x: (x / 16.0) as i32,
-            map_y: (y / 16.0) as i32,
+            map_x: cell(x),
+            map_y: cell(y),
             facing: 1,
             width: 4,
             height: 12,

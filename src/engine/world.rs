@@ -8,7 +8,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::buttons::Buttons;
 use super::events::{DeathCause, TickEvents, Totals};
-use super::level::{CELL, Level};
+use super::level::{CELL, Level, trunc_i32};
 use super::mario::{Mario, Mode, Status};
 use super::observation::FIELD;
 use super::sprite::{NO_TEMPLATE, Sprite, SpriteKind};
@@ -232,8 +232,8 @@ impl World {
     /// original visits every cell of the window, column by column, top to bottom; only
     /// cells holding a spawn point or a cannon do anything, so only those are visited here.
     fn spawn_in_view(&mut self) {
-        let x0 = (self.cam_x as i32) / CELL - 1;
-        let x1 = ((self.cam_x + VIEW_WIDTH as f32) as i32) / CELL + 1;
+        let x0 = trunc_i32(self.cam_x) / CELL - 1;
+        let x1 = trunc_i32(self.cam_x + VIEW_WIDTH as f32) / CELL + 1;
         let level = Arc::clone(&self.level);
         let (mut spawns, cannons) = level.spawners_in(x0, x1);
         let mut cannons = cannons.iter().peekable();
