@@ -12,6 +12,7 @@
 pub mod checkpoint;
 pub mod config;
 pub mod jobs;
+pub mod live;
 pub mod merge;
 pub mod outputs;
 mod progress;

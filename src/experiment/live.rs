@@ -1,0 +1,320 @@
+//! A live training session, for the terminal app: the jobs of a configuration trained on
+//! worker threads episode by episode, with each finished episode reported over a
+//! channel, and pause, resume and stop between episodes.
+//!
+//! Workers take turns on the jobs rather than owning one each: a worker trains one
+//! episode of the job that has the fewest, so every curve moves at once. Each job's
+//! agent depends only on its own seed and episodes, never on which thread trained which
+//! episode, so a session's agents are the same whatever the thread count — and the same
+//! as the headless experiment's trials of the same configuration.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
+use std::sync::mpsc::{Receiver, Sender, channel};
+use std::sync::{Arc, Mutex};
+use std::thread::{self, JoinHandle};
+use std::time::Duration;
+
+use anyhow::{Context, Result};
+
+use crate::experiment::jobs::jobs;
+use crate::experiment::trial::new_agent;
+use crate::experiment::{ExperimentConfig, Job, Space};
+use crate::files::FileError;
+use crate::learn::agent::{Agent, EpisodeOutcome};
+use crate::learn::train::Trainer;
+
+/// One finished episode of one job.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Progress {
+    /// Index into [`LiveSession::jobs`].
+    pub job: usize,
+    /// Numbered from 0.
+    pub episode: u32,
+    pub outcome: EpisodeOutcome,
+}
+
+/// What the workers send.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Report {
+    Episode(Progress),
+    /// The job could not start (its agent or environment could not be built); the
+    /// other jobs go on.
+    Failed {
+        job: usize,
+        error: String,
+    },
+}
+
+/// A job's trainer, built by the worker that plays its first episode.
+struct Slot {
+    trainer: Mutex<Option<Trainer>>,
+    /// Episodes finished, readable without the lock, to pick the job furthest behind.
+    done: AtomicU32,
+    failed: AtomicBool,
+}
+
+/// What the workers and the session share.
+struct Shared {
+    config: ExperimentConfig,
+    jobs: Vec<Job>,
+    slots: Vec<Slot>,
+    paused: AtomicBool,
+    stopped: AtomicBool,
+}
+
+/// How long an idle worker sleeps before it looks again (paused, or every job left is
+/// being trained by another worker); resume and stop wake it at once.
+const IDLE: Duration = Duration::from_millis(50);
+
+/// Training under way on worker threads. Dropping it stops the workers and waits for them.
+pub struct LiveSession {
+    shared: Arc<Shared>,
+    workers: Vec<JoinHandle<()>>,
+    reports: Receiver<Report>,
+}
+
+/// A trained agent and the job it is.
+#[derive(Clone, Debug)]
+pub struct Trained {
+    pub job: Job,
+    pub agent: Agent,
+}
+
+/// One worker thread per core.
+pub fn cores() -> usize {
+    thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+impl LiveSession {
+    /// Check `config` and start training its jobs (`config.experiment`'s spaces ×
+    /// trials, each for its episodes) on `threads` workers (at most one per job).
+    pub fn start(config: &ExperimentConfig, threads: usize) -> Result<LiveSession> {
+        config.validate()?;
+        let jobs = jobs(config);
+        let slots = jobs
+            .iter()
+            .map(|_| Slot {
+                trainer: Mutex::new(None),
+                done: AtomicU32::new(0),
+                failed: AtomicBool::new(false),
+            })
+            .collect();
+        let shared = Arc::new(Shared {
+            config: config.clone(),
+            jobs,
+            slots,
+            paused: AtomicBool::new(false),
+            stopped: AtomicBool::new(false),
+        });
+        let (tx, reports) = channel();
+        let mut session = LiveSession {
+            workers: Vec::new(),
+            shared: Arc::clone(&shared),
+            reports,
+        };
+        for i in 0..threads.clamp(1, shared.jobs.len().max(1)) {
+            let (shared, tx) = (Arc::clone(&shared), tx.clone());
+            let worker = thread::Builder::new()
+                .name(format!("trainer-{i}"))
+                .spawn(move || work(&shared, &tx))
+                .context("starting a training thread")?;
+            // On an error the session is dropped, which stops the workers started so far.
+            session.workers.push(worker);
+        }
+        Ok(session)
+    }
+
+    /// The jobs, in the configuration's order; reports name them by index.
+    pub fn jobs(&self) -> &[Job] {
+        &self.shared.jobs
+    }
+
+    /// Episodes per job.
+    pub fn episodes(&self) -> u32 {
+        self.shared.config.experiment.episodes
+    }
+
+    /// The worker threads.
+    pub fn threads(&self) -> usize {
+        self.workers.len()
+    }
+
+    /// The next report, if one is waiting.
+    pub fn try_recv(&self) -> Option<Report> {
+        self.reports.try_recv().ok()
+    }
+
+    /// Let the workers finish the episodes under way, then wait.
+    pub fn pause(&self) {
+        self.shared.paused.store(true, Ordering::SeqCst);
+    }
+
+    pub fn resume(&self) {
+        self.shared.paused.store(false, Ordering::SeqCst);
+        self.wake();
+    }
+
+    pub fn paused(&self) -> bool {
+        self.shared.paused.load(Ordering::SeqCst)
+    }
+
+    /// End every job at its next episode boundary.
+    pub fn stop(&self) {
+        self.shared.stopped.store(true, Ordering::SeqCst);
+        self.wake();
+    }
+
+    /// Whether every worker has ended (all jobs done or failed, or stopped).
+    pub fn ended(&self) -> bool {
+        self.workers.iter().all(JoinHandle::is_finished)
+    }
+
+    fn wake(&self) {
+        for w in &self.workers {
+            w.thread().unpark();
+        }
+    }
+
+    /// Wait for the workers to end (they end on their own when every job is done; call
+    /// [`LiveSession::stop`] first to end sooner) and take the agents of the jobs that
+    /// trained at least one episode, in job order. Reports not yet received can still be
+    /// taken with [`LiveSession::try_recv`].
+    pub fn finish(&mut self) -> Vec<Trained> {
+        for w in self.workers.drain(..) {
+            // A worker that panicked has poisoned its job's lock; the rest are intact.
+            let _ = w.join();
+        }
+        self.shared
+            .jobs
+            .iter()
+            .zip(&self.shared.slots)
+            .filter_map(|(job, slot)| {
+                let trainer = slot
+                    .trainer
+                    .lock()
+                    .unwrap_or_else(|e| e.into_inner())
+                    .take()?;
+                Some(Trained {
+                    job: *job,
+                    agent: trainer.agent,
+                })
+            })
+            .collect()
+    }
+}
+
+impl Drop for LiveSession {
+    fn drop(&mut self) {
+        self.stop();
+        for w in self.workers.drain(..) {
+            let _ = w.join();
+        }
+    }
+}
+
+/// A worker: train one episode of the job furthest behind that no other worker holds,
+/// until every job is done or the session stops.
+fn work(shared: &Shared, tx: &Sender<Report>) {
+    let episodes = shared.config.experiment.episodes;
+    let mut order: Vec<usize> = (0..shared.slots.len()).collect();
+    loop {
+        if shared.stopped.load(Ordering::SeqCst) {
+            return;
+        }
+        if shared.paused.load(Ordering::SeqCst) {
+            thread::park_timeout(IDLE);
+            continue;
+        }
+        let open = |i: &usize| {
+            let s = &shared.slots[*i];
+            !s.failed.load(Ordering::SeqCst) && s.done.load(Ordering::SeqCst) < episodes
+        };
+        order.retain(open);
+        if order.is_empty() {
+            return;
+        }
+        order.sort_by_key(|&i| shared.slots[i].done.load(Ordering::SeqCst));
+        let taken = order
+            .iter()
+            .find_map(|&i| Some((i, shared.slots[i].trainer.try_lock().ok()?)));
+        let Some((i, mut trainer)) = taken else {
+            // Every open job is being trained by another worker.
+            thread::park_timeout(IDLE);
+            continue;
+        };
+        let slot = &shared.slots[i];
+        // Another worker may have finished it between the check and the lock.
+        let episode = slot.done.load(Ordering::SeqCst);
+        if episode >= episodes {
+            continue;
+        }
+        if trainer.is_none() {
+            match new_agent(&shared.config, &shared.jobs[i])
+                .and_then(|agent| Trainer::new(agent).map_err(Into::into))
+            {
+                Ok(t) => *trainer = Some(t),
+                Err(e) => {
+                    slot.failed.store(true, Ordering::SeqCst);
+                    let _ = tx.send(Report::Failed {
+                        job: i,
+                        error: format!("{e:#}"),
+                    });
+                    continue;
+                }
+            }
+        }
+        let outcome = trainer.as_mut().expect("built above").train_episode();
+        slot.done.store(episode + 1, Ordering::SeqCst);
+        drop(trainer);
+        // The receiver may be gone (the app quit); the work ends at the stop.
+        let _ = tx.send(Report::Episode(Progress {
+            job: i,
+            episode,
+            outcome,
+        }));
+    }
+}
+
+/// A trained agent's file name: its state space, trial, episodes trained and the
+/// session's master seed, e.g. `k4-t0-500ep-s2015.agent` or `kfull-t1-80ep-s7.agent`.
+pub fn agent_file_name(job: &Job, episodes: usize, seed: u64) -> String {
+    let k = match job.space {
+        Space::Full => "full".to_string(),
+        Space::Pca(k) => k.to_string(),
+    };
+    format!("k{k}-t{}-{episodes}ep-s{seed}.agent", job.trial)
+}
+
+/// Save each agent to `dir` under [`agent_file_name`]; where each went, or why not.
+pub fn save_agents(trained: &[Trained], dir: &Path, seed: u64) -> Vec<Result<PathBuf, FileError>> {
+    trained
+        .iter()
+        .map(|t| {
+            let path = dir.join(agent_file_name(&t.job, t.agent.episodes(), seed));
+            t.agent.save(&path).map(|()| path)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn file_names_say_space_trial_episodes_and_seed() {
+        let job = |space, trial| Job {
+            space,
+            trial,
+            seed: 0,
+        };
+        assert_eq!(
+            agent_file_name(&job(Space::Pca(4), 0), 500, 2015),
+            "k4-t0-500ep-s2015.agent"
+        );
+        assert_eq!(
+            agent_file_name(&job(Space::Full, 3), 80, 7),
+            "kfull-t3-80ep-s7.agent"
+        );
+    }
+}
