@@ -23,6 +23,12 @@ pub struct ExperimentArgs {
 pub enum ExperimentCommand {
     /// Join the results folders of a sharded run into the folder one unsharded run makes.
     Merge(MergeArgs),
+    /// Sum up a finished run per state space: first and last window, wins, best, overall.
+    Report {
+        /// A results folder.
+        #[arg(value_name = "DIR")]
+        dir: PathBuf,
+    },
 }
 
 #[derive(Args, Debug)]
@@ -57,6 +63,13 @@ pub struct MergeArgs {
 pub fn run(args: &ExperimentArgs) -> Result<()> {
     match &args.command {
         Some(ExperimentCommand::Merge(m)) => merge(m),
+        Some(ExperimentCommand::Report { dir }) => {
+            print!(
+                "{}",
+                experiment::report::table(&experiment::report::read(dir)?)
+            );
+            Ok(())
+        }
         None => run_experiment(&args.run),
     }
 }

@@ -17,6 +17,7 @@ pub mod merge;
 pub mod outputs;
 mod progress;
 pub mod records;
+pub mod report;
 pub mod runner;
 pub mod summary;
 pub mod svg;
