@@ -8,7 +8,7 @@ use rand::RngExt;
 use super::level::{CELL, EnemyKind, cell, trunc_i32};
 use super::sprite::{NO_TEMPLATE, Sprite, SpriteKind};
 use super::tile::{Tile, bits};
-use super::world::{Slot, World};
+use super::world::{Map, Slot, World};
 
 const INERTIA: f32 = 0.89;
 const WALK_SPEED: f32 = 1.75;
@@ -20,20 +20,41 @@ fn scale_f64(v: f32, c: f64) -> f32 {
     (v as f64 * c) as f32
 }
 
-impl World {
-    /// The original `Sprite.tick()`: remember the old position, move, update the cell.
+/// The original `Sprite.tick()` around a kind's own move: remember the old position,
+/// and update the cell, `map_y` before the move and `map_x` after it.
+#[inline(always)]
+fn tick_around(s: &mut Sprite, kind_move: impl FnOnce(&mut Sprite)) {
+    s.x_old = s.x;
+    s.y_old = s.y;
+    s.map_y = cell(s.y);
+    kind_move(s);
+    s.map_x = cell(s.x);
+}
+
+/// What a sprite other than a shell reads and writes while it moves: the map, Mario's
+/// x (a flower stays in its pipe while he stands close) and the fireballs to check. A
+/// sprite moving with only these borrowed can stay in place in the list.
+pub(crate) struct Surroundings<'a> {
+    pub map: &'a Map,
+    pub mario_x: f32,
+    pub fireballs_to_check: &'a mut Vec<Slot>,
+}
+
+impl Surroundings<'_> {
+    /// The original `Sprite.tick()` of any sprite but a shell.
     pub(crate) fn sprite_move(&mut self, s: &mut Sprite, slot: Slot) {
-        s.x_old = s.x;
-        s.y_old = s.y;
-        s.map_y = cell(s.y);
-        match s.kind {
-            SpriteKind::Enemy(EnemyKind::Flower) => self.flower_move(s),
-            SpriteKind::Enemy(_) => self.enemy_move(s),
-            SpriteKind::Shell { .. } => self.shell_move(s, slot),
-            SpriteKind::Fireball => self.fireball_move(s, slot),
+        debug_assert!(!s.is_shell());
+        tick_around(s, |s| match s.kind {
+            SpriteKind::Enemy(EnemyKind::Flower) => flower_move(s, self.mario_x),
+            SpriteKind::Enemy(_) => enemy_move(self.map, s),
+            SpriteKind::Fireball => {
+                if fireball_move(self.map, s) {
+                    self.fireballs_to_check.push(slot);
+                }
+            }
             SpriteKind::BulletBill => bill_move(s),
             SpriteKind::Mushroom | SpriteKind::GreenMushroom | SpriteKind::OneUp => {
-                self.mushroom_move(s)
+                mushroom_move(self.map, s)
             }
             SpriteKind::FireFlower => {
                 if s.life < 9 {
@@ -41,221 +62,197 @@ impl World {
                     s.life += 1;
                 }
             }
-        }
-        s.map_x = cell(s.x);
+            SpriteKind::Shell { .. } => {}
+        });
     }
+}
 
-    /// Shared by creatures knocked out of play: count down, fall off-screen if flying.
-    fn death_animation(s: &mut Sprite, falls: bool) {
-        s.dead_time -= 1;
-        if s.dead_time == 0 {
-            s.dead_time = 1;
-            s.removed = true;
-        }
-        if falls {
-            s.x += s.xa;
-            s.y += s.ya;
-            s.ya = scale_f64(s.ya, 0.95);
-            s.ya += 1.0;
-        }
+/// Shared by creatures knocked out of play: count down, fall off-screen if flying.
+fn death_animation(s: &mut Sprite, falls: bool) {
+    s.dead_time -= 1;
+    if s.dead_time == 0 {
+        s.dead_time = 1;
+        s.removed = true;
     }
-
-    fn enemy_move(&mut self, s: &mut Sprite) {
-        s.anim = s.anim.wrapping_add(1);
-        if s.dead_time > 0 {
-            World::death_animation(s, s.fly_death);
-            return;
-        }
-        if s.xa > 2.0 {
-            s.facing = 1;
-        }
-        if s.xa < -2.0 {
-            s.facing = -1;
-        }
-        s.xa = s.facing as f32 * WALK_SPEED;
-        if !self.body_move(s, s.xa, 0.0) {
-            s.facing = -s.facing;
-        }
-        s.on_ground = false;
-        if s.kind == SpriteKind::Enemy(EnemyKind::WaveGoomba) {
-            self.wave_rest_of_move(s);
-            return;
-        }
-        self.body_move(s, 0.0, s.ya);
-        s.ya *= if s.winged { 0.95 } else { 0.85 };
-        s.xa *= INERTIA;
-        if !s.on_ground {
-            s.ya += if s.winged { 0.6 } else { CREATURE_GRAVITY };
-        } else if s.winged {
-            s.ya = -10.0;
-        }
-    }
-
-    /// A wave goomba swings up and down while winged and turns every 32 px.
-    fn wave_rest_of_move(&mut self, s: &mut Sprite) {
-        if s.wave_sin.abs() >= 0.95 && s.winged {
-            s.ya *= -1.0;
-            s.wave_inc *= -1.0;
-            s.wave_phase = -s.wave_phase;
-        }
-        s.wave_sin += s.wave_inc;
-        self.body_move(s, 0.0, s.ya);
-        if (s.x - s.start_x).abs() >= 32.0 && s.winged {
-            s.facing = -s.facing;
-        }
-        s.ya *= if s.winged { 0.95 } else { 0.85 };
-        s.xa *= INERTIA;
-        if !s.on_ground {
-            s.ya += if s.winged {
-                0.1 * s.wave_phase as f32
-            } else {
-                CREATURE_GRAVITY
-            };
-        }
-    }
-
-    /// A piranha flower rises out of its pipe every 40 ticks, unless Mario stands close.
-    pub(crate) fn flower_move(&mut self, s: &mut Sprite) {
-        if s.dead_time > 0 {
-            World::death_animation(s, true);
-            return;
-        }
-        s.life += 1;
-        if s.y >= s.y_start {
-            s.y = s.y_start;
-            let xd = trunc_i32((self.mario.x - s.x).abs());
-            s.rest_time += 1;
-            s.ya = if s.rest_time > 40 && xd > 24 {
-                -8.0
-            } else {
-                0.0
-            };
-        } else {
-            s.rest_time = 0;
-        }
+    if falls {
+        s.x += s.xa;
         s.y += s.ya;
-        s.ya = scale_f64(s.ya, 0.9);
-        s.ya += 0.1;
+        s.ya = scale_f64(s.ya, 0.95);
+        s.ya += 1.0;
     }
+}
 
-    fn shell_move(&mut self, s: &mut Sprite, slot: Slot) {
-        if s.carried {
-            self.shells_to_check.push(slot);
-            return;
-        }
-        if s.dead_time > 0 {
-            World::death_animation(s, true);
-            return;
-        }
-        if s.facing != 0 {
-            s.anim = s.anim.wrapping_add(1);
-        }
-        if s.xa > 2.0 {
-            s.facing = 1;
-        }
-        if s.xa < -2.0 {
-            s.facing = -1;
-        }
-        s.xa = s.facing as f32 * 11.0;
-        if s.facing != 0 {
-            self.shells_to_check.push(slot);
-        }
-        if !self.body_move(s, s.xa, 0.0) {
-            s.facing = -s.facing;
-        }
-        s.on_ground = false;
-        self.body_move(s, 0.0, s.ya);
-        s.ya *= 0.85;
-        s.xa *= INERTIA;
-        if !s.on_ground {
-            s.ya += CREATURE_GRAVITY;
-        }
+fn enemy_move(map: &Map, s: &mut Sprite) {
+    s.anim = s.anim.wrapping_add(1);
+    if s.dead_time > 0 {
+        death_animation(s, s.fly_death);
+        return;
     }
-
-    fn fireball_move(&mut self, s: &mut Sprite, slot: Slot) {
-        if s.dead_time > 0 {
-            s.removed = true;
-            return;
-        }
-        if s.facing != 0 {
-            s.anim = s.anim.wrapping_add(1);
-        }
-        if s.xa > 2.0 {
-            s.facing = 1;
-        }
-        if s.xa < -2.0 {
-            s.facing = -1;
-        }
-        s.xa = s.facing as f32 * 8.0;
-        self.fireballs_to_check.push(slot);
-        if !self.body_move(s, s.xa, 0.0) {
-            fireball_die(s);
-        }
-        s.on_ground = false;
-        self.body_move(s, 0.0, s.ya);
-        if s.on_ground {
-            s.ya = -10.0;
-        }
-        s.ya *= 0.95;
-        s.xa *= INERTIA;
-        if !s.on_ground {
-            s.ya += 1.5;
-        }
+    walk(map, s);
+    if s.kind == SpriteKind::Enemy(EnemyKind::WaveGoomba) {
+        wave_rest_of_move(map, s);
+        return;
     }
-
-    fn mushroom_move(&mut self, s: &mut Sprite) {
-        if s.life < 9 {
-            s.y -= 1.0;
-            s.life += 1;
-            return;
-        }
-        if s.xa > 2.0 {
-            s.facing = 1;
-        }
-        if s.xa < -2.0 {
-            s.facing = -1;
-        }
-        s.xa = s.facing as f32 * WALK_SPEED;
-        if !self.body_move(s, s.xa, 0.0) {
-            s.facing = -s.facing;
-        }
-        s.on_ground = false;
-        self.body_move(s, 0.0, s.ya);
-        s.ya *= 0.85;
-        s.xa *= INERTIA;
-        if !s.on_ground {
-            s.ya += CREATURE_GRAVITY;
-        }
+    map.move_y(s, s.ya);
+    s.ya *= if s.winged { 0.95 } else { 0.85 };
+    s.xa *= INERTIA;
+    if !s.on_ground {
+        s.ya += if s.winged { 0.6 } else { CREATURE_GRAVITY };
+    } else if s.winged {
+        s.ya = -10.0;
     }
+}
 
-    /// The sprites' `move(xa, ya)`: at most 8 px a step against the map. Red koopas also
-    /// stop at ledges; a shell hitting a block sideways bumps it. Every caller moves along
-    /// one axis at a time, as the original does, so each axis has its own routine.
-    fn body_move(&mut self, s: &mut Sprite, xa: f32, ya: f32) -> bool {
-        debug_assert!(xa == 0.0 || ya == 0.0);
-        if ya == 0.0 {
-            self.body_move_x(s, xa)
+/// A wave goomba swings up and down while winged and turns every 32 px.
+fn wave_rest_of_move(map: &Map, s: &mut Sprite) {
+    if s.wave_sin.abs() >= 0.95 && s.winged {
+        s.ya *= -1.0;
+        s.wave_inc *= -1.0;
+        s.wave_phase = -s.wave_phase;
+    }
+    s.wave_sin += s.wave_inc;
+    map.move_y(s, s.ya);
+    if (s.x - s.start_x).abs() >= 32.0 && s.winged {
+        s.facing = -s.facing;
+    }
+    s.ya *= if s.winged { 0.95 } else { 0.85 };
+    s.xa *= INERTIA;
+    if !s.on_ground {
+        s.ya += if s.winged {
+            0.1 * s.wave_phase as f32
         } else {
-            self.body_move_y(s, ya)
-        }
+            CREATURE_GRAVITY
+        };
     }
+}
 
-    fn body_move_x(&mut self, s: &mut Sprite, mut xa: f32) -> bool {
-        while xa > 8.0 {
-            if !self.body_move_x(s, 8.0) {
-                return false;
-            }
-            xa -= 8.0;
+/// A piranha flower rises out of its pipe every 40 ticks, unless Mario stands close.
+pub(crate) fn flower_move(s: &mut Sprite, mario_x: f32) {
+    if s.dead_time > 0 {
+        death_animation(s, true);
+        return;
+    }
+    s.life += 1;
+    if s.y >= s.y_start {
+        s.y = s.y_start;
+        let xd = trunc_i32((mario_x - s.x).abs());
+        s.rest_time += 1;
+        s.ya = if s.rest_time > 40 && xd > 24 {
+            -8.0
+        } else {
+            0.0
+        };
+    } else {
+        s.rest_time = 0;
+    }
+    s.y += s.ya;
+    s.ya = scale_f64(s.ya, 0.9);
+    s.ya += 0.1;
+}
+
+/// Returns whether the fireball is to be checked against the others this tick.
+fn fireball_move(map: &Map, s: &mut Sprite) -> bool {
+    if s.dead_time > 0 {
+        s.removed = true;
+        return false;
+    }
+    if s.facing != 0 {
+        s.anim = s.anim.wrapping_add(1);
+    }
+    face_motion(s);
+    s.xa = s.facing as f32 * 8.0;
+    if !map.move_x(s, s.xa) {
+        fireball_die(s);
+    }
+    s.on_ground = false;
+    map.move_y(s, s.ya);
+    if s.on_ground {
+        s.ya = -10.0;
+    }
+    s.ya *= 0.95;
+    s.xa *= INERTIA;
+    if !s.on_ground {
+        s.ya += 1.5;
+    }
+    true
+}
+
+/// Walkers: face the way they were pushed, walk, turn at a wall.
+fn walk(map: &Map, s: &mut Sprite) {
+    face_motion(s);
+    s.xa = s.facing as f32 * WALK_SPEED;
+    if !map.move_x(s, s.xa) {
+        s.facing = -s.facing;
+    }
+    s.on_ground = false;
+}
+
+/// Moving fast enough sideways turns a sprite that way.
+#[inline(always)]
+fn face_motion(s: &mut Sprite) {
+    if s.xa > 2.0 {
+        s.facing = 1;
+    }
+    if s.xa < -2.0 {
+        s.facing = -1;
+    }
+}
+
+fn mushroom_move(map: &Map, s: &mut Sprite) {
+    if s.life < 9 {
+        s.y -= 1.0;
+        s.life += 1;
+        return;
+    }
+    walk(map, s);
+    map.move_y(s, s.ya);
+    s.ya *= 0.85;
+    s.xa *= INERTIA;
+    if !s.on_ground {
+        s.ya += CREATURE_GRAVITY;
+    }
+}
+
+fn bill_move(s: &mut Sprite) {
+    if s.dead_time > 0 {
+        death_animation(s, true);
+        return;
+    }
+    s.xa = s.facing as f32 * 4.0;
+    s.x += s.xa;
+}
+
+/// One axis of the sprites' `move(xa, ya)`: at most 8 px a step, stopping at the first
+/// step that is blocked. Every caller moves along one axis at a time, as the original
+/// does, so each axis has its own step.
+#[inline(always)]
+fn in_steps(mut d: f32, mut step: impl FnMut(f32) -> bool) -> bool {
+    while d > 8.0 {
+        if !step(8.0) {
+            return false;
         }
-        while xa < -8.0 {
-            if !self.body_move_x(s, -8.0) {
-                return false;
-            }
-            xa += 8.0;
+        d -= 8.0;
+    }
+    while d < -8.0 {
+        if !step(-8.0) {
+            return false;
         }
-        if xa == 0.0 {
-            return true;
-        }
+        d += 8.0;
+    }
+    step(d)
+}
+
+/// The cells a sprite's horizontal step of `xa` probes: its leading edge's column at
+/// its head, middle and feet rows, as seen from its own cell (which never blocks it).
+struct SideProbe {
+    own: (i32, i32),
+    col: i32,
+    rows: [i32; 3],
+}
+
+impl SideProbe {
+    #[inline(always)]
+    fn new(s: &Sprite, xa: f32) -> SideProbe {
         let (x, y) = (s.x, s.y);
         let own = (cell(x), cell(y));
         let w = s.width as f32;
@@ -265,69 +262,84 @@ impl World {
             cell(y - (s.height / 2) as f32),
             own.1,
         ];
-        let mut collide = false;
-        if matches!(s.kind, SpriteKind::Shell { .. }) {
-            // A shell bumps the block at every probe that finds one, as in the original.
-            for row in rows {
-                if self.solid(own, (col, row), 0.0) {
-                    collide = true;
-                    self.bump(col, row, true);
-                }
-            }
-        } else {
-            // Probes without side effects: the first solid cell settles it.
-            collide = self.solid(own, (col, rows[0]), 0.0)
-                || (rows[1] != rows[0] && self.solid(own, (col, rows[1]), 0.0))
-                || (rows[2] != rows[1] && self.solid(own, (col, rows[2]), 0.0))
-                || (s.avoid_cliffs
-                    && s.on_ground
-                    && !self.blocking(col, trunc_i32(y / 16.0 + 1.0), 1.0));
-        }
-        if collide {
-            s.x = if xa < 0.0 {
-                (cell(x - w) * 16 + s.width) as f32
-            } else {
-                (trunc_i32((x + w) / 16.0 + 1.0) * 16 - s.width - 1) as f32
-            };
-            s.xa = 0.0;
-            false
-        } else {
-            s.x += xa;
-            true
-        }
+        SideProbe { own, col, rows }
     }
 
-    fn body_move_y(&mut self, s: &mut Sprite, mut ya: f32) -> bool {
-        while ya > 8.0 {
-            if !self.body_move_y(s, 8.0) {
-                return false;
+    /// The original `isBlocking` of a sprite moving sideways at `row`.
+    #[inline(always)]
+    fn solid(&self, map: &Map, row: i32) -> bool {
+        (self.col, row) != self.own && map.blocking(self.col, row, 0.0)
+    }
+}
+
+/// Where a horizontal step of `xa` ends: blocked, the sprite stops flush against the
+/// cell; free, it moves on. Returns whether it moved.
+#[inline(always)]
+fn end_side_step(s: &mut Sprite, xa: f32, collide: bool) -> bool {
+    if collide {
+        let (x, w) = (s.x, s.width as f32);
+        s.x = if xa < 0.0 {
+            (cell(x - w) * 16 + s.width) as f32
+        } else {
+            (trunc_i32((x + w) / 16.0 + 1.0) * 16 - s.width - 1) as f32
+        };
+        s.xa = 0.0;
+        false
+    } else {
+        s.x += xa;
+        true
+    }
+}
+
+impl Map {
+    /// A sprite's horizontal `move(xa, 0)` (not a shell's, which bumps blocks). Red
+    /// koopas also stop at ledges.
+    fn move_x(&self, s: &mut Sprite, xa: f32) -> bool {
+        in_steps(xa, |xa| {
+            if xa == 0.0 {
+                return true;
             }
-            ya -= 8.0;
+            let p = SideProbe::new(s, xa);
+            // Probes without side effects: the first solid cell settles it.
+            let collide = p.solid(self, p.rows[0])
+                || (p.rows[1] != p.rows[0] && p.solid(self, p.rows[1]))
+                || (p.rows[2] != p.rows[1] && p.solid(self, p.rows[2]))
+                || (s.avoid_cliffs
+                    && s.on_ground
+                    && !self.blocking(p.col, trunc_i32(s.y / 16.0 + 1.0), 1.0));
+            end_side_step(s, xa, collide)
+        })
+    }
+
+    /// A sprite's vertical `move(0, ya)`; a zero move does nothing, as in the original.
+    fn move_y(&self, s: &mut Sprite, ya: f32) -> bool {
+        if ya == 0.0 {
+            return true;
         }
-        while ya < -8.0 {
-            if !self.body_move_y(s, -8.0) {
-                return false;
-            }
-            ya += 8.0;
-        }
+        in_steps(ya, |ya| self.step_y(s, ya))
+    }
+
+    #[inline(always)]
+    fn step_y(&self, s: &mut Sprite, ya: f32) -> bool {
         let (x, y) = (s.x, s.y);
         let own = (cell(x), cell(y));
+        let solid = |at: (i32, i32), ya: f32| at != own && self.blocking(at.0, at.1, ya);
         let w = s.width as f32;
         let (l, r) = (cell(x - w), cell(x + w));
         let collide = if ya > 0.0 {
             // Landing: the feet row counts only what blocks from every side, the row
             // below also jump-through tops.
             let (row, below) = (cell(y + ya), cell(y + ya + 1.0));
-            self.solid(own, (l, row), 0.0)
-                || (r != l && self.solid(own, (r, row), 0.0))
-                || self.solid(own, (l, below), ya)
-                || (r != l && self.solid(own, (r, below), ya))
+            solid((l, row), 0.0)
+                || (r != l && solid((r, row), 0.0))
+                || solid((l, below), ya)
+                || (r != l && solid((r, below), ya))
         } else {
             let row = cell(y + ya - s.height as f32);
             let m = own.0;
-            self.solid(own, (m, row), ya)
-                || (l != m && self.solid(own, (l, row), ya))
-                || (r != m && r != l && self.solid(own, (r, row), ya))
+            solid((m, row), ya)
+                || (l != m && solid((l, row), ya))
+                || (r != m && r != l && solid((r, row), ya))
         };
         if collide {
             if ya < 0.0 {
@@ -343,12 +355,69 @@ impl World {
             true
         }
     }
+}
 
-    /// The original `isBlocking` of a sprite: is the cell solid for a body moving with
-    /// vertical speed `ya`? `own` is the cell of its position, which never blocks it.
-    #[inline(always)]
-    fn solid(&self, own: (i32, i32), at: (i32, i32), ya: f32) -> bool {
-        at != own && self.blocking(at.0, at.1, ya)
+impl World {
+    /// The original `Sprite.tick()` of any sprite, in the list or just added.
+    pub(crate) fn sprite_move(&mut self, s: &mut Sprite, slot: Slot) {
+        if s.is_shell() {
+            tick_around(s, |s| self.shell_move(s, slot));
+        } else {
+            let mut around = Surroundings {
+                map: &self.map,
+                mario_x: self.mario.x,
+                fireballs_to_check: &mut self.fireballs_to_check,
+            };
+            around.sprite_move(s, slot);
+        }
+    }
+
+    fn shell_move(&mut self, s: &mut Sprite, slot: Slot) {
+        if s.carried {
+            self.shells_to_check.push(slot);
+            return;
+        }
+        if s.dead_time > 0 {
+            death_animation(s, true);
+            return;
+        }
+        if s.facing != 0 {
+            s.anim = s.anim.wrapping_add(1);
+        }
+        face_motion(s);
+        s.xa = s.facing as f32 * 11.0;
+        if s.facing != 0 {
+            self.shells_to_check.push(slot);
+        }
+        if !self.shell_move_x(s, s.xa) {
+            s.facing = -s.facing;
+        }
+        s.on_ground = false;
+        self.map.move_y(s, s.ya);
+        s.ya *= 0.85;
+        s.xa *= INERTIA;
+        if !s.on_ground {
+            s.ya += CREATURE_GRAVITY;
+        }
+    }
+
+    /// A shell's horizontal `move(xa, 0)`: it bumps the block at every probe that finds
+    /// one, as in the original, so a later probe sees what an earlier bump left.
+    fn shell_move_x(&mut self, s: &mut Sprite, xa: f32) -> bool {
+        in_steps(xa, |xa| {
+            if xa == 0.0 {
+                return true;
+            }
+            let p = SideProbe::new(s, xa);
+            let mut collide = false;
+            for row in p.rows {
+                if p.solid(&self.map, row) {
+                    collide = true;
+                    self.bump(p.col, row, true);
+                }
+            }
+            end_side_step(s, xa, collide)
+        })
     }
 
     /// The sprite's `collideCheck()` against Mario, after everything has moved.
@@ -689,15 +758,6 @@ impl World {
             self.sprites[j] = s;
         }
     }
-}
-
-fn bill_move(s: &mut Sprite) {
-    if s.dead_time > 0 {
-        World::death_animation(s, true);
-        return;
-    }
-    s.xa = s.facing as f32 * 4.0;
-    s.x += s.xa;
 }
 
 fn shell_die(s: &mut Sprite) {

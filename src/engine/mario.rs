@@ -312,7 +312,7 @@ impl World {
         self.mario_body_move(xa, 0.0);
         self.mario_body_move(0.0, ya);
 
-        let (level_w, level_h) = (self.width, self.height);
+        let (level_w, level_h) = (self.map.width, self.map.height);
         let (exit_x, exit_y) = self.level.exit();
         if self.mario.y > (level_h * CELL + CELL) as f32 {
             self.mario_die(DeathCause::Pit);

@@ -113,7 +113,7 @@ impl World {
 
     /// The scene grid. Cells outside the map, and columns past the exit, read 0.
     pub fn observe_scene(&self, columns: &mut [[i8; FIELD]; FIELD]) {
-        let w = self.width;
+        let w = self.map.width;
         let last_col = (self.level.exit().0).min(w - 1);
         let (mx, my) = (self.mario.map_x, self.mario.map_y);
         let y0 = my - EGO as i32;
@@ -121,7 +121,7 @@ impl World {
             *column = if x < 0 || x > last_col {
                 [0; FIELD]
             } else {
-                self.scene_column(x, y0)
+                self.map.scene_column(x, y0)
             };
         }
     }
@@ -198,8 +198,8 @@ impl World {
     /// The scene code of map cell (x, y) as the observation reports it: 0 outside the
     /// map and in columns past the exit.
     pub fn scene_code_at(&self, x: i32, y: i32) -> i8 {
-        let last_col = (self.level.exit().0).min(self.width - 1);
-        if x < 0 || x > last_col || y < 0 || y >= self.height {
+        let last_col = (self.level.exit().0).min(self.map.width - 1);
+        if x < 0 || x > last_col || y < 0 || y >= self.map.height {
             return 0;
         }
         self.tile(x, y).scene_code_z1()

@@ -195,6 +195,10 @@ impl Sprite {
         Sprite::base(id, kind, x, y)
     }
 
+    pub fn is_shell(&self) -> bool {
+        matches!(self.kind, SpriteKind::Shell { .. })
+    }
+
     /// Gone for the observation: killed and playing its death animation.
     pub fn is_dying(&self) -> bool {
         self.dead || self.dead_time > 0

@@ -7,6 +7,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use super::buttons::Buttons;
+use super::creatures::{Surroundings, flower_move};
 use super::events::{DeathCause, TickEvents, Totals};
 use super::level::{CELL, Level, trunc_i32};
 use super::mario::{Mario, Mode, Status};
@@ -67,15 +68,7 @@ pub(crate) struct TemplateState {
 #[derive(Clone, Debug)]
 pub struct World {
     pub(crate) level: Arc<Level>,
-    /// The map as play has changed it (coins taken, bricks broken, blocks spent),
-    /// column-major like the level's, with its size kept here for quick lookups.
-    pub(crate) tiles: Vec<Tile>,
-    /// The observation's scene code of each tile, kept beside the map: column by column,
-    /// each padded with a field's height of zeros above and below, so that a column of
-    /// the receptive field is one fixed-size copy.
-    pub(crate) scene_codes: Vec<i8>,
-    pub(crate) width: i32,
-    pub(crate) height: i32,
+    pub(crate) map: Map,
     /// Coins left in each multi-coin block, parallel to `level.block_coins()`.
     pub(crate) block_coins_left: Vec<u8>,
     pub(crate) templates: Vec<TemplateState>,
@@ -113,10 +106,7 @@ impl World {
         });
         let time_left = config.time_limit.min(i32::MAX as u32) as i32;
         World {
-            tiles: level.tiles().to_vec(),
-            scene_codes: padded_scene_codes(&level),
-            width: level.width() as i32,
-            height: height as i32,
+            map: Map::new(&level),
             block_coins_left: level.block_coins().iter().map(|b| b.coins).collect(),
             templates: vec![
                 TemplateState {
@@ -168,9 +158,7 @@ impl World {
         self.cull_sprites();
         self.tick_count += 1;
         self.spawn_in_view();
-        for i in (0..self.sprites.len()).rev() {
-            self.with_sprite(i, |w, s| w.sprite_move(s, Slot::Main(i)));
-        }
+        self.move_sprites();
         self.mario_tick();
         for i in (0..self.sprites.len()).rev() {
             if self.may_touch_mario(&self.sprites[i]) {
@@ -191,6 +179,24 @@ impl World {
         dx > -16.0 && dx < 16.0 && dy > -(s.height as f32) && dy < self.mario.height as f32
     }
 
+    /// Every sprite's `tick()`, in update order. Most sprites only need the map and
+    /// Mario's position and move in place; a shell can bump blocks, which changes the
+    /// world around it, so it is taken out of the list while it moves.
+    fn move_sprites(&mut self) {
+        for i in (0..self.sprites.len()).rev() {
+            if self.sprites[i].is_shell() {
+                self.with_sprite(i, |w, s| w.sprite_move(s, Slot::Main(i)));
+            } else {
+                let mut around = Surroundings {
+                    map: &self.map,
+                    mario_x: self.mario.x,
+                    fireballs_to_check: &mut self.fireballs_to_check,
+                };
+                around.sprite_move(&mut self.sprites[i], Slot::Main(i));
+            }
+        }
+    }
+
     /// Run `f` on sprite `i` taken out of the list, then put it back.
     #[inline]
     pub(crate) fn with_sprite(&mut self, i: usize, f: impl FnOnce(&mut World, &mut Sprite)) {
@@ -202,7 +208,7 @@ impl World {
     }
 
     fn update_camera(&mut self) {
-        let max = (self.width * CELL - VIEW_WIDTH) as f32;
+        let max = (self.map.width * CELL - VIEW_WIDTH) as f32;
         let mut cam = self.mario.x - 160.0;
         if cam < 0.0 {
             cam = 0.0;
@@ -289,7 +295,7 @@ impl World {
                 super::level::EnemyKind::Flower => {
                     let mut f = Sprite::flower(id, (cx + 15) as f32, (cy + 24) as f32);
                     for _ in 0..4 {
-                        self.flower_move(&mut f);
+                        flower_move(&mut f, self.mario.x);
                     }
                     f
                 }
@@ -363,43 +369,11 @@ impl World {
 
     #[inline(always)]
     pub(crate) fn tile(&self, x: i32, y: i32) -> Tile {
-        if y < 0 {
-            return Tile::Empty;
-        }
-        let x = x.clamp(0, self.width - 1);
-        let y = y.min(self.height - 1);
-        self.tiles[(x * self.height + y) as usize]
+        self.map.tile(x, y)
     }
 
     pub(crate) fn set_tile(&mut self, x: i32, y: i32, t: Tile) {
-        if x >= 0 && y >= 0 && x < self.width && y < self.height {
-            self.tiles[(x * self.height + y) as usize] = t;
-            let stride = self.height + 2 * FIELD as i32;
-            self.scene_codes[(x * stride + FIELD as i32 + y) as usize] = t.scene_code_z1();
-        }
-    }
-
-    /// The scene codes of column `x` (inside the map), rows `y0..y0 + FIELD`; rows off
-    /// the map read 0.
-    #[inline(always)]
-    pub(crate) fn scene_column(&self, x: i32, y0: i32) -> [i8; FIELD] {
-        let f = FIELD as i32;
-        let stride = self.height + 2 * f;
-        if y0 >= -f && y0 <= self.height {
-            let start = (x * stride + f + y0) as usize;
-            let mut column = [0; FIELD];
-            column.copy_from_slice(&self.scene_codes[start..start + FIELD]);
-            column
-        } else {
-            // Far above or below the map: nothing of it in view.
-            [0; FIELD]
-        }
-    }
-
-    /// Whether the cell blocks a body moving with vertical speed `ya`.
-    #[inline(always)]
-    pub(crate) fn blocking(&self, x: i32, y: i32, ya: f32) -> bool {
-        self.tile(x, y).blocks(ya)
+        self.map.set(x, y, t);
     }
 
     // ----- read access for observers, renderers and tests -----
@@ -486,7 +460,7 @@ impl World {
                     | (s.carried as u32) << 3,
             );
         }
-        for t in &self.tiles {
+        for t in &self.map.tiles {
             h.u32(*t as u32);
         }
         for c in &self.block_coins_left {
@@ -499,6 +473,73 @@ impl World {
         h.u32(self.tick_count as u32);
         h.u32(self.time_left as u32);
         h.0
+    }
+}
+
+/// The map as play has changed it (coins taken, bricks broken, blocks spent),
+/// column-major like the level's, with its size kept here for quick lookups.
+#[derive(Clone, Debug)]
+pub(crate) struct Map {
+    pub tiles: Vec<Tile>,
+    /// The observation's scene code of each tile, kept beside the map: column by column,
+    /// each padded with a field's height of zeros above and below, so that a column of
+    /// the receptive field is one fixed-size copy.
+    pub scene_codes: Vec<i8>,
+    pub width: i32,
+    pub height: i32,
+}
+
+impl Map {
+    fn new(level: &Level) -> Map {
+        Map {
+            tiles: level.tiles().to_vec(),
+            scene_codes: padded_scene_codes(level),
+            width: level.width() as i32,
+            height: level.height() as i32,
+        }
+    }
+
+    /// The tile at (x, y) with the edge rules of [`Level::tile`].
+    #[inline(always)]
+    pub fn tile(&self, x: i32, y: i32) -> Tile {
+        if y < 0 {
+            return Tile::Empty;
+        }
+        let x = x.clamp(0, self.width - 1);
+        let y = y.min(self.height - 1);
+        self.tiles[(x * self.height + y) as usize]
+    }
+
+    /// Whether the cell blocks a body moving with vertical speed `ya`.
+    #[inline(always)]
+    pub fn blocking(&self, x: i32, y: i32, ya: f32) -> bool {
+        self.tile(x, y).blocks(ya)
+    }
+
+    /// Writes outside the map change nothing.
+    pub fn set(&mut self, x: i32, y: i32, t: Tile) {
+        if x >= 0 && y >= 0 && x < self.width && y < self.height {
+            self.tiles[(x * self.height + y) as usize] = t;
+            let stride = self.height + 2 * FIELD as i32;
+            self.scene_codes[(x * stride + FIELD as i32 + y) as usize] = t.scene_code_z1();
+        }
+    }
+
+    /// The scene codes of column `x` (inside the map), rows `y0..y0 + FIELD`; rows off
+    /// the map read 0.
+    #[inline(always)]
+    pub fn scene_column(&self, x: i32, y0: i32) -> [i8; FIELD] {
+        let f = FIELD as i32;
+        let stride = self.height + 2 * f;
+        if y0 >= -f && y0 <= self.height {
+            let start = (x * stride + f + y0) as usize;
+            let mut column = [0; FIELD];
+            column.copy_from_slice(&self.scene_codes[start..start + FIELD]);
+            column
+        } else {
+            // Far above or below the map: nothing of it in view.
+            [0; FIELD]
+        }
     }
 }
 
