@@ -1,6 +1,8 @@
 //! A level as loaded: the tile map, what the blocks hold, where creatures wait to spawn,
 //! where Mario starts and where the exit is. A `World` plays on a copy of it.
 
+use std::ops::Range;
+
 use super::tile::Tile;
 
 /// Pixels per tile side.
@@ -415,18 +417,25 @@ impl Level {
         self.theme
     }
 
-    /// Which spawn points (as a range of [`Level::enemies`]) and which cannon barrels lie
-    /// in columns `x0..=x1`; both are sorted by column, then row.
-    pub(crate) fn spawners_in(&self, x0: i32, x1: i32) -> (std::ops::Range<usize>, &[(i32, i32)]) {
+    /// The columns `x0..=x1` that lie in the map.
+    pub(crate) fn columns_within(&self, x0: i32, x1: i32) -> Range<usize> {
         let last = self.width as i32 - 1;
         if x1 < 0 || x0 > last || x1 < x0 {
-            return (0..0, &[]);
+            return 0..0;
         }
-        let (a, b) = (x0.max(0) as usize, x1.min(last) as usize + 1);
-        let enemies = self.enemy_columns[a] as usize..self.enemy_columns[b] as usize;
-        let cannons =
-            &self.cannons[self.cannon_columns[a] as usize..self.cannon_columns[b] as usize];
-        (enemies, cannons)
+        x0.max(0) as usize..x1.min(last) as usize + 1
+    }
+
+    /// The spawn points in columns `columns` (of the map), as a range of
+    /// [`Level::enemies`]; they are sorted by column, then row.
+    pub(crate) fn enemies_in(&self, columns: Range<usize>) -> Range<usize> {
+        self.enemy_columns[columns.start] as usize..self.enemy_columns[columns.end] as usize
+    }
+
+    /// The cannon barrels in columns `columns` (of the map), sorted by column, then row.
+    pub(crate) fn cannons_in(&self, columns: Range<usize>) -> &[(i32, i32)] {
+        &self.cannons
+            [self.cannon_columns[columns.start] as usize..self.cannon_columns[columns.end] as usize]
     }
 
     /// How many coins the block at (x, y) yields (1 for anything but a multi-coin block).

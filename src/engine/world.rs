@@ -1,6 +1,7 @@
 //! The world: a level in play, Mario, the sprites, and the per-tick order of the
 //! original `LevelScene.tick()` (engine-facts §2, §4.7).
 
+use std::ops::Range;
 use std::sync::Arc;
 
 use rand::SeedableRng;
@@ -60,6 +61,8 @@ pub(crate) enum Slot {
 #[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
 pub(crate) struct TemplateState {
     pub dead: bool,
+    /// The last tick it was in the spawn window, written when it leaves the window:
+    /// while it is in there, that is every tick (see [`World::last_visible`]).
     pub last_visible: i32,
     pub live: bool,
 }
@@ -79,6 +82,8 @@ pub struct World {
     pub(crate) added: Vec<Sprite>,
     pub(crate) shells_to_check: Vec<Slot>,
     pub(crate) fireballs_to_check: Vec<Slot>,
+    /// The columns the last spawn pass covered (see [`World::spawn_in_view`]).
+    pub(crate) spawn_window: Range<usize>,
     /// The sprite taken out of the list while it moves, so that loops over the list skip it.
     pub(crate) current: Option<usize>,
     pub(crate) next_id: u32,
@@ -121,6 +126,7 @@ impl World {
             added: Vec::with_capacity(32),
             shells_to_check: Vec::with_capacity(8),
             fireballs_to_check: Vec::with_capacity(8),
+            spawn_window: 0..0,
             current: None,
             next_id: 0,
             tick_count: 0,
@@ -235,40 +241,47 @@ impl World {
     }
 
     /// Spawn creatures whose cells have just come into view, and fire cannons. The
-    /// original visits every cell of the window, column by column, top to bottom; only
-    /// cells holding a spawn point or a cannon do anything, so only those are visited here.
+    /// original visits every cell of the window, column by column, top to bottom, and a
+    /// spawn point spawns only if it was not in the window on the previous tick; so only
+    /// the columns that have just come into view can spawn, and of the rest only cannons
+    /// do anything. Both are visited here in the original's order.
     fn spawn_in_view(&mut self) {
         let x0 = trunc_i32(self.cam_x) / CELL - 1;
         let x1 = trunc_i32(self.cam_x + VIEW_WIDTH as f32) / CELL + 1;
         let level = Arc::clone(&self.level);
-        let (mut spawns, cannons) = level.spawners_in(x0, x1);
-        let mut cannons = cannons.iter().peekable();
+        let window = level.columns_within(x0, x1);
+        let previous = std::mem::replace(&mut self.spawn_window, window.clone());
+        // Spawn points leaving the window were last in it on the previous tick.
+        let (gone_left, gone_right) = outside(&previous, &window);
+        for t in level
+            .enemies_in(gone_left)
+            .chain(level.enemies_in(gone_right))
+        {
+            self.templates[t].last_visible = self.tick_count - 1;
+        }
+        let (new_left, new_right) = outside(&window, &previous);
+        let mut spawns = (level.enemies_in(new_left))
+            .chain(level.enemies_in(new_right))
+            .peekable();
+        let tick = self.tick_count;
+        let mut cannons = (level.cannons_in(window).iter())
+            .filter(|&&(x, _)| (tick - x * 2) % 100 == 0)
+            .peekable();
         loop {
-            let spawn = spawns.clone().next().map(|t| (t, level.enemies()[t]));
-            let spawn_first = match (spawn, cannons.peek()) {
-                (Some((_, e)), Some(&&c)) => (e.x, e.y) <= c,
-                (spawn, cannon) => {
-                    if spawn.is_none() && cannon.is_none() {
-                        break;
-                    }
-                    spawn.is_some()
+            let spawn_first = match (spawns.peek(), cannons.peek()) {
+                (None, None) => break,
+                (Some(&t), Some(&&cannon)) => {
+                    let e = level.enemies()[t];
+                    (e.x, e.y) < cannon
                 }
+                (spawn, _) => spawn.is_some(),
             };
-            if let (true, Some((t, e))) = (spawn_first, spawn) {
-                spawns.next();
-                let dir = self.direction_to_mario(e.x);
-                self.visit_template(t, dir);
-            } else if let Some(&(x, y)) = cannons.next() {
-                let dir = self.direction_to_mario(x);
-                if dir != 0 && (self.tick_count - x * 2) % 100 == 0 {
-                    let bill = Sprite::bullet_bill(
-                        self.new_id(),
-                        (x * CELL + 8 + dir * 8) as f32,
-                        (y * CELL + 15) as f32,
-                        dir,
-                    );
-                    self.add_sprite(bill);
+            if spawn_first {
+                if let Some(t) = spawns.next() {
+                    self.spawn_from(t);
                 }
+            } else if let Some(&(x, y)) = cannons.next() {
+                self.fire_cannon(x, y);
             }
         }
     }
@@ -285,34 +298,61 @@ impl World {
         }
     }
 
-    fn visit_template(&mut self, t: usize, dir: i32) {
+    /// A spawn point that has just come into view makes its creature, unless that one
+    /// is still about or was killed.
+    fn spawn_from(&mut self, t: usize) {
         let state = self.templates[t];
-        if state.last_visible != self.tick_count - 1 && !state.live && !state.dead {
-            let spawn = self.level.enemies()[t];
-            let id = self.new_id();
-            let (cx, cy) = (spawn.x * CELL, spawn.y * CELL);
-            let mut s = match spawn.kind {
-                super::level::EnemyKind::Flower => {
-                    let mut f = Sprite::flower(id, (cx + 15) as f32, (cy + 24) as f32);
-                    for _ in 0..4 {
-                        flower_move(&mut f, self.mario.x);
-                    }
-                    f
-                }
-                super::level::EnemyKind::WaveGoomba => Sprite::enemy(
-                    id,
-                    spawn.kind,
-                    (cx + 8) as f32,
-                    (cy + 15 - 3 * CELL) as f32,
-                    dir,
-                ),
-                kind => Sprite::enemy(id, kind, (cx + 8) as f32, (cy + 15) as f32, dir),
-            };
-            s.template = t as u16;
-            self.templates[t].live = true;
-            self.add_sprite(s);
+        if state.live || state.dead {
+            return;
         }
-        self.templates[t].last_visible = self.tick_count;
+        let spawn = self.level.enemies()[t];
+        let dir = self.direction_to_mario(spawn.x);
+        let id = self.new_id();
+        let (cx, cy) = (spawn.x * CELL, spawn.y * CELL);
+        let mut s = match spawn.kind {
+            super::level::EnemyKind::Flower => {
+                let mut f = Sprite::flower(id, (cx + 15) as f32, (cy + 24) as f32);
+                for _ in 0..4 {
+                    flower_move(&mut f, self.mario.x);
+                }
+                f
+            }
+            super::level::EnemyKind::WaveGoomba => Sprite::enemy(
+                id,
+                spawn.kind,
+                (cx + 8) as f32,
+                (cy + 15 - 3 * CELL) as f32,
+                dir,
+            ),
+            kind => Sprite::enemy(id, kind, (cx + 8) as f32, (cy + 15) as f32, dir),
+        };
+        s.template = t as u16;
+        self.templates[t].live = true;
+        self.add_sprite(s);
+    }
+
+    /// A cannon whose turn it is fires at Mario, unless he stands in front of it.
+    fn fire_cannon(&mut self, x: i32, y: i32) {
+        let dir = self.direction_to_mario(x);
+        if dir != 0 {
+            let bill = Sprite::bullet_bill(
+                self.new_id(),
+                (x * CELL + 8 + dir * 8) as f32,
+                (y * CELL + 15) as f32,
+                dir,
+            );
+            self.add_sprite(bill);
+        }
+    }
+
+    /// The last tick on which spawn point `t` was in the spawn window (−1 for never).
+    fn last_visible(&self, t: usize) -> i32 {
+        let x = self.level.enemies()[t].x as usize;
+        if self.spawn_window.contains(&x) {
+            self.tick_count
+        } else {
+            self.templates[t].last_visible
+        }
     }
 
     pub(crate) fn new_id(&mut self) -> u32 {
@@ -466,9 +506,9 @@ impl World {
         for c in &self.block_coins_left {
             h.u32(*c as u32);
         }
-        for t in &self.templates {
+        for (i, t) in self.templates.iter().enumerate() {
             h.u32(t.dead as u32 | (t.live as u32) << 1);
-            h.u32(t.last_visible as u32);
+            h.u32(self.last_visible(i) as u32);
         }
         h.u32(self.tick_count as u32);
         h.u32(self.time_left as u32);
@@ -541,6 +581,13 @@ impl Map {
             [0; FIELD]
         }
     }
+}
+
+/// The parts of `a` left and right of `b`.
+fn outside(a: &Range<usize>, b: &Range<usize>) -> (Range<usize>, Range<usize>) {
+    let left = a.start..b.start.clamp(a.start, a.end);
+    let right = b.end.clamp(a.start, a.end)..a.end;
+    (left, right)
 }
 
 /// Scene codes column by column, each column padded with `FIELD` zeros at both ends.
