@@ -369,13 +369,15 @@ impl World {
     }
 
     fn end_tick(&mut self) {
-        let templates = &mut self.templates;
-        self.sprites.retain(|s| {
-            if s.removed && s.template != NO_TEMPLATE {
-                templates[s.template as usize].live = false;
-            }
-            !s.removed
-        });
+        if self.sprites.iter().any(|s| s.removed) {
+            let templates = &mut self.templates;
+            self.sprites.retain(|s| {
+                if s.removed && s.template != NO_TEMPLATE {
+                    templates[s.template as usize].live = false;
+                }
+                !s.removed
+            });
+        }
         // Newcomers go to the front of the update order, in the order they were added.
         while let Some(mut s) = self.added.pop() {
             if s.removed {
