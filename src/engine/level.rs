@@ -432,10 +432,15 @@ impl Level {
         self.enemy_columns[columns.start] as usize..self.enemy_columns[columns.end] as usize
     }
 
-    /// The cannon barrels in columns `columns` (of the map), sorted by column, then row.
-    pub(crate) fn cannons_in(&self, columns: Range<usize>) -> &[(i32, i32)] {
+    /// The cannon barrels in columns `columns` (of the map), as a range of
+    /// [`Level::cannons`].
+    pub(crate) fn cannons_in(&self, columns: Range<usize>) -> Range<usize> {
+        self.cannon_columns[columns.start] as usize..self.cannon_columns[columns.end] as usize
+    }
+
+    /// The cannon barrels, sorted by column, then row.
+    pub(crate) fn cannons(&self) -> &[(i32, i32)] {
         &self.cannons
-            [self.cannon_columns[columns.start] as usize..self.cannon_columns[columns.end] as usize]
     }
 
     /// How many coins the block at (x, y) yields (1 for anything but a multi-coin block).

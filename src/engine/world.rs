@@ -248,40 +248,37 @@ impl World {
     fn spawn_in_view(&mut self) {
         let x0 = trunc_i32(self.cam_x) / CELL - 1;
         let x1 = trunc_i32(self.cam_x + VIEW_WIDTH as f32) / CELL + 1;
-        let level = Arc::clone(&self.level);
-        let window = level.columns_within(x0, x1);
+        let window = self.level.columns_within(x0, x1);
         let previous = std::mem::replace(&mut self.spawn_window, window.clone());
         // Spawn points leaving the window were last in it on the previous tick.
         let (gone_left, gone_right) = outside(&previous, &window);
-        for t in level
-            .enemies_in(gone_left)
-            .chain(level.enemies_in(gone_right))
-        {
+        for t in (self.level.enemies_in(gone_left)).chain(self.level.enemies_in(gone_right)) {
             self.templates[t].last_visible = self.tick_count - 1;
         }
+        // Indexes rather than borrows of the level (whose `Arc` is not cloned: that is
+        // two atomic operations a tick), so that spawning may change the world.
         let (new_left, new_right) = outside(&window, &previous);
-        let mut spawns = (level.enemies_in(new_left))
-            .chain(level.enemies_in(new_right))
+        let mut spawns = (self.level.enemies_in(new_left))
+            .chain(self.level.enemies_in(new_right))
             .peekable();
-        let tick = self.tick_count;
-        let mut cannons = (level.cannons_in(window).iter())
-            .filter(|&&(x, _)| (tick - x * 2) % 100 == 0)
-            .peekable();
+        let mut cannons = self.level.cannons_in(window).peekable();
         loop {
-            let spawn_first = match (spawns.peek(), cannons.peek()) {
-                (None, None) => break,
-                (Some(&t), Some(&&cannon)) => {
-                    let e = level.enemies()[t];
-                    (e.x, e.y) < cannon
-                }
-                (spawn, _) => spawn.is_some(),
+            let enemies = self.level.enemies();
+            let (x, y) = match cannons.peek() {
+                Some(&c) => self.level.cannons()[c],
+                None => (i32::MAX, i32::MAX),
             };
-            if spawn_first {
-                if let Some(t) = spawns.next() {
+            match spawns.peek() {
+                Some(&t) if (enemies[t].x, enemies[t].y) < (x, y) => {
+                    spawns.next();
                     self.spawn_from(t);
                 }
-            } else if let Some(&(x, y)) = cannons.next() {
-                self.fire_cannon(x, y);
+                _ if cannons.next().is_some() => {
+                    if (self.tick_count - x * 2) % 100 == 0 {
+                        self.fire_cannon(x, y);
+                    }
+                }
+                _ => break,
             }
         }
     }
