@@ -1,5 +1,7 @@
 //! Criterion benchmark of the terminal app: one frame of the Play screen at 200×60 on a
-//! `TestBackend` (layout, world view, HUD, key hints and the backend's diff).
+//! `TestBackend` (layout, world view, HUD, key hints and the backend's diff), and one of
+//! the Train screen at 120×40 while its workers train on every core (taking their
+//! reports, the agents' rows and the curves): the UI's cost per frame under load.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -9,6 +11,7 @@ use mario_pca::app::choice::PlayChoices;
 use mario_pca::app::input::InputMode;
 use mario_pca::app::{App, AppOptions};
 use mario_pca::engine::Mode;
+use mario_pca::experiment::Space;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
@@ -45,5 +48,31 @@ fn play_frame(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, play_frame);
+fn train_frame(c: &mut Criterion) {
+    let t0 = Instant::now();
+    let mut training = mario_pca::experiment::ExperimentConfig::default();
+    training.experiment.spaces = vec![Space::Pca(2), Space::Pca(4), Space::Full];
+    training.experiment.trials = 3;
+    training.experiment.episodes = 1_000_000;
+    let agents = tempfile::tempdir().unwrap();
+    let options = AppOptions {
+        training,
+        start_training: true,
+        agents_dir: agents.path().to_path_buf(),
+        ..AppOptions::default()
+    };
+    let mut app = App::new(&options, InputMode::Exact, t0);
+    app.set_size(120, 40);
+    let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
+    c.bench_function("train_frame_120x40", |b| {
+        b.iter(|| {
+            app.update(Instant::now());
+            terminal
+                .draw(|f| f.render_widget(black_box(&app), f.area()))
+                .unwrap();
+        })
+    });
+}
+
+criterion_group!(benches, play_frame, train_frame);
 criterion_main!(benches);

@@ -1,10 +1,13 @@
 //! Every screen drawn on a `TestBackend` at 100×32 (insta snapshots of the characters),
 //! and the world view's colours checked cell by cell.
 
+mod app_support;
+
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
+use app_support::play_for;
 use mario_pca::app::choice::{LevelChoice, PlayChoices};
 use mario_pca::app::input::InputMode;
 use mario_pca::app::theme::{colors, palette};
@@ -60,17 +63,6 @@ fn release(app: &mut App, code: KeyCode, now: Instant) {
         KeyEvent::new_with_kind(code, KeyModifiers::NONE, KeyEventKind::Release),
         now,
     );
-}
-
-/// Play `ticks` ticks of real time, one wake-up per tick.
-fn play_for(app: &mut App, t0: Instant, ticks: u32) -> Instant {
-    let tick = Duration::from_secs_f64(1.0 / 24.0);
-    let mut now = t0;
-    for _ in 0..ticks {
-        now += tick;
-        app.update(now);
-    }
-    now
 }
 
 fn seed_one() -> PlayChoices {

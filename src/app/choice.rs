@@ -4,6 +4,8 @@ use std::path::{Path, PathBuf};
 
 use crate::engine::generator::{GenParams, generate};
 use crate::engine::{Level, Mode, Theme, level_text};
+use crate::learn::env::{Env, EpisodeConfig, EpisodeSpec, LevelSource};
+use crate::learn::features::Features;
 
 use super::clock::NORMAL_SPEED;
 
@@ -79,6 +81,34 @@ pub struct PlayChoices {
     pub speed: usize,
 }
 
+impl PlayChoices {
+    /// An environment at the start of this level and mode, with `base`'s other
+    /// settings (time limit, reward weights); and the features there.
+    pub fn start(&self, base: &EpisodeConfig) -> Result<(Env, Features), String> {
+        let config = EpisodeConfig {
+            modes: vec![self.mode],
+            level_file: match &self.level {
+                LevelChoice::File(path) => Some(path.clone()),
+                LevelChoice::Generated(_) => None,
+            },
+            ..base.clone()
+        };
+        let time_limit = config.time_limit;
+        let mut env = Env::new(config).map_err(|e| e.to_string())?;
+        let spec = match &self.level {
+            LevelChoice::Generated(p) => EpisodeSpec {
+                level: LevelSource::Generated(*p),
+                mode: self.mode,
+                time_limit,
+            },
+            // The file, loaded once by the environment.
+            LevelChoice::File(_) => env.spec().clone(),
+        };
+        let (features, _) = env.reset_to(spec).map_err(|e| e.to_string())?;
+        Ok((env, features))
+    }
+}
+
 impl Default for PlayChoices {
     fn default() -> Self {
         PlayChoices {
@@ -91,11 +121,17 @@ impl Default for PlayChoices {
 
 /// The level files in `dir` (`*.txt`), sorted by name; none if it cannot be read.
 pub fn level_files(dir: &Path) -> Vec<PathBuf> {
+    files_in(dir, "txt")
+}
+
+/// The files in `dir` whose names end in `.extension`, sorted by name; none if it
+/// cannot be read.
+pub fn files_in(dir: &Path, extension: &str) -> Vec<PathBuf> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
         .map(|entries| {
             entries
                 .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| p.extension().is_some_and(|x| x == "txt"))
+                .filter(|p| p.extension().is_some_and(|x| x == extension))
                 .collect()
         })
         .unwrap_or_default();

@@ -4,13 +4,18 @@
 //! Screens ask for changes through [`screens::Action`]; the app owns what outlives a
 //! screen: the remembered choices, the input mode, the terminal size, the key list.
 
+pub mod agent_files;
+pub mod background;
 pub mod choice;
 pub mod clock;
 pub mod demo_file;
+pub mod demo_sources;
+pub mod greedy_run;
 pub mod input;
 pub mod screens;
 pub mod terminal;
 pub mod theme;
+pub mod train_stats;
 pub mod widgets;
 
 use std::io;
@@ -32,11 +37,17 @@ use screens::Action;
 use screens::help::{self, Help};
 use screens::levels::{self, LevelsState};
 use screens::menu::{self, MenuState};
+use screens::pca::{self, PcaChoices, PcaState};
 use screens::play::{self, PlayState};
 use screens::setup::{self, SetupState};
+use screens::train::{self, TrainState};
+use screens::watch::{self, WatchState};
 use terminal::{InputChoice, Session};
 use theme::THEME;
 use widgets::key_hints::{Hint, KeyHints};
+
+use crate::experiment::ExperimentConfig;
+use crate::experiment::live::cores;
 
 /// How the app starts.
 #[derive(Clone, Debug)]
@@ -48,6 +59,17 @@ pub struct AppOptions {
     pub play: Option<PlayChoices>,
     /// Where demonstrations are saved.
     pub demos_dir: PathBuf,
+    /// Where PCA bases are saved.
+    pub pca_dir: PathBuf,
+    /// Where trained agents are saved.
+    pub agents_dir: PathBuf,
+    /// The Train screen's settings; with `start_training`, open on it and start.
+    pub training: ExperimentConfig,
+    pub start_training: bool,
+    /// Training's worker threads.
+    pub threads: usize,
+    /// Open straight on the Watch screen: this saved agent on this level.
+    pub watch: Option<(PathBuf, PlayChoices)>,
 }
 
 impl Default for AppOptions {
@@ -57,6 +79,12 @@ impl Default for AppOptions {
             levels_dir: PathBuf::from("levels"),
             play: None,
             demos_dir: PathBuf::from(demo_file::DEMOS_DIR),
+            pca_dir: PathBuf::from(pca::PCA_DIR),
+            agents_dir: PathBuf::from(train::AGENTS_DIR),
+            training: train::default_session(),
+            start_training: false,
+            threads: cores(),
+            watch: None,
         }
     }
 }
@@ -67,6 +95,10 @@ pub enum Screen {
     Setup(SetupState),
     Levels(LevelsState),
     Play(Box<PlayState>),
+    Pca(Box<PcaState>),
+    /// The app keeps the Train screen's state, which trains on behind other screens.
+    Train,
+    Watch(Box<WatchState>),
 }
 
 impl Screen {
@@ -76,15 +108,9 @@ impl Screen {
             Screen::Setup(_) => "play set-up",
             Screen::Levels(_) => "levels",
             Screen::Play(_) => "play",
-        }
-    }
-
-    fn hints(&self) -> &'static [Hint] {
-        match self {
-            Screen::Menu(_) => menu::HINTS,
-            Screen::Setup(_) => setup::HINTS,
-            Screen::Levels(_) => levels::HINTS,
-            Screen::Play(p) => p.hints(),
+            Screen::Pca(_) => "PCA",
+            Screen::Train => "train",
+            Screen::Watch(_) => "watch",
         }
     }
 
@@ -94,6 +120,9 @@ impl Screen {
             Screen::Setup(_) => setup::KEYS,
             Screen::Levels(_) => levels::KEYS,
             Screen::Play(_) => play::KEYS,
+            Screen::Pca(_) => pca::KEYS,
+            Screen::Train => train::KEYS,
+            Screen::Watch(_) => watch::KEYS,
         }
     }
 
@@ -103,6 +132,9 @@ impl Screen {
             Screen::Setup(_) => setup::MIN_SIZE,
             Screen::Levels(_) => levels::MIN_SIZE,
             Screen::Play(_) => play::MIN_SIZE,
+            Screen::Pca(_) => pca::MIN_SIZE,
+            Screen::Train => train::MIN_SIZE,
+            Screen::Watch(_) => watch::MIN_SIZE,
         }
     }
 }
@@ -111,34 +143,76 @@ pub struct App {
     pub screen: Screen,
     /// The last choices made, offered again by the next play.
     pub choices: PlayChoices,
+    /// The demonstrations and scaling PCA is fitted on, and the k picked.
+    pub pca: PcaChoices,
+    /// The Train screen, kept while others are shown.
+    pub train: TrainState,
+    /// The level and mode agents were last watched on.
+    pub watch_choices: PlayChoices,
     input: InputMode,
     levels_dir: PathBuf,
     demos_dir: PathBuf,
+    pca_dir: PathBuf,
+    agents_dir: PathBuf,
     help: bool,
     quit: bool,
     size: (u16, u16),
+    /// What to print once the terminal is restored (agents saved on quitting).
+    farewell: Vec<String>,
 }
 
 /// How long the loop sleeps when nothing moves on its own.
 const IDLE: Duration = Duration::from_millis(250);
+/// How often the screen is drawn while work goes on in the background (25 a second).
+const FRAME: Duration = Duration::from_millis(40);
 
 impl App {
     pub fn new(options: &AppOptions, input: InputMode, now: Instant) -> App {
         let choices = options.play.clone().unwrap_or_default();
+        let pca = PcaChoices::from_config(&options.training.pca);
         let mut app = App {
             screen: Screen::Menu(MenuState::new(choices.clone())),
             choices: choices.clone(),
+            pca,
+            train: TrainState::new(
+                options.training.clone(),
+                &options.agents_dir,
+                options.threads,
+            ),
+            watch_choices: options
+                .watch
+                .as_ref()
+                .map_or_else(PlayChoices::default, |(_, c)| c.clone()),
             input,
             levels_dir: options.levels_dir.clone(),
             demos_dir: options.demos_dir.clone(),
+            pca_dir: options.pca_dir.clone(),
+            agents_dir: options.agents_dir.clone(),
             help: false,
             quit: false,
             size: (80, 24),
+            farewell: Vec::new(),
         };
         if options.play.is_some() {
             app.apply(Action::Play(choices), now);
+        } else if let Some((agent, choices)) = &options.watch {
+            app.apply(
+                Action::Watch {
+                    agent: agent.clone(),
+                    choices: choices.clone(),
+                },
+                now,
+            );
+        } else if options.start_training {
+            app.apply(Action::OpenTrain, now);
+            app.train.start(now);
         }
         app
+    }
+
+    /// What to print once the terminal is restored.
+    pub fn farewell(&self) -> &[String] {
+        &self.farewell
     }
 
     pub fn quitting(&self) -> bool {
@@ -199,21 +273,24 @@ impl App {
             Screen::Menu(m) => m.on_key(key),
             Screen::Setup(s) => s.on_key(key),
             Screen::Levels(l) => l.on_key(key),
+            Screen::Pca(p) => p.on_key(key),
+            Screen::Train => self.train.on_key(key, now),
+            Screen::Watch(w) => w.on_key(key, now),
         };
         self.apply(action, now);
     }
 
     fn apply(&mut self, action: Action, now: Instant) {
+        if action != Action::None {
+            self.leave();
+        }
         match action {
             Action::None => {}
             Action::Quit => {
-                self.leave_play();
+                self.farewell = self.train.shutdown();
                 self.quit = true;
             }
-            Action::Back => {
-                self.leave_play();
-                self.screen = Screen::Menu(MenuState::new(self.choices.clone()));
-            }
+            Action::Back => self.screen = Screen::Menu(self.menu()),
             Action::OpenLevels => {
                 self.screen =
                     Screen::Levels(LevelsState::new(&self.levels_dir, self.choices.clone()))
@@ -230,34 +307,102 @@ impl App {
                     }
                 }
             }
-        }
-    }
-
-    /// End the episode in play, if any, and remember the choices it ended with.
-    fn leave_play(&mut self) {
-        if let Screen::Play(p) = &mut self.screen {
-            p.stop();
-            self.choices = p.choices.clone();
-        }
-    }
-
-    /// Play the ticks that are due, unless the game cannot be seen.
-    pub fn update(&mut self, now: Instant) {
-        let visible = !self.help && self.fits(self.size);
-        if let Screen::Play(p) = &mut self.screen {
-            if visible {
-                p.advance(now);
-            } else {
-                p.hold_clock(now);
+            Action::OpenPca => {
+                self.screen = Screen::Pca(Box::new(PcaState::new(
+                    &self.demos_dir,
+                    &self.pca_dir,
+                    self.pca.clone(),
+                )))
+            }
+            Action::OpenTrain => {
+                if !self.train.active() {
+                    self.train.use_pca(&self.pca);
+                }
+                self.screen = Screen::Train;
+            }
+            Action::OpenWatch => {
+                self.screen = Screen::Watch(Box::new(WatchState::new(&self.agents_dir)))
+            }
+            Action::ChooseWatchLevel(agent) => {
+                self.screen =
+                    Screen::Setup(SetupState::for_watch(self.watch_choices.clone(), agent))
+            }
+            Action::Watch { agent, choices } => {
+                self.watch_choices = choices.clone();
+                self.screen = Screen::Watch(Box::new(WatchState::watching(
+                    &self.agents_dir,
+                    agent,
+                    choices,
+                    now,
+                )));
             }
         }
     }
 
-    /// How long the loop may wait for a key.
+    /// The menu, with how the training behind it is going.
+    fn menu(&self) -> MenuState {
+        MenuState {
+            training: self.train.status(),
+            ..MenuState::new(self.choices.clone())
+        }
+    }
+
+    /// Before another screen replaces this one: end the episode in play, if any, and
+    /// remember the choices this screen ends with.
+    fn leave(&mut self) {
+        match &mut self.screen {
+            Screen::Play(p) => {
+                p.stop();
+                self.choices = p.choices.clone();
+            }
+            Screen::Pca(p) => self.pca = p.choices.clone(),
+            _ => {}
+        }
+    }
+
+    /// Take what the background has done (training, files) and play the ticks that are
+    /// due, unless the game cannot be seen.
+    pub fn update(&mut self, now: Instant) {
+        let visible = !self.help && self.fits(self.size);
+        self.train.update(now);
+        match &mut self.screen {
+            Screen::Play(p) if visible => p.advance(now),
+            Screen::Play(p) => p.hold_clock(now),
+            Screen::Watch(w) if visible => w.update(now),
+            Screen::Watch(w) => w.hold_clock(now),
+            Screen::Pca(p) => p.update(),
+            Screen::Menu(m) => m.training = self.train.status(),
+            _ => {}
+        }
+    }
+
+    /// How long the loop may wait for a key: until the next tick in play, a frame
+    /// while work goes on in the background, else a while.
     pub fn timeout(&self, now: Instant) -> Duration {
+        let ticking = match &self.screen {
+            Screen::Play(p) if !self.help => p.timeout(now),
+            Screen::Watch(w) if !self.help => w.timeout(now),
+            _ => None,
+        };
+        let background = self.train.active()
+            || match &self.screen {
+                Screen::Pca(p) => p.busy(),
+                Screen::Watch(w) => w.busy(),
+                _ => false,
+            };
+        let idle = if background { FRAME } else { IDLE };
+        ticking.map_or(idle, |t| t.min(idle))
+    }
+
+    fn hints(&self) -> &'static [Hint] {
         match &self.screen {
-            Screen::Play(p) if !self.help => p.timeout(now).unwrap_or(IDLE),
-            _ => IDLE,
+            Screen::Menu(_) => menu::HINTS,
+            Screen::Setup(s) => s.hints(),
+            Screen::Levels(_) => levels::HINTS,
+            Screen::Play(p) => p.hints(),
+            Screen::Pca(_) => pca::HINTS,
+            Screen::Train => self.train.hints(),
+            Screen::Watch(w) => w.hints(),
         }
     }
 
@@ -289,7 +434,16 @@ impl App {
 pub fn run(options: &AppOptions) -> anyhow::Result<()> {
     let mut session = Session::start(options.input)?;
     let mut app = App::new(options, session.input, Instant::now());
-    app.run(&mut session.terminal)?;
+    let result = app.run(&mut session.terminal);
+    if result.is_err() {
+        // The workers stop with the app; save what they trained first.
+        app.farewell = app.train.shutdown();
+    }
+    drop(session);
+    for line in app.farewell() {
+        println!("{line}");
+    }
+    result?;
     Ok(())
 }
 
@@ -301,11 +455,16 @@ impl Widget for &App {
         ]));
         if !self.fits((area.width, area.height)) {
             let (w, h) = self.screen.min_size();
+            // Play and Watch hold their clocks; training goes on.
+            let waits = match self.screen {
+                Screen::Play(_) | Screen::Watch(_) => " (the game waits)",
+                _ => "",
+            };
             Paragraph::new(vec![
                 Line::styled("The terminal is too small for this screen.", THEME.error),
                 Line::styled(
                     format!(
-                        "It needs {w}×{}; it is {}×{}. Make it larger (the game waits).",
+                        "It needs {w}×{}; it is {}×{}. Make it larger{waits}.",
                         h + 1,
                         area.width,
                         area.height
@@ -323,6 +482,9 @@ impl Widget for &App {
             Screen::Setup(s) => s.render(body, buf),
             Screen::Levels(s) => s.render(body, buf),
             Screen::Play(s) => s.as_ref().render(body, buf),
+            Screen::Pca(s) => s.as_ref().render(body, buf),
+            Screen::Train => self.train.render(body, buf),
+            Screen::Watch(s) => s.as_ref().render(body, buf),
         }
         if self.help {
             Help {
@@ -332,7 +494,7 @@ impl Widget for &App {
             .render(body, buf);
             KeyHints(help::HINTS).render(bar, buf);
         } else {
-            KeyHints(self.screen.hints()).render(bar, buf);
+            KeyHints(self.hints()).render(bar, buf);
         }
     }
 }

@@ -15,16 +15,29 @@ use crate::app::widgets::key_hints::Hint;
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum Entry {
     Play,
+    Pca,
+    Train,
+    Watch,
     Levels,
     Quit,
 }
 
 impl Entry {
-    pub const ALL: [Entry; 3] = [Entry::Play, Entry::Levels, Entry::Quit];
+    pub const ALL: [Entry; 6] = [
+        Entry::Play,
+        Entry::Pca,
+        Entry::Train,
+        Entry::Watch,
+        Entry::Levels,
+        Entry::Quit,
+    ];
 
     fn name(self) -> &'static str {
         match self {
             Entry::Play => "Play",
+            Entry::Pca => "PCA",
+            Entry::Train => "Train",
+            Entry::Watch => "Watch",
             Entry::Levels => "Levels",
             Entry::Quit => "Quit",
         }
@@ -33,6 +46,9 @@ impl Entry {
     fn about(self) -> &'static str {
         match self {
             Entry::Play => "play a level and record a demonstration",
+            Entry::Pca => "fit PCA on demonstrations: variance, loadings, k",
+            Entry::Train => "train Q(λ) agents at several k, with live curves",
+            Entry::Watch => "watch a saved agent play, seeing what it sees",
             Entry::Levels => "browse the level files and generated presets",
             Entry::Quit => "leave mario-pca",
         }
@@ -44,6 +60,8 @@ pub struct MenuState {
     pub selected: usize,
     /// The app's remembered choices, shown as what Play starts from.
     pub choices: PlayChoices,
+    /// How the training behind the menu is going, if one is.
+    pub training: Option<String>,
 }
 
 pub const HINTS: &[Hint] = &[
@@ -56,17 +74,18 @@ pub const HINTS: &[Hint] = &[
 pub const KEYS: &[Hint] = &[
     ("↑ ↓ / K J", "choose an entry"),
     ("Enter", "open it"),
-    ("P L", "open Play, Levels"),
+    ("P C T W L", "open Play, PCA, Train, Watch, Levels"),
     ("Q Esc", "quit"),
 ];
 
-pub const MIN_SIZE: (u16, u16) = (40, 12);
+pub const MIN_SIZE: (u16, u16) = (56, 20);
 
 impl MenuState {
     pub fn new(choices: PlayChoices) -> MenuState {
         MenuState {
             selected: 0,
             choices,
+            training: None,
         }
     }
 
@@ -77,6 +96,9 @@ impl MenuState {
             KeyCode::Down | KeyCode::Char('j') => self.selected = (self.selected + 1) % n,
             KeyCode::Enter => return self.open(Entry::ALL[self.selected]),
             KeyCode::Char('p') => return self.open(Entry::Play),
+            KeyCode::Char('c') => return self.open(Entry::Pca),
+            KeyCode::Char('t') => return self.open(Entry::Train),
+            KeyCode::Char('w') => return self.open(Entry::Watch),
             KeyCode::Char('l') => return self.open(Entry::Levels),
             KeyCode::Char('q') | KeyCode::Esc => return Action::Quit,
             _ => {}
@@ -87,6 +109,9 @@ impl MenuState {
     fn open(&self, entry: Entry) -> Action {
         match entry {
             Entry::Play => Action::OpenSetup(self.choices.clone()),
+            Entry::Pca => Action::OpenPca,
+            Entry::Train => Action::OpenTrain,
+            Entry::Watch => Action::OpenWatch,
             Entry::Levels => Action::OpenLevels,
             Entry::Quit => Action::Quit,
         }
@@ -123,12 +148,14 @@ impl Widget for &MenuState {
             lines.push(Line::styled(entry.about(), THEME.dim).centered());
         }
         Paragraph::new(lines).render(entries, buf);
-        Paragraph::new(Line::from(vec![
+        let mut lines = vec![Line::from(vec![
             Span::styled("next play: ", THEME.dim),
             Span::styled(self.choices.level.label(), THEME.text),
             Span::styled(format!(", {} Mario", self.choices.mode.name()), THEME.text),
-        ]))
-        .centered()
-        .render(last, buf);
+        ])];
+        if let Some(training) = &self.training {
+            lines.push(Line::styled(training.as_str(), THEME.good));
+        }
+        Paragraph::new(lines).centered().render(last, buf);
     }
 }

@@ -3,8 +3,14 @@
 pub mod help;
 pub mod levels;
 pub mod menu;
+pub mod pca;
 pub mod play;
 pub mod setup;
+pub mod train;
+mod train_view;
+pub mod watch;
+
+use std::path::PathBuf;
 
 use crate::app::choice::PlayChoices;
 
@@ -19,4 +25,15 @@ pub enum Action {
     /// Set up a play, starting from these choices.
     OpenSetup(PlayChoices),
     Play(PlayChoices),
+    OpenPca,
+    OpenTrain,
+    /// The list of saved agents.
+    OpenWatch,
+    /// Choose a level for the agent saved in this file.
+    ChooseWatchLevel(PathBuf),
+    /// Watch the agent saved in `agent` play a level.
+    Watch {
+        agent: PathBuf,
+        choices: PlayChoices,
+    },
 }

@@ -22,7 +22,7 @@ use crate::app::widgets::world_view::WorldView;
 use crate::engine::world::TICKS_PER_SECOND as GAME_TICKS_PER_SECOND;
 use crate::engine::{DeathCause, Status};
 use crate::learn::demo::{self, Demo, DemoEpisode, Recorder};
-use crate::learn::env::{Env, EpisodeConfig, EpisodeSpec, Info, LevelSource};
+use crate::learn::env::{Env, EpisodeConfig, Info};
 
 /// How an episode ended.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -34,7 +34,16 @@ pub enum Ending {
 }
 
 impl Ending {
-    fn headline(self) -> &'static str {
+    /// How an episode that is over ended.
+    pub fn of(info: &Info) -> Ending {
+        match info.death {
+            _ if info.won => Ending::Won,
+            Some(cause) => Ending::Died(cause),
+            None => Ending::Stopped,
+        }
+    }
+
+    pub fn headline(self) -> &'static str {
         match self {
             Ending::Won => "Level complete!",
             Ending::Died(DeathCause::Enemy) => "Mario was hit",
@@ -108,23 +117,7 @@ impl PlayState {
         demos_dir: &Path,
         now: Instant,
     ) -> Result<PlayState, String> {
-        let mut config = EpisodeConfig {
-            modes: vec![choices.mode],
-            ..EpisodeConfig::default()
-        };
-        if let crate::app::choice::LevelChoice::File(path) = &choices.level {
-            config.level_file = Some(path.clone());
-        }
-        let time_limit = config.time_limit;
-        let mut env = Env::new(config).map_err(|e| e.to_string())?;
-        if let crate::app::choice::LevelChoice::Generated(p) = &choices.level {
-            let spec = EpisodeSpec {
-                level: LevelSource::Generated(*p),
-                mode: choices.mode,
-                time_limit,
-            };
-            env.reset_to(spec).map_err(|e| e.to_string())?;
-        }
+        let (env, _) = choices.start(&EpisodeConfig::default())?;
         let spec = env.spec().clone();
         let demo_path = demo_path(
             demos_dir,
@@ -200,12 +193,7 @@ impl PlayState {
         let step = self.env.step_buttons(buttons);
         self.recorder.record(buttons, step.features);
         if step.done() {
-            let ending = match step.info.death {
-                _ if step.info.won => Ending::Won,
-                Some(cause) => Ending::Died(cause),
-                None => Ending::Stopped,
-            };
-            self.end_episode(ending);
+            self.end_episode(Ending::of(&step.info));
         }
     }
 

@@ -42,6 +42,9 @@ pub struct SetupState {
     preview: Result<Level, String>,
     /// Why the last start failed.
     pub error: Option<String>,
+    /// The saved agent to watch on the level, for the Watch screen's set-up; `None`
+    /// to play it.
+    pub watch: Option<PathBuf>,
 }
 
 pub const HINTS: &[Hint] = &[
@@ -50,6 +53,14 @@ pub const HINTS: &[Hint] = &[
     ("Enter", "play"),
     ("?", "keys"),
     ("Esc", "back"),
+];
+
+pub const WATCH_HINTS: &[Hint] = &[
+    ("↑↓", "field"),
+    ("←→", "change"),
+    ("Enter", "watch"),
+    ("?", "keys"),
+    ("Esc", "agents"),
 ];
 
 pub const KEYS: &[Hint] = &[
@@ -77,9 +88,26 @@ impl SetupState {
             focus: Field::Start,
             preview: Err(String::new()),
             error: None,
+            watch: None,
         };
         s.refresh();
         s
+    }
+
+    /// The same form, for watching the agent saved in `agent` play the level.
+    pub fn for_watch(choices: PlayChoices, agent: PathBuf) -> SetupState {
+        SetupState {
+            watch: Some(agent),
+            ..SetupState::new(choices)
+        }
+    }
+
+    pub fn hints(&self) -> &'static [Hint] {
+        if self.watch.is_some() {
+            WATCH_HINTS
+        } else {
+            HINTS
+        }
     }
 
     fn fields(&self) -> &'static [Field] {
@@ -120,8 +148,17 @@ impl SetupState {
         let fields = self.fields();
         let at = fields.iter().position(|f| *f == self.focus).unwrap_or(0);
         match key.code {
+            KeyCode::Esc if self.watch.is_some() => return Action::OpenWatch,
             KeyCode::Esc => return Action::Back,
-            KeyCode::Enter => return Action::Play(self.choices.clone()),
+            KeyCode::Enter => {
+                return match &self.watch {
+                    Some(agent) => Action::Watch {
+                        agent: agent.clone(),
+                        choices: self.choices.clone(),
+                    },
+                    None => Action::Play(self.choices.clone()),
+                };
+            }
             KeyCode::Up | KeyCode::BackTab => {
                 self.focus = fields[(at + fields.len() - 1) % fields.len()]
             }
@@ -228,9 +265,16 @@ fn field_name(field: Field) -> &'static str {
 
 impl Widget for &SetupState {
     fn render(self, area: Rect, buf: &mut Buffer) {
+        let title = match &self.watch {
+            Some(agent) => format!(
+                " Watch {}: choose a level ",
+                agent.file_name().unwrap_or_default().to_string_lossy()
+            ),
+            None => " Play: set up ".to_string(),
+        };
         let block = Block::bordered()
             .border_style(THEME.border)
-            .title(Span::styled(" Play: set up ", THEME.title));
+            .title(Span::styled(title, THEME.title));
         let inner = block.inner(area);
         block.render(area, buf);
         let fields = self.fields();
@@ -257,8 +301,12 @@ impl Widget for &SetupState {
                 } else {
                     self.value(f)
                 };
+                let name = match f {
+                    Field::Start if self.watch.is_some() => "watch",
+                    f => field_name(f),
+                };
                 Line::from(vec![
-                    Span::styled(format!("{:>12}  ", field_name(f)), THEME.dim),
+                    Span::styled(format!("{name:>12}  "), THEME.dim),
                     Span::styled(format!(" {value} "), style),
                 ])
             })

@@ -25,25 +25,38 @@ pub struct Hud<'a> {
     pub paused: bool,
 }
 
+/// The episode so far, as the HUD's first line starts: reward, coins, game-seconds
+/// left, Mario's mode and x.
+pub fn episode_spans(
+    reward: f64,
+    coins: u32,
+    time_left: Option<u32>,
+    mode: Mode,
+    x: f32,
+) -> Vec<Span<'static>> {
+    let time = time_left.map_or_else(|| "∞".to_string(), |t| t.to_string());
+    vec![
+        Span::styled(" reward ", THEME.dim),
+        Span::styled(format!("{reward:<6}"), THEME.text),
+        Span::styled(" coins ", THEME.dim),
+        Span::styled(format!("{coins:<3}"), THEME.text),
+        Span::styled(" time ", THEME.dim),
+        Span::styled(format!("{time:<4}"), THEME.text),
+        Span::styled(" mode ", THEME.dim),
+        Span::styled(format!("{:<6}", mode.name()), THEME.text),
+        Span::styled(" x ", THEME.dim),
+        Span::styled(format!("{:<6}", x.round() as i32), THEME.text),
+    ]
+}
+
 impl Widget for Hud<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let [first, second] = area.layout(&ratatui::layout::Layout::vertical([1, 1]));
-        let time = self
-            .time_left
-            .map_or_else(|| "∞".to_string(), |t| t.to_string());
-        let mut stats = vec![
-            Span::styled(" reward ", THEME.dim),
-            Span::styled(format!("{:<6}", self.reward), THEME.text),
-            Span::styled(" coins ", THEME.dim),
-            Span::styled(format!("{:<3}", self.coins), THEME.text),
-            Span::styled(" time ", THEME.dim),
-            Span::styled(format!("{time:<4}"), THEME.text),
-            Span::styled(" mode ", THEME.dim),
-            Span::styled(format!("{:<6}", self.mode.name()), THEME.text),
-            Span::styled(" x ", THEME.dim),
-            Span::styled(format!("{:<6}", self.x.round() as i32), THEME.text),
-            Span::styled(format!(" ● REC {} states ", self.recorded), THEME.recording),
-        ];
+        let mut stats = episode_spans(self.reward, self.coins, self.time_left, self.mode, self.x);
+        stats.push(Span::styled(
+            format!(" ● REC {} states ", self.recorded),
+            THEME.recording,
+        ));
         if self.paused {
             stats.push(Span::styled(" PAUSED ", THEME.paused));
         }

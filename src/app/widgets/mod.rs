@@ -1,7 +1,12 @@
 //! Widgets shared by the screens.
 
+pub mod agent_view;
 pub mod hud;
 pub mod key_hints;
+pub mod learning_chart;
+pub mod loadings;
 pub mod minimap;
 pub mod popup;
+pub mod q_values;
+pub mod variance;
 pub mod world_view;

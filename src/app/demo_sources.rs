@@ -1,0 +1,75 @@
+//! The demonstration sets PCA can be fitted on: the built-in set and the files in
+//! `saves/demos/`, each loaded as the experiment loads it (`DemoSet`), so that a basis
+//! fitted here is the one training fits on the same choice.
+
+use std::path::PathBuf;
+use std::sync::{Arc, OnceLock};
+
+use crate::learn::demo::Demo;
+use crate::learn::setup::DemoSet;
+
+/// Where a set of states comes from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum DemoSource {
+    Builtin,
+    File(PathBuf),
+}
+
+/// A set loaded: its states, and who played them.
+#[derive(Clone, Debug)]
+pub struct LoadedDemos {
+    pub set: Arc<DemoSet>,
+    /// "human", "random agent", … or the built-in set's description.
+    pub player: String,
+}
+
+impl DemoSource {
+    /// How lists name it.
+    pub fn label(&self) -> String {
+        match self {
+            DemoSource::Builtin => "built-in set".into(),
+            DemoSource::File(path) => path.file_name().map_or_else(
+                || path.display().to_string(),
+                |n| n.to_string_lossy().into(),
+            ),
+        }
+    }
+
+    /// Read it (the built-in set is played once per run of the app, then kept).
+    pub fn load(&self) -> Result<LoadedDemos, String> {
+        match self {
+            DemoSource::Builtin => {
+                static BUILTIN: OnceLock<Arc<DemoSet>> = OnceLock::new();
+                let set = Arc::clone(BUILTIN.get_or_init(|| Arc::new(DemoSet::builtin())));
+                Ok(LoadedDemos {
+                    player: "run-right + random agents".into(),
+                    set,
+                })
+            }
+            DemoSource::File(path) => {
+                let demo = Demo::load(path).map_err(|e| e.to_string())?;
+                // Named as `DemoSet::load` names a file.
+                let set = DemoSet {
+                    name: format!("{} ({})", path.display(), demo.source),
+                    rows: demo.feature_rows().collect(),
+                };
+                Ok(LoadedDemos {
+                    player: demo.source,
+                    set: Arc::new(set),
+                })
+            }
+        }
+    }
+}
+
+/// Several sets as one, named as `DemoSet::load` names them.
+pub fn combine(sets: &[&DemoSet]) -> DemoSet {
+    DemoSet {
+        name: sets
+            .iter()
+            .map(|s| s.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", "),
+        rows: sets.iter().flat_map(|s| s.rows.iter().copied()).collect(),
+    }
+}

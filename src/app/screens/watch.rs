@@ -1,0 +1,535 @@
+//! The Watch screen: the saved agents of `saves/agents/`, and one of them playing a
+//! level greedily beside what it sees — at an adjustable speed, paused, stepped a tick
+//! at a time or rewound — with a summary when the episode ends.
+//!
+//! Agents are read on a background thread, for the list and again to watch one (a
+//! full-state table runs to megabytes).
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use ratatui::buffer::Buffer;
+use ratatui::crossterm::event::{KeyCode, KeyEvent};
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, List, ListItem, ListState, Paragraph, StatefulWidget, Widget, Wrap};
+
+use super::Action;
+use super::play::Ending;
+use crate::app::agent_files::{AgentFiles, date};
+use crate::app::background::Background;
+use crate::app::choice::PlayChoices;
+use crate::app::clock::TickClock;
+use crate::app::greedy_run::{GreedyRun, Moment};
+use crate::app::theme::THEME;
+use crate::app::widgets::agent_view::{self, AgentView};
+use crate::app::widgets::hud::episode_spans;
+use crate::app::widgets::key_hints::Hint;
+use crate::app::widgets::popup::Popup;
+use crate::app::widgets::world_view::WorldView;
+use crate::engine::world::TICKS_PER_SECOND as GAME_TICKS_PER_SECOND;
+use crate::learn::agent::Agent;
+
+/// The speeds offered, slowest first.
+pub const SPEEDS: [f64; 5] = [0.25, 0.5, 1.0, 2.0, 4.0];
+const NORMAL_SPEED: usize = 2;
+
+pub const LIST_HINTS: &[Hint] = &[
+    ("↑↓", "choose"),
+    ("Enter", "choose a level and watch"),
+    ("R", "reload"),
+    ("?", "keys"),
+    ("Esc", "back"),
+];
+
+pub const VIEW_HINTS: &[Hint] = &[
+    ("P", "pause"),
+    ("← →", "tick"),
+    ("Home", "rewind"),
+    ("+ -", "speed"),
+    ("R", "restart"),
+    ("L", "level"),
+    ("?", "keys"),
+    ("Esc", "agents"),
+];
+
+pub const KEYS: &[Hint] = &[
+    ("↑ ↓ / K J", "choose an agent (list)"),
+    ("Enter", "choose a level for it, then watch"),
+    ("R", "read the folder again (list) / restart (watching)"),
+    ("P Space", "pause / resume"),
+    ("→ .", "one tick on (pauses)"),
+    ("← ,", "one tick back (pauses)"),
+    ("Home", "back as far as kept (20 s)"),
+    ("+ / -", "faster / slower (0.25× to 4×)"),
+    ("L", "watch it on another level"),
+    ("Esc Q", "back to the list, then the menu"),
+];
+
+pub const MIN_SIZE: (u16, u16) = (agent_view::WIDTH + 36, agent_view::HEIGHT + 2);
+
+/// Where watching an agent stands.
+enum Watching {
+    Loading(Background<Result<Box<Ready>, String>>),
+    Failed(String),
+    Ready(Box<Ready>),
+}
+
+/// An agent playing, and where its episode started (for a restart).
+struct Ready {
+    run: GreedyRun,
+    start: Moment,
+}
+
+/// One agent on one level.
+pub struct Viewer {
+    pub agent: PathBuf,
+    pub choices: PlayChoices,
+    watching: Watching,
+    clock: TickClock,
+    speed: usize,
+    paused: bool,
+}
+
+pub struct WatchState {
+    agents: AgentFiles,
+    cursor: usize,
+    agents_dir: PathBuf,
+    pub viewer: Option<Viewer>,
+}
+
+impl WatchState {
+    /// The list of `agents_dir`'s agents.
+    pub fn new(agents_dir: &Path) -> WatchState {
+        WatchState {
+            agents: AgentFiles::scan(agents_dir),
+            cursor: 0,
+            agents_dir: agents_dir.to_path_buf(),
+            viewer: None,
+        }
+    }
+
+    /// Watch the agent saved in `agent` play the level of `choices`.
+    pub fn watching(
+        agents_dir: &Path,
+        agent: PathBuf,
+        choices: PlayChoices,
+        now: Instant,
+    ) -> WatchState {
+        let mut s = WatchState::new(agents_dir);
+        s.viewer = Some(Viewer::new(agent, choices, now));
+        s
+    }
+
+    pub fn hints(&self) -> &'static [Hint] {
+        if self.viewer.is_some() {
+            VIEW_HINTS
+        } else {
+            LIST_HINTS
+        }
+    }
+
+    /// Whether files are still being read.
+    pub fn busy(&self) -> bool {
+        self.agents.busy()
+            || self
+                .viewer
+                .as_ref()
+                .is_some_and(|v| matches!(v.watching, Watching::Loading(_)))
+    }
+
+    /// Take what the background has read, and play the ticks that are due.
+    pub fn update(&mut self, now: Instant) {
+        self.agents.update();
+        self.cursor = self.cursor.min(self.agents.files.len().saturating_sub(1));
+        if let Some(v) = &mut self.viewer {
+            v.advance(now);
+        }
+    }
+
+    /// Time stood still (help shown, terminal too small): no ticks are owed for it.
+    pub fn hold_clock(&mut self, now: Instant) {
+        if let Some(v) = &mut self.viewer {
+            v.clock.restart(now);
+        }
+    }
+
+    /// How long the loop may sleep before this screen needs it again.
+    pub fn timeout(&self, now: Instant) -> Option<Duration> {
+        self.viewer
+            .as_ref()
+            .filter(|v| v.running())
+            .map(|v| v.clock.until_next(now))
+    }
+
+    pub fn on_key(&mut self, key: KeyEvent, now: Instant) -> Action {
+        if let Some(v) = &mut self.viewer {
+            return match v.on_key(key, now) {
+                Some(action) => action,
+                None => {
+                    self.viewer = None;
+                    Action::None
+                }
+            };
+        }
+        let n = self.agents.files.len().max(1);
+        match key.code {
+            KeyCode::Up | KeyCode::Char('k') => self.cursor = (self.cursor + n - 1) % n,
+            KeyCode::Down | KeyCode::Char('j') => self.cursor = (self.cursor + 1) % n,
+            KeyCode::Char('r') => self.agents = AgentFiles::scan(&self.agents_dir),
+            KeyCode::Enter => {
+                if let Some(f) = self.agents.files.get(self.cursor)
+                    && matches!(f.summary, Some(Ok(_)))
+                {
+                    return Action::ChooseWatchLevel(f.path.clone());
+                }
+            }
+            KeyCode::Esc | KeyCode::Char('q') => return Action::Back,
+            _ => {}
+        }
+        Action::None
+    }
+}
+
+impl Viewer {
+    fn new(agent: PathBuf, choices: PlayChoices, now: Instant) -> Viewer {
+        let (path, level) = (agent.clone(), choices.clone());
+        let load = Background::once(move || {
+            let agent = Agent::load(&path).map_err(|e| e.to_string())?;
+            let (env, features) = level.start(&agent.episode)?;
+            let run = GreedyRun::new(Arc::new(agent), env, features);
+            Ok(Box::new(Ready {
+                start: run.now().clone(),
+                run,
+            }))
+        });
+        Viewer {
+            agent,
+            choices,
+            watching: Watching::Loading(load),
+            clock: TickClock::new(SPEEDS[NORMAL_SPEED], now),
+            speed: NORMAL_SPEED,
+            paused: false,
+        }
+    }
+
+    /// The agent playing, once it is loaded.
+    pub fn run(&self) -> Option<&GreedyRun> {
+        match &self.watching {
+            Watching::Ready(r) => Some(&r.run),
+            _ => None,
+        }
+    }
+
+    fn running(&self) -> bool {
+        !self.paused && self.run().is_some_and(|r| r.now().ended.is_none())
+    }
+
+    fn advance(&mut self, now: Instant) {
+        if let Watching::Loading(task) = &self.watching {
+            let loaded = task.arrived().next();
+            match loaded {
+                Some(Ok(ready)) => {
+                    self.watching = Watching::Ready(ready);
+                    self.clock.restart(now);
+                }
+                Some(Err(e)) => self.watching = Watching::Failed(e),
+                None => {}
+            }
+            return;
+        }
+        if !self.running() {
+            return;
+        }
+        let Watching::Ready(r) = &mut self.watching else {
+            return;
+        };
+        for _ in 0..self.clock.due(now) {
+            if !r.run.forward() {
+                break;
+            }
+        }
+    }
+
+    /// The viewer's keys; `None` to close it.
+    fn on_key(&mut self, key: KeyEvent, now: Instant) -> Option<Action> {
+        match key.code {
+            KeyCode::Esc | KeyCode::Char('q') => return None,
+            KeyCode::Char('l') => return Some(Action::ChooseWatchLevel(self.agent.clone())),
+            KeyCode::Char('+') | KeyCode::Char('=') => {
+                self.speed = (self.speed + 1).min(SPEEDS.len() - 1);
+                self.clock.set_speed(SPEEDS[self.speed], now);
+            }
+            KeyCode::Char('-') | KeyCode::Char('_') => {
+                self.speed = self.speed.saturating_sub(1);
+                self.clock.set_speed(SPEEDS[self.speed], now);
+            }
+            _ => {}
+        }
+        let Watching::Ready(r) = &mut self.watching else {
+            return Some(Action::None);
+        };
+        match key.code {
+            KeyCode::Char('p') | KeyCode::Char(' ') => {
+                self.paused = !self.paused;
+                self.clock.restart(now);
+            }
+            KeyCode::Right | KeyCode::Char('.') => {
+                self.paused = true;
+                r.run.forward();
+            }
+            KeyCode::Left | KeyCode::Char(',') => {
+                self.paused = true;
+                r.run.back();
+            }
+            KeyCode::Home => {
+                self.paused = true;
+                r.run.rewind_all();
+            }
+            KeyCode::Char('r') | KeyCode::Enter => {
+                r.run.restart(&r.start);
+                self.paused = false;
+                self.clock.restart(now);
+            }
+            _ => {}
+        }
+        Some(Action::None)
+    }
+}
+
+impl Widget for &WatchState {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        match &self.viewer {
+            Some(v) => v.render(area, buf),
+            None => self.render_list(area, buf),
+        }
+    }
+}
+
+impl WatchState {
+    fn render_list(&self, area: Rect, buf: &mut Buffer) {
+        let block = Block::bordered()
+            .border_style(THEME.border)
+            .title(Span::styled(
+                format!(" Saved agents in {}/ ", self.agents_dir.display()),
+                THEME.title,
+            ));
+        let inner = block.inner(area);
+        block.render(area, buf);
+        let [header, list_area, detail] = inner.layout(&Layout::vertical([
+            Constraint::Length(1),
+            Constraint::Fill(1),
+            Constraint::Length(3),
+        ]));
+        Line::styled(
+            format!(
+                "  {:<32} {:>5} {:>9} {:>13} {:>6}   {}",
+                "file", "k", "episodes", "mean reward", "wins", "saved (UTC)"
+            ),
+            THEME.dim,
+        )
+        .render(header, buf);
+        if !self.agents.listed {
+            Line::styled("  reading the folder…", THEME.dim).render(list_area, buf);
+            return;
+        }
+        if self.agents.files.is_empty() {
+            Paragraph::new(vec![
+                Line::styled("  No saved agents yet.", THEME.text),
+                Line::styled(
+                    "  Train some on the Train screen; they are saved here when training ends.",
+                    THEME.dim,
+                ),
+            ])
+            .render(list_area, buf);
+            return;
+        }
+        let items: Vec<ListItem> = self
+            .agents
+            .files
+            .iter()
+            .map(|f| {
+                let mut name = f.name();
+                if name.chars().count() > 32 {
+                    name = name.chars().take(31).collect::<String>() + "…";
+                }
+                let when = f.modified.map_or_else(String::new, date);
+                let line = match &f.summary {
+                    None => Line::from(vec![
+                        Span::styled(format!("{name:<32} "), THEME.text),
+                        Span::styled("reading…", THEME.dim),
+                    ]),
+                    Some(Ok(s)) => Line::styled(
+                        format!(
+                            "{name:<32} {:>5} {:>9} {:>13.1} {:>6}   {when}",
+                            s.space, s.episodes, s.mean_reward, s.wins
+                        ),
+                        THEME.text,
+                    ),
+                    // In full below the list while it is the one selected.
+                    Some(Err(_)) => Line::from(vec![
+                        Span::styled(format!("{name:<32} "), THEME.text),
+                        Span::styled("does not load", THEME.error),
+                    ]),
+                };
+                ListItem::new(line)
+            })
+            .collect();
+        let mut state = ListState::default().with_selected(Some(self.cursor));
+        StatefulWidget::render(
+            List::new(items)
+                .highlight_style(THEME.selected)
+                .highlight_symbol("▶ "),
+            list_area,
+            buf,
+            &mut state,
+        );
+        if let Some(Some(Err(e))) = self.agents.files.get(self.cursor).map(|f| &f.summary) {
+            Paragraph::new(e.as_str())
+                .style(THEME.error)
+                .wrap(Wrap { trim: false })
+                .render(detail, buf);
+        }
+    }
+}
+
+impl Viewer {
+    fn render(&self, area: Rect, buf: &mut Buffer) {
+        let name = self
+            .agent
+            .file_name()
+            .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+        let ready = match &self.watching {
+            Watching::Ready(r) => r,
+            Watching::Loading(_) => {
+                Line::styled(format!(" loading {name}…"), THEME.dim).render(area, buf);
+                return;
+            }
+            Watching::Failed(e) => {
+                Paragraph::new(vec![
+                    Line::styled(format!(" {name} cannot be watched:"), THEME.error),
+                    Line::default(),
+                    Line::styled(format!(" {e}"), THEME.error),
+                ])
+                .wrap(Wrap { trim: false })
+                .render(area, buf);
+                return;
+            }
+        };
+        let run = &ready.run;
+        let m = run.now();
+        let [hud, body] = area.layout(&Layout::vertical([
+            Constraint::Length(2),
+            Constraint::Fill(1),
+        ]));
+        let [world_area, panel] = body.layout(&Layout::horizontal([
+            Constraint::Fill(1),
+            Constraint::Length(agent_view::WIDTH),
+        ]));
+        self.render_hud(&name, run, hud, buf);
+        WorldView {
+            world: m.env.world(),
+        }
+        .render(world_area, buf);
+        AgentView {
+            space: &run.agent().space,
+            features: &m.features,
+            thought: &m.thought,
+            action: m.action,
+        }
+        .render(panel, buf);
+        if let Some(info) = &m.ended {
+            let ticks = info.ticks.max(1);
+            let row = |k: &str, v: String| {
+                Line::from(vec![
+                    Span::styled(format!("{k:>18} "), THEME.dim),
+                    Span::styled(v, THEME.text),
+                ])
+            };
+            let ending = Ending::of(info);
+            let style = if ending == Ending::Won {
+                THEME.good
+            } else {
+                THEME.error
+            };
+            Popup {
+                title: " episode summary ".into(),
+                lines: vec![
+                    Line::styled(ending.headline(), style).centered(),
+                    Line::default(),
+                    row("reward", format!("{}", info.total_reward)),
+                    row("distance", format!("{:.0} px", info.distance)),
+                    row("kills", info.kills.to_string()),
+                    row("coins", info.coins.to_string()),
+                    row("time", format!("{} ticks", info.ticks)),
+                    row(
+                        "seen in training",
+                        format!(
+                            "{:.0}% of its {} states",
+                            100.0 * f64::from(m.visited_ticks) / f64::from(ticks + 1),
+                            ticks + 1
+                        ),
+                    ),
+                    Line::default(),
+                    Line::styled(
+                        "  R again · L another level · ← rewind · Esc agents",
+                        THEME.dim,
+                    ),
+                ],
+                width: 56,
+            }
+            .render(world_area, buf);
+        }
+    }
+
+    fn render_hud(&self, name: &str, run: &GreedyRun, area: Rect, buf: &mut Buffer) {
+        let [first, second] = area.layout(&Layout::vertical([1, 1]));
+        let m = run.now();
+        let (world, info) = (m.env.world(), m.env.info());
+        let mut spans = episode_spans(
+            info.total_reward,
+            info.coins,
+            world.time_left().map(|t| t.div_ceil(GAME_TICKS_PER_SECOND)),
+            world.mario().mode(),
+            world.mario().x,
+        );
+        spans.extend([
+            Span::styled(" tick ", THEME.dim),
+            Span::styled(format!("{:<5}", info.ticks), THEME.text),
+            Span::styled(" speed ", THEME.dim),
+            Span::styled(
+                format!("{:<5}", format!("{}×", SPEEDS[self.speed])),
+                THEME.text,
+            ),
+            Span::styled(" rewind ", THEME.dim),
+            Span::styled(format!("{:<4}", run.behind()), THEME.text),
+        ]);
+        if self.paused {
+            spans.push(Span::styled(" PAUSED ", THEME.paused));
+        }
+        Line::from(spans).render(first, buf);
+        let agent = run.agent();
+        Line::from(vec![
+            Span::styled(format!(" {name}"), THEME.title),
+            Span::styled(
+                format!(
+                    " (k {}, {} episodes)",
+                    agent.space.label(),
+                    agent.episodes()
+                ),
+                THEME.dim,
+            ),
+            Span::styled("   level ", THEME.dim),
+            Span::styled(
+                format!(
+                    "{}, {}",
+                    self.choices.level.label(),
+                    self.choices.mode.name()
+                ),
+                THEME.text,
+            ),
+        ])
+        .render(second, buf);
+    }
+}

@@ -1,0 +1,212 @@
+//! What the Train screen shows of a session, gathered from its reports: for each agent
+//! its rewards, wins and table size; for each state space the mean learning curve over
+//! its trials, window by window, with the standard error.
+
+use crate::experiment::live::Report;
+use crate::experiment::{Job, Space};
+
+/// One agent's record so far.
+#[derive(Clone, Debug)]
+pub struct AgentStats {
+    pub job: Job,
+    /// Reward of every episode, in order.
+    pub rewards: Vec<f32>,
+    pub wins: u32,
+    /// Distinct states (or tiles) in its table.
+    pub states: u32,
+    /// Why it could not start.
+    pub failed: Option<String>,
+    /// Mean reward of each finished window of episodes.
+    windows: Vec<f64>,
+    window_sum: f64,
+}
+
+impl AgentStats {
+    /// Mean reward of the last `n` episodes (0 before the first).
+    pub fn recent_mean(&self, n: usize) -> f64 {
+        let tail = &self.rewards[self.rewards.len().saturating_sub(n)..];
+        if tail.is_empty() {
+            return 0.0;
+        }
+        tail.iter().map(|&r| f64::from(r)).sum::<f64>() / tail.len() as f64
+    }
+}
+
+/// A point of a learning curve: the mean over trials of each trial's mean reward over a
+/// window of episodes, and its standard error over trials (0 for one trial).
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct CurvePoint {
+    /// Episodes played by the end of the window.
+    pub episode: u32,
+    pub mean: f64,
+    pub stderr: f64,
+}
+
+#[derive(Clone, Debug)]
+pub struct RunStats {
+    pub agents: Vec<AgentStats>,
+    /// Episodes each agent is to train.
+    pub episodes: u32,
+    /// Episodes per point of the curves.
+    pub window: u32,
+}
+
+impl RunStats {
+    pub fn new(jobs: &[Job], episodes: u32) -> RunStats {
+        RunStats {
+            agents: jobs
+                .iter()
+                .map(|&job| AgentStats {
+                    job,
+                    rewards: Vec::new(),
+                    wins: 0,
+                    states: 0,
+                    failed: None,
+                    windows: Vec::new(),
+                    window_sum: 0.0,
+                })
+                .collect(),
+            episodes,
+            window: window_for(episodes),
+        }
+    }
+
+    pub fn record(&mut self, report: &Report) {
+        match report {
+            Report::Episode(p) => {
+                let window = self.window as usize;
+                let a = &mut self.agents[p.job];
+                a.rewards.push(p.outcome.reward as f32);
+                a.wins += u32::from(p.outcome.win);
+                a.states = p.outcome.states;
+                a.window_sum += p.outcome.reward;
+                if a.rewards.len().is_multiple_of(window) {
+                    a.windows.push(a.window_sum / window as f64);
+                    a.window_sum = 0.0;
+                }
+            }
+            Report::Failed { job, error } => self.agents[*job].failed = Some(error.clone()),
+        }
+    }
+
+    /// Episodes played, over all agents.
+    pub fn done(&self) -> u64 {
+        self.agents.iter().map(|a| a.rewards.len() as u64).sum()
+    }
+
+    /// Episodes still to play, over the agents that could start.
+    pub fn remaining(&self) -> u64 {
+        self.agents
+            .iter()
+            .filter(|a| a.failed.is_none())
+            .map(|a| u64::from(self.episodes).saturating_sub(a.rewards.len() as u64))
+            .sum()
+    }
+
+    /// The state spaces, in the order of the jobs.
+    pub fn spaces(&self) -> Vec<Space> {
+        let mut spaces: Vec<Space> = Vec::new();
+        for a in &self.agents {
+            if !spaces.contains(&a.job.space) {
+                spaces.push(a.job.space);
+            }
+        }
+        spaces
+    }
+
+    /// The learning curve of `space`: one point per window that at least one trial has
+    /// finished, over the trials that have.
+    pub fn curve(&self, space: Space) -> Vec<CurvePoint> {
+        let trials: Vec<&[f64]> = self
+            .agents
+            .iter()
+            .filter(|a| a.job.space == space)
+            .map(|a| a.windows.as_slice())
+            .collect();
+        let longest = trials.iter().map(|w| w.len()).max().unwrap_or(0);
+        (0..longest)
+            .map(|w| {
+                let values: Vec<f64> = trials.iter().filter_map(|t| t.get(w).copied()).collect();
+                let n = values.len() as f64;
+                let mean = values.iter().sum::<f64>() / n;
+                let stderr = if values.len() < 2 {
+                    0.0
+                } else {
+                    let ss: f64 = values.iter().map(|v| (v - mean).powi(2)).sum();
+                    (ss / (n * (n - 1.0))).sqrt()
+                };
+                CurvePoint {
+                    episode: (w as u32 + 1) * self.window,
+                    mean,
+                    stderr,
+                }
+            })
+            .collect()
+    }
+}
+
+/// About 50 points per curve, each of 10 to 100 episodes (100 for the paper's 5000).
+fn window_for(episodes: u32) -> u32 {
+    (episodes / 50).clamp(10, 100).min(episodes.max(1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::live::Progress;
+    use crate::learn::agent::EpisodeOutcome;
+
+    fn episode(job: usize, episode: u32, reward: f64) -> Report {
+        Report::Episode(Progress {
+            job,
+            episode,
+            outcome: EpisodeOutcome {
+                reward,
+                win: reward > 100.0,
+                states: 7,
+                ..EpisodeOutcome::default()
+            },
+        })
+    }
+
+    #[test]
+    fn curves_average_window_means_over_the_trials_that_have_them() {
+        let job = |space, trial| Job {
+            space,
+            trial,
+            seed: 0,
+        };
+        let jobs = [
+            job(Space::Pca(2), 0),
+            job(Space::Pca(2), 1),
+            job(Space::Full, 0),
+        ];
+        let mut stats = RunStats::new(&jobs, 20);
+        assert_eq!(stats.window, 10);
+        for e in 0..20 {
+            stats.record(&episode(0, e, 10.0));
+            stats.record(&episode(2, e, 200.0));
+        }
+        for e in 0..10 {
+            stats.record(&episode(1, e, 30.0));
+        }
+        let k2 = stats.curve(Space::Pca(2));
+        assert_eq!(k2.len(), 2);
+        assert_eq!((k2[0].episode, k2[0].mean, k2[0].stderr), (10, 20.0, 10.0));
+        // Only trial 0 has finished the second window.
+        assert_eq!((k2[1].episode, k2[1].mean, k2[1].stderr), (20, 10.0, 0.0));
+        assert_eq!(stats.curve(Space::Full)[1].mean, 200.0);
+        assert_eq!(stats.spaces(), [Space::Pca(2), Space::Full]);
+        assert_eq!((stats.done(), stats.remaining()), (50, 10));
+        assert_eq!(stats.agents[2].wins, 20);
+        assert_eq!(stats.agents[1].recent_mean(100), 30.0);
+    }
+
+    #[test]
+    fn windows_are_10_to_100_episodes_and_never_longer_than_the_run() {
+        assert_eq!(window_for(300), 10);
+        assert_eq!(window_for(5000), 100);
+        assert_eq!(window_for(100_000), 100);
+        assert_eq!(window_for(4), 4);
+    }
+}

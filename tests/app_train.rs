@@ -1,0 +1,167 @@
+//! The Train screen: its form, a session trained to the end through the app (agents
+//! saved under names that say what they are, the screen saying where), pause, resume
+//! and stop from the keys, training behind the menu, and quitting mid-session.
+
+mod app_support;
+
+use std::time::{Duration, Instant};
+
+use app_support::{Folders, app, draw, press, settle, text, type_keys};
+use mario_pca::app::Screen;
+use mario_pca::experiment::{ExperimentConfig, Space};
+use mario_pca::learn::agent::Agent;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+
+/// Short episodes, so that sessions end in moments.
+fn quick(episodes: u32) -> ExperimentConfig {
+    let mut c = ExperimentConfig::default();
+    c.episode.time_limit = 150;
+    c.experiment.spaces = vec![Space::Pca(2), Space::Full];
+    c.experiment.trials = 2;
+    c.experiment.episodes = episodes;
+    c.experiment.seed = 7;
+    c
+}
+
+fn saved_names(folders: &Folders) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(folders.agents())
+        .map(|d| {
+            d.map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    names.sort();
+    names
+}
+
+#[test]
+fn a_session_set_up_in_the_form_trains_to_its_end_and_saves_its_agents() {
+    let folders = Folders::new();
+    let t0 = Instant::now();
+    let mut app = app(&folders.options(quick(1000)), t0);
+    press(&mut app, KeyCode::Char('t'), t0);
+    assert!(matches!(app.screen, Screen::Train));
+    // To the spaces: add k = 3 and take it out again; episodes typed as 30.
+    for _ in 0..4 {
+        press(&mut app, KeyCode::Up, t0);
+    }
+    type_keys(&mut app, "3", t0);
+    assert_eq!(
+        app.train.config.experiment.spaces,
+        [Space::Pca(2), Space::Pca(3), Space::Full]
+    );
+    insta::assert_snapshot!("train_form", draw(&app).backend());
+    type_keys(&mut app, "3", t0);
+    press(&mut app, KeyCode::Down, t0);
+    press(&mut app, KeyCode::Down, t0);
+    for _ in 0..4 {
+        press(&mut app, KeyCode::Backspace, t0);
+    }
+    type_keys(&mut app, "30", t0);
+    press(&mut app, KeyCode::Enter, t0);
+    assert!(app.train.active());
+    // Ten seconds of app time later, whenever the workers are done.
+    let t1 = t0 + Duration::from_secs(10);
+    settle(&mut app, t1, |a| !a.train.active());
+    assert_eq!(
+        saved_names(&folders),
+        [
+            "k2-t0-30ep-s7.agent",
+            "k2-t1-30ep-s7.agent",
+            "kfull-t0-30ep-s7.agent",
+            "kfull-t1-30ep-s7.agent"
+        ]
+    );
+    let agent = Agent::load(&folders.agents().join("k2-t1-30ep-s7.agent")).unwrap();
+    assert_eq!(
+        (agent.episodes(), agent.space.label()),
+        (30, "2".to_string())
+    );
+    let screen = folders.mask(&draw(&app).backend().to_string());
+    assert!(screen.contains("saved 4 agents to [tmp]"), "{screen}");
+    insta::assert_snapshot!("train_finished", screen);
+    // W: the saved agents, in the Watch screen.
+    press(&mut app, KeyCode::Char('w'), t1);
+    assert!(matches!(app.screen, Screen::Watch(_)));
+}
+
+#[test]
+fn pause_resume_and_stop_from_the_keys_and_training_goes_on_behind_the_menu() {
+    let folders = Folders::new();
+    let t0 = Instant::now();
+    let mut options = folders.options(quick(1_000_000));
+    options.start_training = true;
+    let mut app = app(&options, t0);
+    assert!(matches!(app.screen, Screen::Train) && app.train.active());
+    let done = |a: &mario_pca::app::App| a.train.run.as_ref().unwrap().stats.done();
+    settle(&mut app, t0, |a| done(a) >= 4);
+    press(&mut app, KeyCode::Char('p'), t0);
+    assert!(text(&app).contains("PAUSED"), "{}", text(&app));
+    // Behind the menu, it says how it goes; back on Train, it resumes.
+    press(&mut app, KeyCode::Esc, t0);
+    app.update(t0);
+    assert!(text(&app).contains("paused k2, full: 0%"), "{}", text(&app));
+    press(&mut app, KeyCode::Char('t'), t0);
+    press(&mut app, KeyCode::Char('p'), t0);
+    let before = done(&app);
+    settle(&mut app, t0, |a| done(a) >= before + 4);
+    press(&mut app, KeyCode::Char('s'), t0);
+    settle(&mut app, t0, |a| !a.train.active());
+    let names = saved_names(&folders);
+    assert_eq!(names.len(), 4, "{names:?}");
+    let total: usize = names
+        .iter()
+        .map(|n| Agent::load(&folders.agents().join(n)).unwrap().episodes())
+        .sum();
+    assert_eq!(
+        total as u64,
+        done(&app),
+        "every episode seen is in the saved agents"
+    );
+    let screen = text(&app);
+    assert!(
+        screen.contains("stopped") && screen.contains("saved 4 agents"),
+        "{screen}"
+    );
+}
+
+#[test]
+fn quitting_mid_session_stops_the_workers_and_saves_their_agents() {
+    let folders = Folders::new();
+    let t0 = Instant::now();
+    let mut options = folders.options(quick(1_000_000));
+    options.start_training = true;
+    let mut app = app(&options, t0);
+    settle(&mut app, t0, |a| {
+        a.train.run.as_ref().unwrap().stats.done() >= 2
+    });
+    app.on_key(KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL), t0);
+    assert!(app.quitting());
+    let run = app.train.run.as_ref().unwrap();
+    assert!(run.session.ended(), "the workers have stopped");
+    assert_eq!(app.farewell().len(), 4, "{:?}", app.farewell());
+    assert!(app.farewell().iter().all(|l| l.starts_with("saved ")));
+    assert_eq!(saved_names(&folders).len(), 4);
+}
+
+#[test]
+fn a_session_that_cannot_start_says_why_in_the_form() {
+    let folders = Folders::new();
+    let t0 = Instant::now();
+    let mut app = app(&folders.options(quick(10)), t0);
+    press(&mut app, KeyCode::Char('t'), t0);
+    // Spaces: take out k = 2 and the full state.
+    for _ in 0..4 {
+        press(&mut app, KeyCode::Up, t0);
+    }
+    type_keys(&mut app, "2f", t0);
+    press(&mut app, KeyCode::Enter, t0);
+    assert!(text(&app).contains("choose at least one state space"));
+    type_keys(&mut app, "f", t0);
+    // Trials: erased to 0.
+    press(&mut app, KeyCode::Down, t0);
+    press(&mut app, KeyCode::Backspace, t0);
+    press(&mut app, KeyCode::Enter, t0);
+    assert!(!app.train.active());
+    assert!(text(&app).contains("experiment.trials"), "{}", text(&app));
+}
