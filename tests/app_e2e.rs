@@ -1,6 +1,8 @@
 //! The real binary in a pseudo-terminal: open Play, hold right, see Mario move, quit,
 //! and find the terminal restored. Once as a legacy terminal (repeated presses), once
-//! with the kitty keyboard protocol (a press, then a release a second later).
+//! with the kitty keyboard protocol (a press, then a release a second later). And
+//! training in the app, quit mid-session: the workers stop, the agent is saved, and the
+//! terminal is restored before the app says where.
 
 use std::io::{Read, Write};
 use std::num::NonZeroU16;
@@ -19,7 +21,7 @@ struct Running {
     output: Receiver<Vec<u8>>,
     raw: Vec<u8>,
     screen: vt100::Parser,
-    _dir: tempfile::TempDir,
+    dir: tempfile::TempDir,
 }
 
 impl Running {
@@ -59,7 +61,7 @@ impl Running {
             output,
             raw: Vec::new(),
             screen: vt100::Parser::new(ROWS, COLS, 0),
-            _dir: dir,
+            dir,
         }
     }
 
@@ -106,7 +108,12 @@ impl Running {
     }
 
     /// Quit with Ctrl-C and wait for the process to end; returns all it wrote.
-    fn quit(mut self) -> Vec<u8> {
+    fn quit(self) -> Vec<u8> {
+        self.quit_in_folder().0
+    }
+
+    /// [`Running::quit`], keeping the folder the app ran in.
+    fn quit_in_folder(mut self) -> (Vec<u8>, tempfile::TempDir) {
         self.send(b"\x03");
         let deadline = Instant::now() + Duration::from_secs(10);
         loop {
@@ -125,7 +132,7 @@ impl Running {
                 Err(_) => break,
             }
         }
-        self.raw
+        (self.raw, self.dir)
     }
 }
 
@@ -136,6 +143,11 @@ fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
 /// The terminal was put back: the alternate screen left and the cursor shown, after
 /// the last frame was drawn, with raw mode's keyboard flags popped if they were pushed.
 fn assert_restored(raw: &[u8], flags_pushed: bool) {
+    assert_restored_then_printed(raw, flags_pushed, "");
+}
+
+/// [`assert_restored`], and then the app printed `printed`.
+fn assert_restored_then_printed(raw: &[u8], flags_pushed: bool, printed: &str) {
     let leave = find(raw, b"\x1b[?1049l").expect("the alternate screen is left");
     let enter = find(raw, b"\x1b[?1049h").expect("the alternate screen was entered");
     assert!(leave > enter);
@@ -149,13 +161,12 @@ fn assert_restored(raw: &[u8], flags_pushed: bool) {
         let pop = find(raw, b"\x1b[<1u").expect("the keyboard flags are popped");
         assert!(find(raw, b"\x1b[>").unwrap() < pop);
     }
-    // Nothing is drawn after the leave: what follows is only the cursor being shown.
-    let tail = &raw[leave..];
-    assert!(
-        tail.len() < 32,
-        "output after leaving: {:?}",
-        String::from_utf8_lossy(tail)
-    );
+    // Nothing is drawn after the leave: what follows is only the cursor being shown,
+    // and what the app prints.
+    let tail = String::from_utf8_lossy(&raw[leave..]);
+    assert!(tail.contains(printed), "{printed:?} in {tail:?}");
+    let rest = tail.replacen(printed, "", 1);
+    assert!(rest.len() < 32, "output after leaving: {tail:?}");
 }
 
 #[test]
@@ -208,4 +219,36 @@ fn kitty_protocol_press_and_release_hold_right_for_exactly_that_long() {
     );
     let raw = app.quit();
     assert_restored(&raw, true);
+}
+
+#[test]
+fn training_in_the_app_quit_mid_session_saves_the_agent_and_restores_the_terminal() {
+    let mut app = Running::start(&[
+        "train",
+        "--k",
+        "2",
+        "--episodes",
+        "1000000",
+        "--input",
+        "legacy",
+    ]);
+    app.wait_for("training");
+    app.wait_for("k2 t0");
+    std::thread::sleep(Duration::from_millis(500));
+    let (raw, dir) = app.quit_in_folder();
+    let agents = dir.path().join("saves/agents");
+    let saved: Vec<String> = std::fs::read_dir(&agents)
+        .expect("the agents folder")
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(saved.len(), 1, "{saved:?}");
+    assert!(
+        saved[0].starts_with("k2-t0-") && saved[0].ends_with("ep-s1.agent"),
+        "{saved:?}"
+    );
+    let episodes: usize = saved[0]["k2-t0-".len()..saved[0].len() - "ep-s1.agent".len()]
+        .parse()
+        .unwrap();
+    assert!((1..1_000_000).contains(&episodes), "{episodes}");
+    assert_restored_then_printed(&raw, false, &format!("saved saves/agents/{}\r\n", saved[0]));
 }

@@ -9,6 +9,7 @@ mod play;
 mod record;
 mod trace;
 mod train;
+mod watch;
 
 use std::process::ExitCode;
 
@@ -45,8 +46,10 @@ pub enum Command {
     /// Fit a PCA basis on demonstrations, or show one.
     #[command(subcommand)]
     Pca(pca::PcaCommand),
-    /// Train one agent headless and save it.
+    /// Open the app's Train screen and train one agent there (--headless: here), and save it.
     Train(train::TrainArgs),
+    /// Open the app's Watch screen on a saved agent playing a level.
+    Watch(watch::WatchArgs),
     /// Play a saved agent greedily and report wins, reward, distance, kills, coins.
     Evaluate(train::EvaluateArgs),
 }
@@ -64,6 +67,7 @@ pub fn run() -> ExitCode {
         Some(Command::Record(args)) => record::run(&args),
         Some(Command::Pca(cmd)) => pca::run(&cmd),
         Some(Command::Train(args)) => train::run(&args),
+        Some(Command::Watch(args)) => watch::run(&args),
         Some(Command::Evaluate(args)) => train::run_evaluate(&args),
         None => play::menu(),
     };

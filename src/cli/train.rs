@@ -1,5 +1,6 @@
-//! `mario-pca train`: train one agent headless and save it; `mario-pca evaluate`: play a
-//! saved agent greedily and report how it does.
+//! `mario-pca train`: open the app's Train screen and train there, or with `--headless`
+//! train one agent and save it; `mario-pca evaluate`: play a saved agent greedily and
+//! report how it does.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -7,6 +8,9 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 
+use crate::app::terminal::InputChoice;
+use crate::app::{self, AppOptions};
+use crate::experiment::{ExperimentConfig, LearnerConfig, PcaConfig, Space};
 use crate::learn::agent::Agent;
 use crate::learn::discretize::Discretization;
 use crate::learn::env::EpisodeConfig;
@@ -26,14 +30,18 @@ pub struct TrainArgs {
     /// Episodes to train.
     #[arg(long, default_value_t = 5000)]
     pub episodes: u32,
-    /// Seeds the episodes and the agent's exploration.
+    /// Seeds the episodes and the agent's exploration (with --headless, the agent's
+    /// seed; in the app, the session's master seed, as the experiment's).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Where to save the agent; default `saves/agents/k<K>-<N>ep-s<S>.agent`.
+    /// Train here, without the app, printing progress to stderr.
     #[arg(long)]
+    pub headless: bool,
+    /// Where to save the agent; default `saves/agents/k<K>-<N>ep-s<S>.agent`.
+    #[arg(long, requires = "headless")]
     pub out: Option<PathBuf>,
     /// Go on training this saved agent instead of a new one.
-    #[arg(long)]
+    #[arg(long, requires = "headless")]
     pub resume: Option<PathBuf>,
     /// Demonstrations to fit PCA on; default: the built-in set.
     #[arg(long, num_args = 1..)]
@@ -63,6 +71,9 @@ pub struct TrainArgs {
     /// Train on this level file in every episode.
     #[arg(long)]
     pub level: Option<PathBuf>,
+    /// In the app: how held keys are read.
+    #[arg(long, value_enum, default_value_t, conflicts_with = "headless")]
+    pub input: InputChoice,
 }
 
 fn parse_scaling(s: &str) -> Result<Scaling, String> {
@@ -114,9 +125,57 @@ impl TrainArgs {
             _ => SpaceChoice::Full,
         }
     }
+
+    fn episode(&self) -> EpisodeConfig {
+        EpisodeConfig {
+            difficulty: self.difficulty,
+            level_file: self.level.clone(),
+            ..EpisodeConfig::default()
+        }
+    }
+
+    /// The app's training session for these settings: one trial in one space.
+    fn session(&self) -> Result<ExperimentConfig> {
+        let params = self.params()?;
+        let mut config = ExperimentConfig {
+            episode: self.episode(),
+            learner: LearnerConfig {
+                alpha: params.alpha,
+                gamma: params.gamma,
+                lambda: params.lambda,
+                epsilon: params.epsilon,
+                traces: params.traces,
+                trace_cutoff: params.cutoff,
+                discretization: self.discretization(),
+            },
+            pca: PcaConfig {
+                scaling: self.scaling,
+                demos: self.demos.clone(),
+            },
+            ..ExperimentConfig::default()
+        };
+        let e = &mut config.experiment;
+        e.spaces = vec![match self.choice() {
+            SpaceChoice::Full => Space::Full,
+            SpaceChoice::Components(k) => Space::Pca(k),
+        }];
+        e.trials = 1;
+        e.episodes = self.episodes;
+        e.seed = self.seed;
+        config.validate()?;
+        Ok(config)
+    }
 }
 
 pub fn run(args: &TrainArgs) -> Result<()> {
+    if !args.headless {
+        return app::run(&AppOptions {
+            input: args.input,
+            training: args.session()?,
+            start_training: true,
+            ..AppOptions::default()
+        });
+    }
     let mut agent = match &args.resume {
         Some(path) => Agent::load(path)?,
         None => new_agent(args)?,
@@ -179,12 +238,7 @@ fn new_agent(args: &TrainArgs) -> Result<Agent> {
             choice.build(&pca, &demos, disc)
         }
     };
-    let episode = EpisodeConfig {
-        difficulty: args.difficulty,
-        level_file: args.level.clone(),
-        ..EpisodeConfig::default()
-    };
-    Ok(Agent::new(space, args.params()?, episode, args.seed))
+    Ok(Agent::new(space, args.params()?, args.episode(), args.seed))
 }
 
 #[derive(Args, Debug)]
