@@ -238,7 +238,7 @@ fn render_run(run: &Run, area: Rect, buf: &mut Buffer) {
     };
     let eta = if remaining == 0 {
         "done".to_string()
-    } else if rate > 0.0 {
+    } else if rate > 0.0 && !run.stopping {
         clock_time(remaining as f64 / rate)
     } else {
         "–".to_string()
