@@ -8,6 +8,7 @@
 //! episode, so a session's agents are the same whatever the thread count — and the same
 //! as the headless experiment's trials of the same configuration.
 
+use std::panic::{self, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use std::sync::mpsc::{Receiver, Sender, channel};
@@ -38,8 +39,8 @@ pub struct Progress {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Report {
     Episode(Progress),
-    /// The job could not start (its agent or environment could not be built); the
-    /// other jobs go on.
+    /// The job could not start (its agent or environment could not be built), or one
+    /// of its episodes panicked; it trains no more, and the other jobs go on.
     Failed {
         job: usize,
         error: String,
@@ -217,7 +218,9 @@ impl Drop for LiveSession {
 /// until every job is done or the session stops.
 fn work(shared: &Shared, tx: &Sender<Report>) {
     let episodes = shared.config.experiment.episodes;
-    let mut order: Vec<usize> = (0..shared.slots.len()).collect();
+    // (episodes done, job) of the jobs left, read once: other workers move them on
+    // while this one sorts.
+    let mut open: Vec<(u32, usize)> = Vec::with_capacity(shared.slots.len());
     loop {
         if shared.stopped.load(Ordering::SeqCst) {
             return;
@@ -226,18 +229,18 @@ fn work(shared: &Shared, tx: &Sender<Report>) {
             thread::park_timeout(IDLE);
             continue;
         }
-        let open = |i: &usize| {
-            let s = &shared.slots[*i];
-            !s.failed.load(Ordering::SeqCst) && s.done.load(Ordering::SeqCst) < episodes
-        };
-        order.retain(open);
-        if order.is_empty() {
+        open.clear();
+        open.extend(shared.slots.iter().enumerate().filter_map(|(i, s)| {
+            let done = s.done.load(Ordering::SeqCst);
+            (!s.failed.load(Ordering::SeqCst) && done < episodes).then_some((done, i))
+        }));
+        if open.is_empty() {
             return;
         }
-        order.sort_by_key(|&i| shared.slots[i].done.load(Ordering::SeqCst));
-        let taken = order
+        open.sort_unstable();
+        let taken = open
             .iter()
-            .find_map(|&i| Some((i, shared.slots[i].trainer.try_lock().ok()?)));
+            .find_map(|&(_, i)| Some((i, shared.slots[i].trainer.try_lock().ok()?)));
         let Some((i, mut trainer)) = taken else {
             // Every open job is being trained by another worker.
             thread::park_timeout(IDLE);
@@ -249,31 +252,53 @@ fn work(shared: &Shared, tx: &Sender<Report>) {
         if episode >= episodes {
             continue;
         }
-        if trainer.is_none() {
-            match new_agent(&shared.config, &shared.jobs[i])
-                .and_then(|agent| Trainer::new(agent).map_err(Into::into))
-            {
-                Ok(t) => *trainer = Some(t),
-                Err(e) => {
-                    slot.failed.store(true, Ordering::SeqCst);
-                    let _ = tx.send(Report::Failed {
-                        job: i,
-                        error: format!("{e:#}"),
-                    });
-                    continue;
+        // A job that cannot start, or whose episode panics, is reported and left; the
+        // other jobs go on.
+        let played = panic::catch_unwind(AssertUnwindSafe(|| -> Result<EpisodeOutcome> {
+            if trainer.is_none() {
+                *trainer = Some(Trainer::new(new_agent(&shared.config, &shared.jobs[i])?)?);
+            }
+            Ok(trainer.as_mut().expect("built above").train_episode())
+        }));
+        let report = match played {
+            Ok(Ok(outcome)) => {
+                slot.done.store(episode + 1, Ordering::SeqCst);
+                Report::Episode(Progress {
+                    job: i,
+                    episode,
+                    outcome,
+                })
+            }
+            Ok(Err(e)) => {
+                slot.failed.store(true, Ordering::SeqCst);
+                Report::Failed {
+                    job: i,
+                    error: format!("{e:#}"),
                 }
             }
-        }
-        let outcome = trainer.as_mut().expect("built above").train_episode();
-        slot.done.store(episode + 1, Ordering::SeqCst);
+            Err(payload) => {
+                slot.failed.store(true, Ordering::SeqCst);
+                // Half an episode's learning is no agent to save.
+                *trainer = None;
+                Report::Failed {
+                    job: i,
+                    error: format!("episode {episode} panicked: {}", panic_message(&*payload)),
+                }
+            }
+        };
         drop(trainer);
         // The receiver may be gone (the app quit); the work ends at the stop.
-        let _ = tx.send(Report::Episode(Progress {
-            job: i,
-            episode,
-            outcome,
-        }));
+        let _ = tx.send(report);
     }
+}
+
+/// What a panic said.
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> &str {
+    payload
+        .downcast_ref::<&str>()
+        .copied()
+        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
+        .unwrap_or("(no message)")
 }
 
 /// A trained agent's file name: its state space, trial, episodes trained and the
