@@ -163,8 +163,9 @@ pub struct App {
 
 /// How long the loop sleeps when nothing moves on its own.
 const IDLE: Duration = Duration::from_millis(250);
-/// How often the screen is drawn while work goes on in the background (25 a second).
-const FRAME: Duration = Duration::from_millis(40);
+/// How often the screen is drawn while work goes on in the background: 30 a second,
+/// which leaves room above 20 when the workers hold every core.
+const FRAME: Duration = Duration::from_millis(33);
 
 impl App {
     pub fn new(options: &AppOptions, input: InputMode, now: Instant) -> App {
