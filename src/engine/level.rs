@@ -242,6 +242,20 @@ pub struct Level {
     cannon_columns: Vec<u32>,
 }
 
+/// Cells per chunk of [`Level::new`]'s scan for cannons and multi-coin blocks.
+const SCAN_CHUNK: usize = 16;
+
+/// Whether a chunk of the map holds a cannon barrel or a multi-coin block. Written over
+/// the tiles' bytes and without an early exit, so that it compiles to a vector
+/// comparison (comparing the enum values does not).
+#[inline(always)]
+fn holds_cannon_or_coins(chunk: &[Tile; SCAN_CHUNK]) -> bool {
+    let (cannon, coins) = (Tile::CannonHead as u8, Tile::QuestionCoins as u8);
+    chunk.iter().fold(0u8, |found, &t| {
+        found | (t as u8 == cannon) as u8 | (t as u8 == coins) as u8
+    }) != 0
+}
+
 /// For each column, where its entries start in a list sorted by column (plus the end).
 fn column_starts(width: usize, xs: impl Iterator<Item = i32>) -> Vec<u32> {
     let mut starts = vec![0u32; width + 1];
@@ -335,17 +349,18 @@ impl Level {
             }
         }
         // One pass over the map: a multi-coin block without a count is a one-coin block,
-        // and cannon barrels are indexed for spawning.
+        // and cannon barrels are indexed for spawning. Few cells hold either, so the map
+        // is scanned a chunk at a time and only chunks holding one are looked into.
         let mut tiles = tiles;
         let mut cannons = Vec::new();
-        for (x, column) in tiles.chunks_exact_mut(height).enumerate() {
-            for (y, t) in column.iter_mut().enumerate() {
-                let at = (x as i32, y as i32);
+        let mut look_into = |start: usize, chunk: &mut [Tile]| {
+            for (i, t) in (start..).zip(chunk) {
+                let at = || ((i / height) as i32, (i % height) as i32);
                 match *t {
-                    Tile::CannonHead => cannons.push(at),
+                    Tile::CannonHead => cannons.push(at()),
                     Tile::QuestionCoins
                         if block_coins
-                            .binary_search_by_key(&at, |b| (b.x, b.y))
+                            .binary_search_by_key(&at(), |b| (b.x, b.y))
                             .is_err() =>
                     {
                         *t = Tile::QuestionCoin
@@ -353,7 +368,14 @@ impl Level {
                     _ => {}
                 }
             }
+        };
+        let (chunks, rest) = tiles.as_chunks_mut::<SCAN_CHUNK>();
+        for (c, chunk) in chunks.iter_mut().enumerate() {
+            if holds_cannon_or_coins(chunk) {
+                look_into(c * SCAN_CHUNK, chunk);
+            }
         }
+        look_into(want - rest.len(), rest);
         Ok(Level {
             enemy_columns: column_starts(width, enemies.iter().map(|e| e.x)),
             cannon_columns: column_starts(width, cannons.iter().map(|c| c.0)),
