@@ -59,15 +59,23 @@ impl Session {
             flags_pushed,
         };
         if flags_pushed {
-            // The alternate screen has its own flag stack: push after entering it, and
-            // pop first on a panic, before ratatui's hook leaves it.
             execute!(stdout(), PushKeyboardEnhancementFlags(FLAGS))?;
-            let previous = std::panic::take_hook();
-            std::panic::set_hook(Box::new(move |info| {
-                let _ = execute!(stdout(), PopKeyboardEnhancementFlags);
-                previous(info);
-            }));
         }
+        // ratatui's hook restores the terminal, then prints the panic. Only a panic of
+        // this (the drawing) thread ends the app: a training worker's panic is caught and
+        // shown as its job's failure, and must leave the screen alone. The alternate
+        // screen has its own keyboard-flag stack: pop it first, before the screen is left.
+        let restore = std::panic::take_hook();
+        let ui = std::thread::current().id();
+        std::panic::set_hook(Box::new(move |info| {
+            if std::thread::current().id() != ui {
+                return;
+            }
+            if flags_pushed {
+                let _ = execute!(stdout(), PopKeyboardEnhancementFlags);
+            }
+            restore(info);
+        }));
         Ok(session)
     }
 }
