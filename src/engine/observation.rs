@@ -113,17 +113,17 @@ impl World {
 
     /// The scene grid. Cells outside the map, and columns past the exit, read 0.
     pub fn observe_scene(&self, columns: &mut [[i8; FIELD]; FIELD]) {
-        let w = self.map.width;
-        let last_col = (self.level.exit().0).min(w - 1);
+        let last_col = (self.level.exit().0).min(self.map.width - 1);
         let (mx, my) = (self.mario.map_x, self.mario.map_y);
+        let first = mx - EGO as i32;
+        // The field's columns that show the map: from column 0 to `last_col`.
+        let shown = |x: i32| (x - first).clamp(0, FIELD as i32) as usize;
+        let (lo, hi) = (shown(0), shown(last_col + 1).max(shown(0)));
+        columns[..lo].fill([0; FIELD]);
+        columns[hi..].fill([0; FIELD]);
         let y0 = my - EGO as i32;
-        for (column, x) in columns.iter_mut().zip(mx - EGO as i32..) {
-            *column = if x < 0 || x > last_col {
-                [0; FIELD]
-            } else {
-                self.map.scene_column(x, y0)
-            };
-        }
+        self.map
+            .copy_scene_columns(first + lo as i32, y0, &mut columns[lo..hi]);
     }
 
     /// The sprite grid: each live sprite at its cell.

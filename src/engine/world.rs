@@ -564,20 +564,21 @@ impl Map {
         }
     }
 
-    /// The scene codes of column `x` (inside the map), rows `y0..y0 + FIELD`; rows off
-    /// the map read 0.
-    #[inline(always)]
-    pub fn scene_column(&self, x: i32, y0: i32) -> [i8; FIELD] {
+    /// The scene codes of columns `x0..x0 + out.len()`, which lie in the map, rows
+    /// `y0..y0 + FIELD`; rows off the map read 0.
+    pub fn copy_scene_columns(&self, x0: i32, y0: i32, out: &mut [[i8; FIELD]]) {
         let f = FIELD as i32;
-        let stride = self.height + 2 * f;
-        if y0 >= -f && y0 <= self.height {
-            let start = (x * stride + f + y0) as usize;
-            let mut column = [0; FIELD];
-            column.copy_from_slice(&self.scene_codes[start..start + FIELD]);
-            column
-        } else {
+        if y0 < -f || y0 > self.height {
             // Far above or below the map: nothing of it in view.
-            [0; FIELD]
+            out.fill([0; FIELD]);
+            return;
+        }
+        debug_assert!(x0 >= 0 && x0 as usize + out.len() <= self.width as usize);
+        let stride = (self.height + 2 * f) as usize;
+        let mut start = x0 as usize * stride + (f + y0) as usize;
+        for column in out {
+            column.copy_from_slice(&self.scene_codes[start..start + FIELD]);
+            start += stride;
         }
     }
 }
