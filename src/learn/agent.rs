@@ -6,6 +6,7 @@ use std::path::Path;
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use rustc_hash::FxHashMap;
 
 use super::actions::N_ACTIONS;
 use super::discretize::{Discretization, Encoder, Linear};
@@ -135,6 +136,10 @@ pub struct Agent {
     rng: ChaCha8Rng,
     /// The last state looked up: features often stay the same from one tick to the next.
     last: Option<(Features, Tiles)>,
+    /// The tiles of every feature vector met so far in a projected space, so that the
+    /// projection and binning run once per distinct vector rather than once per tick.
+    /// Rows are never removed from the table, so an entry stays true.
+    projected: FxHashMap<u64, Tiles>,
 }
 
 /// A saved agent, as it is written.
@@ -162,6 +167,7 @@ impl Agent {
             wins: 0,
             rng: ChaCha8Rng::seed_from_u64(seed ^ 0x5eed_a9e7),
             last: None,
+            projected: FxHashMap::default(),
         }
     }
 
@@ -182,20 +188,38 @@ impl Agent {
     /// The state of `f`, creating rows for tiles seen for the first time.
     #[inline]
     fn visit(&mut self, f: &Features) -> Tiles {
-        if let Some((last, tiles)) = &self.last
-            && last == f
+        if let Some((last, tiles)) = self.last
+            && last == *f
         {
-            for &row in tiles.rows() {
-                self.learner.table.revisit(row);
-            }
-            return *tiles;
+            return self.revisit(tiles);
         }
-        let tiles = self.visit_new(f);
+        let tiles = if matches!(self.encoder, Encoder::Projected(_)) {
+            match self.projected.get(&f.key()) {
+                Some(&tiles) => self.revisit(tiles),
+                None => {
+                    let tiles = self.visit_keys(f);
+                    self.projected.insert(f.key(), tiles);
+                    tiles
+                }
+            }
+        } else {
+            self.visit_keys(f)
+        };
         self.last = Some((*f, tiles));
         tiles
     }
 
-    fn visit_new(&mut self, f: &Features) -> Tiles {
+    /// Count another visit of tiles already in the table.
+    #[inline(always)]
+    fn revisit(&mut self, tiles: Tiles) -> Tiles {
+        for &row in tiles.rows() {
+            self.learner.table.revisit(row);
+        }
+        tiles
+    }
+
+    /// Look up (and count a visit of) each tile of `f`.
+    fn visit_keys(&mut self, f: &Features) -> Tiles {
         let mut keys = [0u64; MAX_TILINGS];
         let n = self.encoder.keys(f, &mut keys);
         let mut rows = [0u32; MAX_TILINGS];
@@ -349,6 +373,7 @@ impl Agent {
             wins: file.wins,
             rng: file.rng,
             last: None,
+            projected: FxHashMap::default(),
         })
     }
 }
