@@ -182,21 +182,23 @@ impl World {
     /// Whether Mario could throw a fireball by pressing SPEED now: fire mode, SPEED
     /// released on the last tick, and fewer than two fireballs in view.
     pub fn can_shoot(&self) -> bool {
-        let in_view = self
-            .sprites
-            .iter()
-            .filter(|s| {
-                s.kind == SpriteKind::Fireball
-                    && !s.removed
-                    && (s.x - self.cam_x) >= -64.0
-                    && (s.x - self.cam_x) <= (super::world::VIEW_WIDTH + 64) as f32
-            })
-            .count();
-        self.mario.fire && self.mario.able_to_shoot && in_view < 2
+        let in_view = || {
+            self.sprites
+                .iter()
+                .filter(|s| {
+                    s.kind == SpriteKind::Fireball
+                        && !s.removed
+                        && (s.x - self.cam_x) >= -64.0
+                        && (s.x - self.cam_x) <= (super::world::VIEW_WIDTH + 64) as f32
+                })
+                .count()
+        };
+        self.mario.fire && self.mario.able_to_shoot && in_view() < 2
     }
 
     /// The scene code of map cell (x, y) as the observation reports it: 0 outside the
     /// map and in columns past the exit.
+    #[inline]
     pub fn scene_code_at(&self, x: i32, y: i32) -> i8 {
         let last_col = (self.level.exit().0).min(self.map.width - 1);
         if x < 0 || x > last_col || y < 0 || y >= self.map.height {

@@ -84,11 +84,17 @@ pub fn direction(mut dx: f32, mut dy: f32) -> u8 {
 }
 
 /// The direction code of a cell offset, as a bit of an enemy mask (code 0 is bit 7).
+/// Whole cells never fall inside the dead zone unless they are 0, so only the signs
+/// matter: this is [`direction`] of the offset, looked up.
+#[inline(always)]
 fn direction_bit(dx: i32, dy: i32) -> u8 {
-    match direction(dx as f32, dy as f32) {
-        8 => 0,
-        d => 1 << (7 - d),
-    }
+    // Indexed by [sign(dx) + 1][sign(dy) + 1]; codes 7 − d as bits, none for (0, 0).
+    const BITS: [[u8; 3]; 3] = [
+        [1 << 1, 1 << 4, 1 << 0],
+        [1 << 5, 0, 1 << 7],
+        [1 << 2, 1 << 6, 1 << 3],
+    ];
+    BITS[(dx.signum() + 1) as usize][(dy.signum() + 1) as usize]
 }
 
 /// `v.round() as i32` (halves away from zero) without the library call: in `f64` an
@@ -194,6 +200,19 @@ mod tests {
         assert_eq!(direction(5.0, -3.0), 5);
         assert_eq!(direction(-5.0, -3.0), 6);
         assert_eq!(direction(-5.0, 3.0), 7);
+    }
+
+    #[test]
+    fn direction_bits_are_the_directions_of_cell_offsets() {
+        for dx in -3..=3 {
+            for dy in -3..=3 {
+                let expected = match direction(dx as f32, dy as f32) {
+                    8 => 0,
+                    d => 1 << (7 - d),
+                };
+                assert_eq!(direction_bit(dx, dy), expected, "({dx}, {dy})");
+            }
+        }
     }
 
     #[test]
