@@ -43,29 +43,37 @@ fn saved_bytes(trained: &[Trained]) -> Vec<Vec<u8>> {
 }
 
 fn run_to_end(threads: usize) -> (Vec<Report>, Vec<Trained>) {
-    let mut session = LiveSession::start(&config(3), threads).unwrap();
+    let mut session = LiveSession::start(&config(EPISODES), threads).unwrap();
     assert_eq!(session.threads(), threads);
     let trained = session.finish();
     (drain(&session), trained)
 }
 
+/// Enough episodes that the two workers often hand a job over to each other.
+const EPISODES: u32 = 12;
+
 #[test]
 fn every_episode_is_reported_and_the_agents_are_the_same_on_one_or_two_threads() {
-    let (reports, one) = run_to_end(1);
-    let (_, two) = run_to_end(2);
+    let (one_reports, one) = run_to_end(1);
+    let (two_reports, two) = run_to_end(2);
     assert_eq!(one.len(), 4);
-    assert_eq!(reports.len(), 4 * 3);
+    for reports in [&one_reports, &two_reports] {
+        assert_eq!(reports.len(), 4 * EPISODES as usize);
+        for j in 0..4 {
+            let episodes: Vec<u32> = reports
+                .iter()
+                .filter_map(|r| match r {
+                    Report::Episode(p) if p.job == j => Some(p.episode),
+                    _ => None,
+                })
+                .collect();
+            let expected: Vec<u32> = (0..EPISODES).collect();
+            assert_eq!(episodes, expected, "job {j}: each episode once, in order");
+        }
+    }
     for (j, t) in one.iter().enumerate() {
         assert_eq!(t.job.trial as usize, j % 2);
-        let episodes: Vec<u32> = reports
-            .iter()
-            .filter_map(|r| match r {
-                Report::Episode(p) if p.job == j => Some(p.episode),
-                _ => None,
-            })
-            .collect();
-        assert_eq!(episodes, [0, 1, 2], "job {j}: each episode once, in order");
-        assert_eq!(t.agent.episodes(), 3);
+        assert_eq!(t.agent.episodes(), EPISODES as usize);
     }
     assert_eq!(
         one.iter().map(|t| t.job).collect::<Vec<_>>(),

@@ -286,9 +286,11 @@ fn work(shared: &Shared, tx: &Sender<Report>) {
                 }
             }
         };
-        drop(trainer);
-        // The receiver may be gone (the app quit); the work ends at the stop.
+        // Reported before the job is let go, so that its next episode, which another
+        // worker may take at once, is reported after this one. The receiver may be
+        // gone (the app quit); the work ends at the stop.
         let _ = tx.send(report);
+        drop(trainer);
     }
 }
 
