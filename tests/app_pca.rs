@@ -9,7 +9,7 @@ use std::time::Instant;
 use app_support::{Folders, app, buffer, draw, press, settle, text, write_junk};
 use mario_pca::app::Screen;
 use mario_pca::app::widgets::loadings::{CELL_WIDTH, NAMES_WIDTH, loading_color};
-use mario_pca::experiment::ExperimentConfig;
+use mario_pca::experiment::{ExperimentConfig, Space};
 use mario_pca::learn::demo::{AgentKind, record_agent};
 use mario_pca::learn::env::EpisodeConfig;
 use mario_pca::learn::features::FEATURE_NAMES;
@@ -43,7 +43,9 @@ fn pca_fits_the_chosen_demonstrations_shows_a_bad_file_and_saves_the_basis() {
         .unwrap();
     write_junk(&folders.demos().join("broken.demo"));
     let t0 = Instant::now();
-    let mut app = app(&folders.options(ExperimentConfig::default()), t0);
+    let mut session = ExperimentConfig::default();
+    session.experiment.spaces = vec![Space::Pca(4), Space::Full];
+    let mut app = app(&folders.options(session), t0);
     press(&mut app, KeyCode::Char('c'), t0);
     settle(&mut app, t0, pca_ready);
     // The built-in set is chosen: the basis training fits by default.
@@ -102,6 +104,11 @@ fn pca_fits_the_chosen_demonstrations_shows_a_bad_file_and_saves_the_basis() {
     assert_eq!(app.pca.k, 2);
     press(&mut app, KeyCode::Char('t'), t0);
     assert_eq!(app.train.config.pca, app.pca.config());
+    assert!(
+        app.train.config.experiment.spaces.contains(&Space::Pca(2)),
+        "the k picked joins the spaces to train: {:?}",
+        app.train.config.experiment.spaces
+    );
 }
 
 #[test]

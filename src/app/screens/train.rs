@@ -147,6 +147,8 @@ pub struct TrainState {
     pub run: Option<Run>,
     pub(super) threads: usize,
     agents_dir: PathBuf,
+    /// The k last picked on the PCA screen: picking another adds it to the spaces.
+    pca_k: usize,
 }
 
 pub const FORM_HINTS: &[Hint] = &[
@@ -204,12 +206,20 @@ impl TrainState {
             run: None,
             threads,
             agents_dir: agents_dir.to_path_buf(),
+            pca_k: PcaChoices::default().k,
         }
     }
 
-    /// The settings of a session with these choices of PCA.
+    /// The settings of a session with these choices of PCA; a k newly picked there joins
+    /// the spaces to train (one the user took out again stays out until k changes).
     pub fn use_pca(&mut self, pca: &PcaChoices) {
         self.config.pca = pca.config();
+        if pca.k != self.pca_k {
+            self.pca_k = pca.k;
+            if !self.config.experiment.spaces.contains(&Space::Pca(pca.k)) {
+                self.toggle(Space::Pca(pca.k));
+            }
+        }
     }
 
     pub fn hints(&self) -> &'static [Hint] {
