@@ -1,7 +1,7 @@
 //! The paper's 9 state variables (agent-facts §1), computed from the world each tick.
 //!
 //! They follow Liao et al.'s `MarioState`, which Curran et al. built on, with the
-//! choices of the issue where the record is silent:
+//! choices made here where the public record is silent:
 //! 1. `can_jump`: 1 while airborne or while Mario may jump;
 //! 2. `on_ground`;
 //! 3. `can_shoot`: 1 if pressing SPEED now would throw a fireball;
