@@ -84,7 +84,8 @@ impl Builder {
         if y < 0 {
             return Tile::Empty;
         }
-        let x = x.clamp(0, self.width - 1);
+        // Not `clamp`, which checks on every call that its bounds are in order.
+        let x = x.max(0).min(self.width - 1);
         let y = y.min(self.height - 1);
         self.tiles[(x * self.height + y) as usize]
     }
