@@ -2,7 +2,7 @@
 //! original `LevelScene.tick()` (engine-facts §2, §4.7).
 
 use std::ops::Range;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -522,8 +522,9 @@ pub(crate) struct Map {
     pub tiles: Vec<Tile>,
     /// The observation's scene code of each tile, kept beside the map: column by column,
     /// each padded with a field's height of zeros above and below, so that a column of
-    /// the receptive field is one fixed-size copy.
-    pub scene_codes: Vec<i8>,
+    /// the receptive field is one fixed-size copy. Made at the first observation, so
+    /// that an episode nobody observes does not pay for it.
+    scene_codes: OnceLock<Vec<i8>>,
     pub width: i32,
     pub height: i32,
 }
@@ -532,7 +533,7 @@ impl Map {
     fn new(level: &Level) -> Map {
         Map {
             tiles: level.tiles().to_vec(),
-            scene_codes: padded_scene_codes(level),
+            scene_codes: OnceLock::new(),
             width: level.width() as i32,
             height: level.height() as i32,
         }
@@ -560,8 +561,10 @@ impl Map {
     pub fn set(&mut self, x: i32, y: i32, t: Tile) {
         if x >= 0 && y >= 0 && x < self.width && y < self.height {
             self.tiles[(x * self.height + y) as usize] = t;
-            let stride = self.height + 2 * FIELD as i32;
-            self.scene_codes[(x * stride + FIELD as i32 + y) as usize] = t.scene_code_z1();
+            if let Some(codes) = self.scene_codes.get_mut() {
+                let stride = self.height + 2 * FIELD as i32;
+                codes[(x * stride + FIELD as i32 + y) as usize] = t.scene_code_z1();
+            }
         }
     }
 
@@ -576,9 +579,12 @@ impl Map {
         }
         debug_assert!(x0 >= 0 && x0 as usize + out.len() <= self.width as usize);
         let stride = (self.height + 2 * f) as usize;
+        let codes = self
+            .scene_codes
+            .get_or_init(|| padded_scene_codes(&self.tiles, self.height as usize, stride));
         let mut start = x0 as usize * stride + (f + y0) as usize;
         for column in out {
-            column.copy_from_slice(&self.scene_codes[start..start + FIELD]);
+            column.copy_from_slice(&codes[start..start + FIELD]);
             start += stride;
         }
     }
@@ -591,13 +597,13 @@ fn outside(a: &Range<usize>, b: &Range<usize>) -> (Range<usize>, Range<usize>) {
     (left, right)
 }
 
-/// Scene codes column by column, each column padded with `FIELD` zeros at both ends.
-fn padded_scene_codes(level: &Level) -> Vec<i8> {
-    let stride = level.height() + 2 * FIELD;
-    let mut codes = vec![0; level.width() * stride];
+/// Scene codes of the column-major `tiles` (columns of `height`), column by column,
+/// each column padded with `FIELD` zeros at both ends (`stride` codes a column).
+fn padded_scene_codes(tiles: &[Tile], height: usize, stride: usize) -> Vec<i8> {
+    let mut codes = vec![0; tiles.len() / height * stride];
     for (padded, column) in codes
         .chunks_exact_mut(stride)
-        .zip(level.tiles().chunks_exact(level.height()))
+        .zip(tiles.chunks_exact(height))
     {
         for (code, tile) in padded[FIELD..].iter_mut().zip(column) {
             *code = tile.scene_code_z1();
