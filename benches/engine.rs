@@ -10,12 +10,14 @@ use mario_pca::engine::{Buttons, Observation};
 fn episodes(c: &mut Criterion) {
     let mut obs = Observation::default();
     // Ticks per episode differ by seed; fix the seeds so each sample does the same work.
-    let seeds: Vec<u64> = (1..=20).collect();
+    // Enough of them that the mean episode is as long as `mario-pca bench`'s (about 380
+    // ticks; seeds 1–20 alone average 713, which halves the share of level generation).
+    let seeds: Vec<u64> = (1..=200).collect();
     let ticks: u64 = seeds
         .iter()
         .map(|&s| engine_episode(Player::RunRight, s, false, &mut obs))
         .sum();
-    let mut g = c.benchmark_group("run_right_20_episodes");
+    let mut g = c.benchmark_group("run_right_200_episodes");
     g.throughput(Throughput::Elements(ticks));
     g.bench_function("no_observation", |b| {
         b.iter(|| {
