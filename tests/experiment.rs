@@ -9,6 +9,7 @@ use anyhow::bail;
 use mario_pca::experiment::{
     EpisodeRecord, ExperimentConfig, Job, Loadings, RunOptions, Shard, Space, merge, run_experiment,
 };
+use mario_pca::learn::agent::EpisodeOutcome;
 use mario_pca::learn::features::{FEATURE_NAMES, N_FEATURES};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -38,13 +39,15 @@ fn fake_trial(
         let noise: f64 = rng.random_range(-100.0..100.0);
         report(&EpisodeRecord {
             episode,
-            reward: -500.0 + k * f64::from(episode) + noise,
-            win: rng.random_bool(0.1),
-            distance: rng.random_range(0.0..4000.0f32),
-            kills: rng.random_range(0..5),
-            coins: rng.random_range(0..20),
-            ticks: rng.random_range(100..3000),
-            states: 10 * (episode + 1) * k as u32,
+            outcome: EpisodeOutcome {
+                reward: -500.0 + k * f64::from(episode) + noise,
+                win: rng.random_bool(0.1),
+                distance: rng.random_range(0.0..4000.0f32),
+                kills: rng.random_range(0..5),
+                coins: rng.random_range(0..20),
+                ticks: rng.random_range(100..3000),
+                states: 10 * (episode + 1) * k as u32,
+            },
         });
         std::thread::yield_now();
     }

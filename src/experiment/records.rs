@@ -1,24 +1,17 @@
-//! One episode's outcome, and its CSV row (shared by the trial files and `episodes.csv`).
+//! One episode of a trial, and its CSV row (shared by the trial files and `episodes.csv`).
 //! Floats print in their shortest form that reads back to the same value, so a row read
 //! back is the record that was written.
 
 use std::fmt::Write;
 
-/// One episode's outcome, as the learner reports it.
+use crate::learn::agent::EpisodeOutcome;
+
+/// One episode of a trial: its number and how it went.
 #[derive(Copy, Clone, Debug, Default, PartialEq)]
 pub struct EpisodeRecord {
     /// Numbered from 0 within the trial.
     pub episode: u32,
-    /// The reward summed over the episode.
-    pub reward: f64,
-    pub win: bool,
-    /// How far right Mario got, in pixels.
-    pub distance: f32,
-    pub kills: u32,
-    pub coins: u32,
-    pub ticks: u32,
-    /// Distinct table states the learner has seen so far in the trial.
-    pub states: u32,
+    pub outcome: EpisodeOutcome,
 }
 
 impl EpisodeRecord {
@@ -27,17 +20,18 @@ impl EpisodeRecord {
 
     /// Append the record's CSV fields (no newline); `win` is 0 or 1.
     pub fn write_csv(&self, out: &mut String) {
+        let o = &self.outcome;
         let _ = write!(
             out,
             "{},{},{},{},{},{},{},{}",
             self.episode,
-            self.reward,
-            u8::from(self.win),
-            self.distance,
-            self.kills,
-            self.coins,
-            self.ticks,
-            self.states
+            o.reward,
+            u8::from(o.win),
+            o.distance,
+            o.kills,
+            o.coins,
+            o.ticks,
+            o.states
         );
     }
 
@@ -57,17 +51,19 @@ impl EpisodeRecord {
         }
         Ok(EpisodeRecord {
             episode: num("episode", episode)?,
-            reward: num("reward", reward)?,
-            win: match win {
-                "0" => false,
-                "1" => true,
-                _ => return Err(format!("win `{win}` is neither 0 nor 1")),
+            outcome: EpisodeOutcome {
+                reward: num("reward", reward)?,
+                win: match win {
+                    "0" => false,
+                    "1" => true,
+                    _ => return Err(format!("win `{win}` is neither 0 nor 1")),
+                },
+                distance: num("distance", distance)?,
+                kills: num("kills", kills)?,
+                coins: num("coins", coins)?,
+                ticks: num("ticks", ticks)?,
+                states: num("states", states)?,
             },
-            distance: num("distance", distance)?,
-            kills: num("kills", kills)?,
-            coins: num("coins", coins)?,
-            ticks: num("ticks", ticks)?,
-            states: num("states", states)?,
         })
     }
 }
@@ -80,20 +76,26 @@ mod tests {
     fn a_row_reads_back_bit_for_bit() {
         let r = EpisodeRecord {
             episode: 4999,
-            reward: -512.0 + 0.1 + 1e-12,
-            win: true,
-            distance: 1234.1,
-            kills: 3,
-            coins: 12,
-            ticks: 3000,
-            states: 98765,
+            outcome: EpisodeOutcome {
+                reward: -512.0 + 0.1 + 1e-12,
+                win: true,
+                distance: 1234.1,
+                kills: 3,
+                coins: 12,
+                ticks: 3000,
+                states: 98765,
+            },
         };
         let mut row = String::new();
         r.write_csv(&mut row);
         assert_eq!(EpisodeRecord::parse_csv(&row), Ok(r));
         assert_eq!(
-            EpisodeRecord::parse_csv(&row).unwrap().reward.to_bits(),
-            r.reward.to_bits()
+            EpisodeRecord::parse_csv(&row)
+                .unwrap()
+                .outcome
+                .reward
+                .to_bits(),
+            r.outcome.reward.to_bits()
         );
         assert!(EpisodeRecord::parse_csv("1,2,3").is_err());
         assert!(EpisodeRecord::parse_csv("1,2,yes,4,5,6,7,8").is_err());

@@ -22,13 +22,13 @@ pub fn trial_windows(records: &[EpisodeRecord], window: u32) -> Vec<Means> {
             let n = chunk.len() as f64;
             let mean = |f: fn(&EpisodeRecord) -> f64| chunk.iter().map(f).sum::<f64>() / n;
             [
-                mean(|r| r.reward),
-                mean(|r| f64::from(u8::from(r.win))),
-                mean(|r| f64::from(r.distance)),
-                mean(|r| f64::from(r.kills)),
-                mean(|r| f64::from(r.coins)),
-                mean(|r| f64::from(r.ticks)),
-                f64::from(chunk.last().map_or(0, |r| r.states)),
+                mean(|r| r.outcome.reward),
+                mean(|r| f64::from(u8::from(r.outcome.win))),
+                mean(|r| f64::from(r.outcome.distance)),
+                mean(|r| f64::from(r.outcome.kills)),
+                mean(|r| f64::from(r.outcome.coins)),
+                mean(|r| f64::from(r.outcome.ticks)),
+                f64::from(chunk.last().map_or(0, |r| r.outcome.states)),
             ]
         })
         .collect()
@@ -104,15 +104,18 @@ pub fn summary_csv(spaces: &[SpaceSummary]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::learn::agent::EpisodeOutcome;
 
     fn record(episode: u32, reward: f64, win: bool, states: u32) -> EpisodeRecord {
         EpisodeRecord {
             episode,
-            reward,
-            win,
-            distance: 10.0 * episode as f32,
-            states,
-            ..EpisodeRecord::default()
+            outcome: EpisodeOutcome {
+                reward,
+                win,
+                distance: 10.0 * episode as f32,
+                states,
+                ..EpisodeOutcome::default()
+            },
         }
     }
 

@@ -73,17 +73,8 @@ pub fn run_trial(
 ) -> Result<()> {
     let mut trainer = Trainer::new(new_agent(config, job)?)?;
     for episode in 0..config.experiment.episodes {
-        let o = trainer.train_episode();
-        on_episode(&EpisodeRecord {
-            episode,
-            reward: o.reward,
-            win: o.win,
-            distance: o.distance,
-            kills: o.kills,
-            coins: o.coins,
-            ticks: o.ticks,
-            states: o.states,
-        });
+        let outcome = trainer.train_episode();
+        on_episode(&EpisodeRecord { episode, outcome });
     }
     Ok(())
 }

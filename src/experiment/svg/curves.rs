@@ -159,13 +159,16 @@ mod tests {
     use super::*;
     use crate::experiment::EpisodeRecord;
     use crate::experiment::summary::{summarize, trial_windows};
+    use crate::learn::agent::EpisodeOutcome;
 
     fn curve(space: Space, reward: f64) -> SpaceSummary {
         let records: Vec<EpisodeRecord> = (0..30)
             .map(|e| EpisodeRecord {
                 episode: e,
-                reward: reward + e as f64,
-                ..EpisodeRecord::default()
+                outcome: EpisodeOutcome {
+                    reward: reward + e as f64,
+                    ..EpisodeOutcome::default()
+                },
             })
             .collect();
         let t = trial_windows(&records, 10);
