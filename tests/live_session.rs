@@ -49,7 +49,7 @@ fn run_to_end(threads: usize) -> (Vec<Report>, Vec<Trained>) {
     (drain(&session), trained)
 }
 
-/// Enough episodes that the two workers often hand a job over to each other.
+/// Episodes per job: with two workers, a job can pass from one to the other between them.
 const EPISODES: u32 = 12;
 
 #[test]
