@@ -519,7 +519,7 @@ impl World {
 /// column-major like the level's, with its size kept here for quick lookups.
 #[derive(Clone, Debug)]
 pub(crate) struct Map {
-    pub tiles: Vec<Tile>,
+    tiles: Vec<Tile>,
     /// The observation's scene code of each tile, kept beside the map: column by column,
     /// each padded with a field's height of zeros above and below, so that a column of
     /// the receptive field is one fixed-size copy. Made at the first observation, so
@@ -548,7 +548,12 @@ impl Map {
         // Not `clamp`, which checks on every call that its bounds are in order.
         let x = x.max(0).min(self.width - 1);
         let y = y.min(self.height - 1);
-        self.tiles[(x * self.height + y) as usize]
+        let i = (x * self.height + y) as usize;
+        debug_assert!(i < self.tiles.len());
+        // SAFETY: `tiles` holds `width * height` tiles (`Map::new` copies a level, which
+        // is never empty) and is never resized, and 0 <= x < width, 0 <= y < height
+        // here, so `i` is in bounds. The probes of every move go through this lookup.
+        unsafe { *self.tiles.get_unchecked(i) }
     }
 
     /// Whether the cell blocks a body moving with vertical speed `ya`.

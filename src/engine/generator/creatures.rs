@@ -53,7 +53,8 @@ impl Creatures {
             width,
             height,
             cells: vec![None; (width * height) as usize],
-            used: Vec::new(),
+            // Room for the creatures of a long level at a high difficulty.
+            used: Vec::with_capacity(256),
         }
     }
 

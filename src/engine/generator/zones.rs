@@ -71,7 +71,7 @@ impl Builder {
             total_odds,
             with_ceiling: !overground,
             tiles: vec![Tile::Empty; (width * height) as usize],
-            multi_coins: Vec::new(),
+            multi_coins: Vec::with_capacity(32),
             terrain: JavaRandom::new(seed),
             ceiling: JavaRandom::new(seed),
             creatures: Creatures::new(seed, difficulty, width, height),
@@ -118,10 +118,11 @@ impl Builder {
 
     /// Ground from row `top` down to the bottom of the map.
     pub fn fill_ground(&mut self, x0: i32, x1: i32, top: i32) {
-        for x in x0..x1 {
-            for y in top..self.height {
-                self.set(x, y, Tile::Ground);
-            }
+        let h = self.height;
+        let top = top.clamp(0, h);
+        for x in x0.max(0)..x1.min(self.width) {
+            let column = (x * h) as usize;
+            self.tiles[column + top as usize..column + h as usize].fill(Tile::Ground);
         }
     }
 
