@@ -40,6 +40,21 @@ fn trunc_i32_saturating(v: f32) -> i32 {
     v as i32
 }
 
+/// Where the original engine reads cell (x, y) of a column-major map of `width` ×
+/// `height` (both at least 1): columns left of the map read column 0 and right of it the
+/// last column, rows below it repeat the bottom row, and rows above it (`None`) are empty.
+/// The result is always below `width * height`.
+#[inline(always)]
+pub(crate) fn read_index(x: i32, y: i32, width: i32, height: i32) -> Option<usize> {
+    if y < 0 {
+        return None;
+    }
+    // Not `clamp`, which checks on every call that its bounds are in order.
+    let x = x.max(0).min(width - 1);
+    let y = y.min(height - 1);
+    Some((x * height + y) as usize)
+}
+
 /// A creature that waits in a cell of the map until the camera comes near.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum EnemyKind {
@@ -404,12 +419,8 @@ impl Level {
     /// rows below it repeat the bottom row.
     #[inline(always)]
     pub fn tile(&self, x: i32, y: i32) -> Tile {
-        if y < 0 {
-            return Tile::Empty;
-        }
-        let x = (x.max(0) as usize).min(self.width - 1);
-        let y = (y as usize).min(self.height - 1);
-        self.tiles[x * self.height + y]
+        read_index(x, y, self.width as i32, self.height as i32)
+            .map_or(Tile::Empty, |i| self.tiles[i])
     }
 
     /// The tiles in column-major order.

@@ -10,7 +10,7 @@ use rand_chacha::ChaCha8Rng;
 use super::buttons::Buttons;
 use super::creatures::{Surroundings, flower_move};
 use super::events::{DeathCause, TickEvents, Totals};
-use super::level::{CELL, Level, trunc_i32};
+use super::level::{CELL, Level, read_index, trunc_i32};
 use super::mario::{Mario, Mode, Status};
 use super::observation::FIELD;
 use super::sprite::{NO_TEMPLATE, Sprite, SpriteKind};
@@ -542,17 +542,13 @@ impl Map {
     /// The tile at (x, y) with the edge rules of [`Level::tile`].
     #[inline(always)]
     pub fn tile(&self, x: i32, y: i32) -> Tile {
-        if y < 0 {
+        let Some(i) = read_index(x, y, self.width, self.height) else {
             return Tile::Empty;
-        }
-        // Not `clamp`, which checks on every call that its bounds are in order.
-        let x = x.max(0).min(self.width - 1);
-        let y = y.min(self.height - 1);
-        let i = (x * self.height + y) as usize;
+        };
         debug_assert!(i < self.tiles.len());
-        // SAFETY: `tiles` holds `width * height` tiles (`Map::new` copies a level, which
-        // is never empty) and is never resized, and 0 <= x < width, 0 <= y < height
-        // here, so `i` is in bounds. The probes of every move go through this lookup.
+        // SAFETY: `read_index` stays below `width * height`, the length of `tiles`
+        // (`Map::new` copies a level, which is never empty, and nothing resizes it). The
+        // probes of every move go through this lookup.
         unsafe { *self.tiles.get_unchecked(i) }
     }
 

@@ -53,7 +53,7 @@ impl Creatures {
             width,
             height,
             cells: vec![None; (width * height) as usize],
-            // Room for the creatures of a long level at a high difficulty.
+            // Room for a default-length level's creatures, so the list seldom grows.
             used: Vec::with_capacity(256),
         }
     }

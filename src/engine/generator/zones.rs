@@ -4,7 +4,7 @@
 
 use super::creatures::Creatures;
 use super::java_random::JavaRandom;
-use crate::engine::level::BlockCoins;
+use crate::engine::level::{BlockCoins, read_index};
 use crate::engine::tile::Tile;
 
 #[derive(Clone, Copy)]
@@ -81,13 +81,7 @@ impl Builder {
     /// The tile at (x, y) with the original's read rules: x clamped to the map, rows above
     /// it empty, rows below it repeating the bottom row.
     fn get(&self, x: i32, y: i32) -> Tile {
-        if y < 0 {
-            return Tile::Empty;
-        }
-        // Not `clamp`, which checks on every call that its bounds are in order.
-        let x = x.max(0).min(self.width - 1);
-        let y = y.min(self.height - 1);
-        self.tiles[(x * self.height + y) as usize]
+        read_index(x, y, self.width, self.height).map_or(Tile::Empty, |i| self.tiles[i])
     }
 
     /// Writes outside the map are ignored, as in the original.
