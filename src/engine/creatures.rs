@@ -5,6 +5,7 @@
 
 use rand::RngExt;
 
+use super::damping::damp;
 use super::level::{CELL, EnemyKind, cell, trunc_i32};
 use super::sprite::{NO_TEMPLATE, Sprite, SpriteKind};
 use super::tile::{Tile, bits};
@@ -94,7 +95,7 @@ fn enemy_move(map: &Map, s: &mut Sprite) {
         return;
     }
     map.move_y(s, s.ya);
-    s.ya *= if s.winged { 0.95 } else { 0.85 };
+    s.ya = damp(s.ya, if s.winged { 0.95 } else { 0.85 });
     s.xa *= INERTIA;
     if !s.on_ground {
         s.ya += if s.winged { 0.6 } else { CREATURE_GRAVITY };
@@ -115,7 +116,7 @@ fn wave_rest_of_move(map: &Map, s: &mut Sprite) {
     if (s.x - s.start_x).abs() >= 32.0 && s.winged {
         s.facing = -s.facing;
     }
-    s.ya *= if s.winged { 0.95 } else { 0.85 };
+    s.ya = damp(s.ya, if s.winged { 0.95 } else { 0.85 });
     s.xa *= INERTIA;
     if !s.on_ground {
         s.ya += if s.winged {
@@ -206,7 +207,7 @@ fn mushroom_move(map: &Map, s: &mut Sprite) {
     }
     walk(map, s);
     map.move_y(s, s.ya);
-    s.ya *= 0.85;
+    s.ya = damp(s.ya, 0.85);
     s.xa *= INERTIA;
     if !s.on_ground {
         s.ya += CREATURE_GRAVITY;
@@ -323,7 +324,9 @@ impl Map {
     fn step_y(&self, s: &mut Sprite, ya: f32) -> bool {
         let (x, y) = (s.x, s.y);
         let own = (cell(x), cell(y));
-        let solid = |at: (i32, i32), ya: f32| at != own && self.blocking(at.0, at.1, ya);
+        // Every probe is read and the answers or-ed without branching: probes have no
+        // side effects, and which of them blocks is too varied to predict.
+        let solid = |at: (i32, i32), ya: f32| (at != own) & self.blocking(at.0, at.1, ya);
         let w = s.width as f32;
         let (l, r) = (cell(x - w), cell(x + w));
         let collide = if ya > 0.0 {
@@ -331,15 +334,12 @@ impl Map {
             // below also jump-through tops.
             let (row, below) = (cell(y + ya), cell(y + ya + 1.0));
             solid((l, row), 0.0)
-                || (r != l && solid((r, row), 0.0))
-                || solid((l, below), ya)
-                || (r != l && solid((r, below), ya))
+                | solid((r, row), 0.0)
+                | solid((l, below), ya)
+                | solid((r, below), ya)
         } else {
             let row = cell(y + ya - s.height as f32);
-            let m = own.0;
-            solid((m, row), ya)
-                || (l != m && solid((l, row), ya))
-                || (r != m && r != l && solid((r, row), ya))
+            solid((own.0, row), ya) | solid((l, row), ya) | solid((r, row), ya)
         };
         if collide {
             if ya < 0.0 {
@@ -394,7 +394,7 @@ impl World {
         }
         s.on_ground = false;
         self.map.move_y(s, s.ya);
-        s.ya *= 0.85;
+        s.ya = damp(s.ya, 0.85);
         s.xa *= INERTIA;
         if !s.on_ground {
             s.ya += CREATURE_GRAVITY;

@@ -3,6 +3,7 @@
 //! one for one, in `f32`, so that trajectories match it bit for bit.
 
 use super::buttons::Buttons;
+use super::damping::damp;
 use super::events::DeathCause;
 use super::level::{CELL, cell, trunc_i32};
 use super::sprite::{Sprite, SpriteKind};
@@ -331,7 +332,7 @@ impl World {
             m.x = (level_w * CELL) as f32;
             m.xa = 0.0;
         }
-        m.ya *= 0.85;
+        m.ya = damp(m.ya, 0.85);
         m.xa *= INERTIA;
         if !m.on_ground {
             m.ya += GRAVITY;

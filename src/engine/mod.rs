@@ -5,6 +5,7 @@
 
 pub mod buttons;
 mod creatures;
+mod damping;
 pub mod events;
 pub mod generator;
 pub mod level;
