@@ -43,6 +43,7 @@ pub(crate) struct Surroundings<'a> {
 
 impl Surroundings<'_> {
     /// The original `Sprite.tick()` of any sprite but a shell.
+    #[inline(always)]
     pub(crate) fn sprite_move(&mut self, s: &mut Sprite, slot: Slot) {
         debug_assert!(!s.is_shell());
         tick_around(s, |s| match s.kind {
