@@ -5,13 +5,12 @@
 
 use rand::RngExt;
 
-use super::damping::damp;
+use super::damping::{INERTIA, damp};
 use super::level::{CELL, EnemyKind, cell, trunc_i32};
 use super::sprite::{NO_TEMPLATE, Sprite, SpriteKind};
 use super::tile::{Tile, bits};
 use super::world::{Map, Slot, World};
 
-const INERTIA: f32 = 0.89;
 const WALK_SPEED: f32 = 1.75;
 const CREATURE_GRAVITY: f32 = 2.0;
 
@@ -42,7 +41,8 @@ pub(crate) struct Surroundings<'a> {
 }
 
 impl Surroundings<'_> {
-    /// The original `Sprite.tick()` of any sprite but a shell.
+    /// The original `Sprite.tick()` of any sprite but a shell. Inlined into the sprite
+    /// loop: the call cost more than a walker's whole tick body around it.
     #[inline(always)]
     pub(crate) fn sprite_move(&mut self, s: &mut Sprite, slot: Slot) {
         debug_assert!(!s.is_shell());
@@ -96,8 +96,7 @@ fn enemy_move(map: &Map, s: &mut Sprite) {
         return;
     }
     map.move_y(s, s.ya);
-    s.ya = damp(s.ya, if s.winged { 0.95 } else { 0.85 });
-    s.xa *= INERTIA;
+    fade(s, if s.winged { 0.95 } else { 0.85 });
     if !s.on_ground {
         s.ya += if s.winged { 0.6 } else { CREATURE_GRAVITY };
     } else if s.winged {
@@ -117,8 +116,7 @@ fn wave_rest_of_move(map: &Map, s: &mut Sprite) {
     if (s.x - s.start_x).abs() >= 32.0 && s.winged {
         s.facing = -s.facing;
     }
-    s.ya = damp(s.ya, if s.winged { 0.95 } else { 0.85 });
-    s.xa *= INERTIA;
+    fade(s, if s.winged { 0.95 } else { 0.85 });
     if !s.on_ground {
         s.ya += if s.winged {
             0.1 * s.wave_phase as f32
@@ -171,8 +169,7 @@ fn fireball_move(map: &Map, s: &mut Sprite) -> bool {
     if s.on_ground {
         s.ya = -10.0;
     }
-    s.ya *= 0.95;
-    s.xa *= INERTIA;
+    fade(s, 0.95);
     if !s.on_ground {
         s.ya += 1.5;
     }
@@ -187,6 +184,14 @@ fn walk(map: &Map, s: &mut Sprite) {
         s.facing = -s.facing;
     }
     s.on_ground = false;
+}
+
+/// The end of a move: the sideways speed fades by [`INERTIA`], the vertical by
+/// `ya_factor` (see [`damp`] for why not a plain multiplication).
+#[inline(always)]
+fn fade(s: &mut Sprite, ya_factor: f32) {
+    s.ya = damp(s.ya, ya_factor);
+    s.xa *= INERTIA;
 }
 
 /// Moving fast enough sideways turns a sprite that way.
@@ -208,8 +213,7 @@ fn mushroom_move(map: &Map, s: &mut Sprite) {
     }
     walk(map, s);
     map.move_y(s, s.ya);
-    s.ya = damp(s.ya, 0.85);
-    s.xa *= INERTIA;
+    fade(s, 0.85);
     if !s.on_ground {
         s.ya += CREATURE_GRAVITY;
     }
@@ -395,8 +399,7 @@ impl World {
         }
         s.on_ground = false;
         self.map.move_y(s, s.ya);
-        s.ya = damp(s.ya, 0.85);
-        s.xa *= INERTIA;
+        fade(s, 0.85);
         if !s.on_ground {
             s.ya += CREATURE_GRAVITY;
         }

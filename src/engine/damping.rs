@@ -8,6 +8,9 @@
 //! speed. [`damp`] gives the same bits as the hardware multiplication, computing tiny
 //! operands with integers instead.
 
+/// What every sideways speed keeps from one tick to the next (Mario's and the sprites').
+pub(crate) const INERTIA: f32 = 0.89;
+
 /// `v * c`, rounded as `f32` multiplication rounds it, for a factor `c` in [0.5, 1).
 #[inline(always)]
 pub(crate) fn damp(v: f32, c: f32) -> f32 {

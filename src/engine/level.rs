@@ -55,6 +55,14 @@ pub(crate) fn read_index(x: i32, y: i32, width: i32, height: i32) -> Option<usiz
     Some((x * height + y) as usize)
 }
 
+/// Where cell (x, y) of a column-major map of `width` × `height` is stored, if it lies in
+/// the map: writes outside it change nothing, as in the original.
+#[inline(always)]
+pub(crate) fn write_index(x: i32, y: i32, width: i32, height: i32) -> Option<usize> {
+    let inside = (0..width).contains(&x) && (0..height).contains(&y);
+    inside.then(|| (x * height + y) as usize)
+}
+
 /// A creature that waits in a cell of the map until the camera comes near.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum EnemyKind {

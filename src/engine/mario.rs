@@ -3,7 +3,7 @@
 //! one for one, in `f32`, so that trajectories match it bit for bit.
 
 use super::buttons::Buttons;
-use super::damping::damp;
+use super::damping::{INERTIA, damp};
 use super::events::DeathCause;
 use super::level::{CELL, cell, trunc_i32};
 use super::sprite::{Sprite, SpriteKind};
@@ -67,7 +67,6 @@ impl Status {
 const JUMP_TICKS: i32 = 7;
 const JUMP_SPEED: f32 = -1.9;
 const GRAVITY: f32 = 3.0;
-const INERTIA: f32 = 0.89;
 const HALF_WIDTH: i32 = 4;
 
 #[derive(Copy, Clone, Debug, PartialEq)]

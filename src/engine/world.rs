@@ -10,7 +10,7 @@ use rand_chacha::ChaCha8Rng;
 use super::buttons::Buttons;
 use super::creatures::{Surroundings, flower_move};
 use super::events::{DeathCause, TickEvents, Totals};
-use super::level::{CELL, Level, read_index, trunc_i32};
+use super::level::{CELL, Level, read_index, trunc_i32, write_index};
 use super::mario::{Mario, Mode, Status};
 use super::observation::FIELD;
 use super::sprite::{NO_TEMPLATE, Sprite, SpriteKind};
@@ -560,8 +560,8 @@ impl Map {
 
     /// Writes outside the map change nothing.
     pub fn set(&mut self, x: i32, y: i32, t: Tile) {
-        if x >= 0 && y >= 0 && x < self.width && y < self.height {
-            self.tiles[(x * self.height + y) as usize] = t;
+        if let Some(i) = write_index(x, y, self.width, self.height) {
+            self.tiles[i] = t;
             if let Some(codes) = self.scene_codes.get_mut() {
                 let stride = self.height + 2 * FIELD as i32;
                 codes[(x * stride + FIELD as i32 + y) as usize] = t.scene_code_z1();

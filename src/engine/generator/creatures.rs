@@ -2,7 +2,7 @@
 //! spawns that ended up inside something solid.
 
 use super::java_random::JavaRandom;
-use crate::engine::level::{EnemyKind, EnemySpawn};
+use crate::engine::level::{EnemyKind, EnemySpawn, write_index};
 use crate::engine::tile::Tile;
 
 /// The kinds a difficulty-driven draw picks from, in the benchmark's order
@@ -59,8 +59,7 @@ impl Creatures {
     }
 
     fn index(&self, x: i32, y: i32) -> Option<usize> {
-        let inside = (0..self.width).contains(&x) && (0..self.height).contains(&y);
-        inside.then(|| (x * self.height + y) as usize)
+        write_index(x, y, self.width, self.height)
     }
 
     /// Whether a creature waits at (x, y); cells outside the map hold none.

@@ -4,7 +4,7 @@
 
 use super::creatures::Creatures;
 use super::java_random::JavaRandom;
-use crate::engine::level::{BlockCoins, read_index};
+use crate::engine::level::{BlockCoins, read_index, write_index};
 use crate::engine::tile::Tile;
 
 #[derive(Clone, Copy)]
@@ -86,8 +86,8 @@ impl Builder {
 
     /// Writes outside the map are ignored, as in the original.
     pub fn set(&mut self, x: i32, y: i32, tile: Tile) {
-        if (0..self.width).contains(&x) && (0..self.height).contains(&y) {
-            self.tiles[(x * self.height + y) as usize] = tile;
+        if let Some(i) = write_index(x, y, self.width, self.height) {
+            self.tiles[i] = tile;
         }
     }
 
