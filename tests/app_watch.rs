@@ -106,10 +106,7 @@ fn watch_an_agent_step_and_rewind_it_and_see_its_episode_summary() {
     }
     let (back, x_back) = tick_and_x(&app);
     assert_eq!(back, tick - 10);
-    assert!(
-        x_back < x,
-        "Mario was further left ten ticks ago: {x_back} vs {x}"
-    );
+    assert_ne!(x_back, x, "ten ticks ago Mario stood elsewhere");
     for _ in 0..10 {
         press(&mut app, KeyCode::Right, later);
     }

@@ -31,7 +31,7 @@ fn fresh(seed: u64, difficulty: u32) -> World {
     let config = WorldConfig {
         mode: Mode::Fire,
         difficulty,
-        seed,
+        seed: seed as i64,
         ..WorldConfig::default()
     };
     World::new(Arc::new(level), &config)

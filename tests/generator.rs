@@ -24,13 +24,11 @@ fn assert_as_printed(what: &str, got: f64, want: f64, last_digit: f64) {
     );
 }
 
-/// The spawn clean-up (a creature the jitter left in a solid cell goes back or is dropped)
-/// only removes creatures: 5–8% of the benchmark's count at these difficulties, which the
-/// unit tests check before clean-up.
-fn assert_after_clean_up(what: &str, got: f64, benchmark: f64) {
+/// For the figures engine-facts gives only as "~N": within 1 %.
+fn assert_about(what: &str, got: f64, about: f64) {
     assert!(
-        (0.9 * benchmark..=benchmark).contains(&got),
-        "{what}: {got} per level, the benchmark has {benchmark} before clean-up"
+        (got - about).abs() <= 0.01 * about,
+        "{what}: {got} per level, the benchmark gives about {about}"
     );
 }
 
@@ -45,7 +43,7 @@ fn difficulty_0_matches_the_benchmark() {
     assert_eq!(s.gap_columns, 0.0);
     assert_eq!(s.cannons, 0.0);
     assert_eq!(s.goombas, s.enemies, "difficulty 0 has only goombas");
-    assert_after_clean_up("goombas", s.goombas, 42.5);
+    assert_as_printed("goombas", s.goombas, 42.5, 0.1);
 }
 
 #[test]
@@ -53,7 +51,7 @@ fn difficulty_1_matches_the_benchmark() {
     let s = LevelStats::mean(params(0, 1), 0..500);
     assert_as_printed("gap columns", s.gap_columns, 11.0, 1.0);
     assert_eq!(s.cannons, 0.0);
-    assert_after_clean_up("enemies", s.enemies, 80.0);
+    assert_about("enemies", s.enemies, 80.0);
 }
 
 #[test]
@@ -61,7 +59,7 @@ fn difficulty_3_matches_the_benchmark() {
     let s = LevelStats::mean(params(0, 3), 0..500);
     assert_as_printed("gap columns", s.gap_columns, 21.5, 0.1);
     assert_as_printed("cannons", s.cannons, 5.2, 0.1);
-    assert_after_clean_up("enemies", s.enemies, 143.0);
+    assert_about("enemies", s.enemies, 143.0);
 }
 
 #[test]

@@ -214,10 +214,13 @@ fn errors_name_the_file_line_and_column() {
 #[test]
 fn bad_annotations_point_at_the_offending_word() {
     let cases = [
-        (";\n", "2:2: expected `theme` or `coins` after `;`"),
+        (
+            ";\n",
+            "2:2: expected `theme`, `coins` or `creature` after `;`",
+        ),
         (
             ";size 3\n",
-            "2:2: unknown annotation `;size`; expected `;theme` or `;coins`",
+            "2:2: unknown annotation `;size`; expected `;theme`, `;coins` or `;creature`",
         ),
         (
             ";theme  lava\n",
@@ -261,6 +264,30 @@ fn bad_annotations_point_at_the_offending_word() {
         (
             ";coins 1 0 3\n;coins 1 0 4\n",
             "3:8: a second coin count for this block (the first is on line 2)",
+        ),
+        (
+            ";creature 0 0\n",
+            "2:14: expected a creature's letter (g E G k K r R y Y w)",
+        ),
+        (
+            ";creature 0 0 T\n",
+            "2:15: `T` is not a creature's letter; expected one of g E G k K r R y Y w",
+        ),
+        (
+            ";creature 0 0 gg\n",
+            "2:15: `gg` is not a creature's letter; expected one of g E G k K r R y Y w",
+        ),
+        (
+            ";creature 4 0 g\n",
+            "2:11: column 4 is outside the map (columns 0 to 3)",
+        ),
+        (
+            ";creature 3 0 k\n",
+            "2:11: a second creature in the cell at column 3, row 0",
+        ),
+        (
+            ";creature 0 0 k\n;creature 0 0 r\n",
+            "3:11: a second creature in the cell at column 0, row 0",
         ),
     ];
     for (notes, want) in cases {
@@ -322,9 +349,14 @@ fn generated_style(theme: Theme) -> Level {
             coins: 2,
         },
     ];
+    // Creatures inside tiles, as the original's x-jitter leaves them: in the ground, in a
+    // "?" block, in a pipe.
     let enemies = vec![
         spawn(8, 3, EnemyKind::Flower),
         spawn(3, 4, EnemyKind::Goomba),
+        spawn(1, 5, EnemyKind::Goomba),
+        spawn(6, 2, EnemyKind::RedKoopaWinged),
+        spawn(9, 4, EnemyKind::WaveGoomba),
     ];
     Level::new(w, h, tiles, coins, enemies, (2, 2), (11, 4), theme).unwrap()
 }
@@ -346,7 +378,10 @@ fn generated_style_levels_round_trip() {
          XXXXXXXXXXXX\n\
          ;theme underground\n\
          ;coins 4 2 2\n\
-         ;coins 5 2 9\n"
+         ;coins 5 2 9\n\
+         ;creature 1 5 g\n\
+         ;creature 6 2 R\n\
+         ;creature 9 4 w\n"
     );
 }
 
@@ -505,7 +540,8 @@ fn expressible_level(
             e.kind == EnemyKind::Flower && [(e.x + 1, e.y), (e.x, e.y + 1)].contains(&(x, y))
         });
         match (tiles[i], walker) {
-            (Tile::Empty, Some(&kind)) => enemies.push(spawn(x, y, kind)),
+            // In an empty cell a letter, inside a tile a `;creature` line.
+            (_, Some(&kind)) => enemies.push(spawn(x, y, kind)),
             (Tile::PipeTopLeft, _) if creature % 2 == 0 && !flower_beside => {
                 enemies.push(spawn(x, y, EnemyKind::Flower));
             }

@@ -3,8 +3,6 @@
 //! (`Enemy`, `Shell`, `Fireball`, `BulletBill`, `FlowerEnemy`, `WaveGoomba`, `Mushroom`,
 //! `FireFlower`, `LevelScene.bump`) step by step.
 
-use rand::RngExt;
-
 use super::damping::{INERTIA, damp};
 use super::level::{CELL, EnemyKind, cell, trunc_i32};
 use super::sprite::{NO_TEMPLATE, Sprite, SpriteKind};
@@ -90,11 +88,11 @@ fn enemy_move(map: &Map, s: &mut Sprite) {
         death_animation(s, s.fly_death);
         return;
     }
-    walk(map, s);
     if s.kind == SpriteKind::Enemy(EnemyKind::WaveGoomba) {
-        wave_rest_of_move(map, s);
+        wave_goomba_move(map, s);
         return;
     }
+    walk(map, s, WALK_SPEED);
     map.move_y(s, s.ya);
     fade(s, if s.winged { 0.95 } else { 0.85 });
     if !s.on_ground {
@@ -104,25 +102,33 @@ fn enemy_move(map: &Map, s: &mut Sprite) {
     }
 }
 
-/// A wave goomba swings up and down while winged and turns every 32 px.
-fn wave_rest_of_move(map: &Map, s: &mut Sprite) {
-    if s.wave_sin.abs() >= 0.95 && s.winged {
-        s.ya *= -1.0;
-        s.wave_inc *= -1.0;
-        s.wave_phase = -s.wave_phase;
+/// The original `WaveGoomba.move()`: slower in the air; while winged its height follows
+/// ten times the change of sin(x / 10) since the last tick, and it turns round every 100
+/// ticks; without wings it is a plain walker that does not avoid cliffs.
+fn wave_goomba_move(map: &Map, s: &mut Sprite) {
+    walk(map, s, if s.on_ground { WALK_SPEED } else { 0.55 });
+    if s.winged {
+        // `(float) Math.sin(x / 10)`: a float division, the sine in double.
+        let sine = ((s.x / 10.0) as f64).sin() as f32;
+        s.ya = (sine - s.wave_sin) * 10.0;
+        s.wave_sin = sine;
+        s.wave_ticks += 1;
     }
-    s.wave_sin += s.wave_inc;
     map.move_y(s, s.ya);
-    if (s.x - s.start_x).abs() >= 32.0 && s.winged {
+    if s.wave_ticks >= 100 {
+        s.wave_ticks = 0;
         s.facing = -s.facing;
     }
-    fade(s, if s.winged { 0.95 } else { 0.85 });
-    if !s.on_ground {
-        s.ya += if s.winged {
-            0.1 * s.wave_phase as f32
-        } else {
-            CREATURE_GRAVITY
-        };
+    // `ya *= winged ? 0.95 : 0.85f` multiplies in double; 0.85f in double is the float's
+    // own product, so only the winged factor needs `scale_f64`.
+    s.ya = if s.winged {
+        scale_f64(s.ya, 0.95)
+    } else {
+        damp(s.ya, 0.85)
+    };
+    s.xa *= INERTIA;
+    if !s.on_ground && !s.winged {
+        s.ya += CREATURE_GRAVITY;
     }
 }
 
@@ -177,9 +183,9 @@ fn fireball_move(map: &Map, s: &mut Sprite) -> bool {
 }
 
 /// Walkers: face the way they were pushed, walk, turn at a wall.
-fn walk(map: &Map, s: &mut Sprite) {
+fn walk(map: &Map, s: &mut Sprite, speed: f32) {
     face_motion(s);
-    s.xa = s.facing as f32 * WALK_SPEED;
+    s.xa = s.facing as f32 * speed;
     if !map.move_x(s, s.xa) {
         s.facing = -s.facing;
     }
@@ -211,7 +217,7 @@ fn mushroom_move(map: &Map, s: &mut Sprite) {
         s.life += 1;
         return;
     }
-    walk(map, s);
+    walk(map, s, WALK_SPEED);
     map.move_y(s, s.ya);
     fade(s, 0.85);
     if !s.on_ground {
@@ -700,7 +706,9 @@ impl World {
             }
             let (px, py) = ((x * CELL + 8) as f32, (y * CELL + 8) as f32);
             if tile.has(bits::SPECIAL) {
-                let kind = if self.difficulty > 4 && self.rng.random_range(0..5) == 0 {
+                // The original draws first, whatever the difficulty.
+                let green = self.bump_random.next_int_below(5) == 0;
+                let kind = if green && self.difficulty > 4 {
                     SpriteKind::GreenMushroom
                 } else if self.mario.large {
                     SpriteKind::FireFlower

@@ -231,13 +231,8 @@ pub enum LevelError {
         width: usize,
         height: usize,
     },
-    #[error("a {kind} at column {x}, row {y} shares its cell with a {tile:?} tile")]
-    Crowded {
-        kind: &'static str,
-        x: i32,
-        y: i32,
-        tile: Tile,
-    },
+    #[error("the piranha flower at column {x}, row {y} is on a {tile:?} tile, not a pipe top")]
+    FlowerOffPipe { x: i32, y: i32, tile: Tile },
     #[error("two creatures spawn in the cell at column {x}, row {y}")]
     TwoCreatures { x: i32, y: i32 },
     #[error("the coin count at column {x}, row {y} is for a {tile:?} tile, not a \"?\" block")]
@@ -291,6 +286,41 @@ fn column_starts(width: usize, xs: impl Iterator<Item = i32>) -> Vec<u32> {
     starts
 }
 
+/// Tell the ground's inside corners ([`Tile::GroundCorner`]) from the rest, as the
+/// original's "blockify" pass (`LevelGenerator.fixWalls`) does: a corner point of the grid
+/// is inside the ground when the four cells around it are ground (cells beyond the map
+/// repeat its edge cells), and a ground cell is an inside corner when exactly three of
+/// its four corner points are.
+fn mark_ground_corners(tiles: &mut [Tile], width: usize, height: usize) {
+    let ground =
+        |x: usize, y: usize| tiles[x.min(width - 1) * height + y.min(height - 1)].is_ground() as u8;
+    // Point (x, y) is the top-left corner of cell (x, y); x in 0..=width, y in 0..=height.
+    let points = height + 1;
+    let mut inside = vec![0u8; (width + 1) * points];
+    for x in 0..=width {
+        for y in 0..=height {
+            let (l, t) = (x.saturating_sub(1), y.saturating_sub(1));
+            inside[x * points + y] = ground(l, t) & ground(x, t) & ground(l, y) & ground(x, y);
+        }
+    }
+    for x in 0..width {
+        for y in 0..height {
+            let t = &mut tiles[x * height + y];
+            if t.is_ground() {
+                let corners = inside[x * points + y]
+                    + inside[(x + 1) * points + y]
+                    + inside[x * points + y + 1]
+                    + inside[(x + 1) * points + y + 1];
+                *t = if corners == 3 {
+                    Tile::GroundCorner
+                } else {
+                    Tile::Ground
+                };
+            }
+        }
+    }
+}
+
 impl Level {
     /// Assemble and check a level. `start` is the cell whose top-left corner is Mario's
     /// starting point (he falls from there); `exit` is the exit cell: Mario wins in any
@@ -335,14 +365,11 @@ impl Level {
         enemies.sort();
         for (i, e) in enemies.iter().enumerate() {
             inside(e.kind.name(), e.x, e.y)?;
+            // Other creatures may wait inside any tile: the original's generator leaves
+            // many in ground, blocks and pipes, and they start from there.
             let t = tile_at(e.x, e.y);
-            let ok = match e.kind {
-                EnemyKind::Flower => t == Tile::PipeTopLeft,
-                _ => t == Tile::Empty,
-            };
-            if !ok {
-                return Err(LevelError::Crowded {
-                    kind: e.kind.name(),
+            if e.kind == EnemyKind::Flower && t != Tile::PipeTopLeft {
+                return Err(LevelError::FlowerOffPipe {
                     x: e.x,
                     y: e.y,
                     tile: t,
@@ -371,10 +398,11 @@ impl Level {
                 });
             }
         }
+        let mut tiles = tiles;
+        mark_ground_corners(&mut tiles, width, height);
         // One pass over the map: a multi-coin block without a count is a one-coin block,
         // and cannon barrels are indexed for spawning. Few cells hold either, so the map
         // is scanned a chunk at a time and only chunks holding one are looked into.
-        let mut tiles = tiles;
         let mut cannons = Vec::new();
         let mut look_into = |start: usize, chunk: &mut [Tile]| {
             for (i, t) in (start..).zip(chunk) {
@@ -527,22 +555,26 @@ mod tests {
     }
 
     #[test]
-    fn creatures_must_stand_in_empty_cells() {
-        let e = Level::new(
-            2,
-            2,
-            flat(2, 2),
-            vec![],
-            vec![EnemySpawn {
-                x: 0,
-                y: 1,
-                kind: EnemyKind::Goomba,
-            }],
-            (0, 0),
-            (1, 0),
-            Theme::Overground,
-        );
-        assert!(matches!(e, Err(LevelError::Crowded { .. })));
+    fn creatures_may_wait_inside_tiles_but_flowers_need_a_pipe_top() {
+        let level = |kind| {
+            Level::new(
+                2,
+                2,
+                flat(2, 2),
+                vec![],
+                vec![EnemySpawn { x: 0, y: 1, kind }],
+                (0, 0),
+                (1, 0),
+                Theme::Overground,
+            )
+        };
+        let goomba = level(EnemyKind::Goomba).unwrap();
+        assert_eq!(goomba.enemies()[0].x, 0);
+        assert_eq!(goomba.tile(0, 1), Tile::Ground, "the tile stays");
+        assert!(matches!(
+            level(EnemyKind::Flower),
+            Err(LevelError::FlowerOffPipe { .. })
+        ));
     }
 
     #[test]

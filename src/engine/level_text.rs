@@ -25,7 +25,7 @@
 //! | `y` `Y` | spiky (winged) |
 //! | `w` | wave goomba (this project's addition) |
 //!
-//! `M`, `F` and creature cells hold no tile. A `t`/`T` is a pipe part, found as the framework
+//! `M`, `F` and creature letters stand on empty cells (see `;creature` for a creature inside a tile). A `t`/`T` is a pipe part, found as the framework
 //! does: the top-left half, moved to the right half when the cell to its left is a `t`/`T`
 //! that is a left half (so `tttt` is two pipes), and to the body when the cell above is a
 //! `t`/`T`. A `T` that comes out as a top-left half holds a flower; other `T`s are plain pipe.
@@ -62,13 +62,19 @@
 //!
 //! - `;theme overground|underground|castle`: the level's look (default overground).
 //! - `;coins X Y N`: the `Q` (or `!`) block at column X, row Y yields N coins, 2 to 255.
+//! - `;creature X Y C`: a creature of letter `C` (`g E G k K r R y Y w`) waits in the cell at
+//!   column X, row Y, which keeps the tile its map character says. The original's generator
+//!   leaves many creatures inside tiles (ground, blocks, pipes, a hill's background), and
+//!   they start from there; a letter in the map cannot say that.
 //!
 //! # Printing
 //!
 //! [`print()`] writes the canonical form: `<>[]` for pipes with `T` on a pipe top holding a
 //! flower, `B`/`b` for cannons, `?`, `Q`, `g`, never the aliases `@ ! E * t`; `M` and `F` only
 //! where the start or exit differ from what the parser infers; `;theme` unless overground,
-//! then one `;coins` line per multi-coin block; `\n` line ends.
+//! then one `;coins` line per multi-coin block, then one `;creature` line per creature in a
+//! cell that holds a tile (creatures in empty cells are letters in the map), each sorted by
+//! column, then row; `\n` line ends.
 //!
 //! `parse(print(level)) == level` holds for every level [`parse()`] returns, and for any level
 //! except in these cases:
@@ -135,9 +141,16 @@ pub fn print(level: &Level) -> String {
     let mut grid: Vec<u8> = (0..height)
         .flat_map(|y| (0..width).map(move |x| tiles[x * height + y].symbol() as u8))
         .collect();
-    // A flower's symbol is `T`, which also stands for the pipe top it sits on.
+    // A flower's symbol is `T`, which also stands for the pipe top it sits on; any other
+    // creature is a letter only where no tile shares its cell.
+    let mut in_tiles = Vec::new();
     for e in level.enemies() {
-        grid[e.y as usize * width + e.x as usize] = e.kind.symbol() as u8;
+        let tile = tiles[e.x as usize * height + e.y as usize];
+        if e.kind == EnemyKind::Flower || tile == Tile::Empty {
+            grid[e.y as usize * width + e.x as usize] = e.kind.symbol() as u8;
+        } else {
+            in_tiles.push(e);
+        }
     }
     let mut mark = |(x, y): (i32, i32), inferred: (i32, i32), symbol: u8| {
         let inside = x >= 0 && y >= 0 && (x as usize) < width && (y as usize) < height;
@@ -158,6 +171,9 @@ pub fn print(level: &Level) -> String {
     }
     for b in level.block_coins() {
         out.push_str(&format!(";coins {} {} {}\n", b.x, b.y, b.coins));
+    }
+    for e in in_tiles {
+        out.push_str(&format!(";creature {} {} {}\n", e.x, e.y, e.kind.symbol()));
     }
     out
 }
@@ -275,7 +291,7 @@ fn parse_text(bytes: &[u8]) -> Result<Level, Fault> {
     let exit = map
         .exit
         .unwrap_or_else(|| default_exit(&map.tiles, map.width, map.height));
-    // Cannot fail: the map puts creatures on empty cells and flowers on pipe tops, and the
+    // Cannot fail: the map puts flowers on pipe tops and one creature in a cell, and the
     // annotations are checked above. An error still beats a panic.
     Level::new(
         map.width,
@@ -435,7 +451,7 @@ fn annotations(notes: &[(usize, &str)], map: &mut Map) -> Result<(Theme, Vec<Blo
             ));
         }
         let mut words = Words::new(number, line);
-        let (column, key) = words.next("`theme` or `coins` after `;`")?;
+        let (column, key) = words.next("`theme`, `coins` or `creature` after `;`")?;
         match key {
             "theme" => {
                 let (column, name) = words.next("a theme: overground, underground or castle")?;
@@ -455,22 +471,8 @@ fn annotations(notes: &[(usize, &str)], map: &mut Map) -> Result<(Theme, Vec<Blo
                 theme = Some((number, t));
             }
             "coins" => {
-                let (xc, xw, x) = words.number("the block's column")?;
-                let (yc, yw, y) = words.number("the block's row")?;
+                let (xc, x, y) = words.cell(map)?;
                 let (nc, nw, n) = words.number("the number of coins")?;
-                if x >= map.width {
-                    let message = format!(
-                        "column {xw} is outside the map (columns 0 to {})",
-                        map.width - 1
-                    );
-                    return Err(fault(number, xc, message));
-                }
-                if y >= map.height {
-                    let message =
-                        format!("row {yw} is outside the map (rows 0 to {})", map.height - 1);
-                    return Err(fault(number, yc, message));
-                }
-                let (x, y) = (x as i32, y as i32);
                 let tile = &mut map.tiles[x as usize * map.height + y as usize];
                 // An earlier `;coins` line made it a multi-coin block.
                 if *tile == Tile::QuestionCoins {
@@ -497,8 +499,28 @@ fn annotations(notes: &[(usize, &str)], map: &mut Map) -> Result<(Theme, Vec<Blo
                 };
                 coins.push((number, block));
             }
+            "creature" => {
+                let (xc, x, y) = words.cell(map)?;
+                let (kc, letter) = words.next("a creature's letter (g E G k K r R y Y w)")?;
+                let kind = match letter.parse::<char>().ok().and_then(glyph) {
+                    Some(Glyph::Creature(kind)) => kind,
+                    _ => {
+                        let message = format!(
+                            "`{letter}` is not a creature's letter; expected one of g E G k K r R y Y w"
+                        );
+                        return Err(fault(number, kc, message));
+                    }
+                };
+                if map.enemies.iter().any(|e| (e.x, e.y) == (x, y)) {
+                    let message = format!("a second creature in the cell at column {x}, row {y}");
+                    return Err(fault(number, xc, message));
+                }
+                map.spawn((x, y), kind);
+            }
             _ => {
-                let message = format!("unknown annotation `;{key}`; expected `;theme` or `;coins`");
+                let message = format!(
+                    "unknown annotation `;{key}`; expected `;theme`, `;coins` or `;creature`"
+                );
                 return Err(fault(number, column, message));
             }
         }
@@ -552,6 +574,24 @@ impl<'a> Words<'a> {
             return Err(fault(self.line, column, message));
         }
         Ok((column, word, word.parse().unwrap_or(usize::MAX)))
+    }
+
+    /// A column and a row of the map; returns the column's position and the cell.
+    fn cell(&mut self, map: &Map) -> Result<(usize, i32, i32), Fault> {
+        let (xc, xw, x) = self.number("a column")?;
+        let (yc, yw, y) = self.number("a row")?;
+        if x >= map.width {
+            let message = format!(
+                "column {xw} is outside the map (columns 0 to {})",
+                map.width - 1
+            );
+            return Err(fault(self.line, xc, message));
+        }
+        if y >= map.height {
+            let message = format!("row {yw} is outside the map (rows 0 to {})", map.height - 1);
+            return Err(fault(self.line, yc, message));
+        }
+        Ok((xc, x as i32, y as i32))
     }
 
     fn end(mut self) -> Result<(), Fault> {

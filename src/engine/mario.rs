@@ -213,7 +213,15 @@ impl World {
 
     fn mario_move(&mut self) {
         if self.mario.status != Status::Running {
-            // Win and death animations only; the episode is over.
+            // The episode is over. Only a time-out, which strikes before Mario moves, leaves
+            // a move in this tick: the first tick of the original's death animation
+            // (`deathTime` 25 → 26: `ya += 2`, then `x += xa; y += ya`).
+            if self.mario.death_cause == Some(DeathCause::TimeOut) {
+                let m = &mut self.mario;
+                m.ya += 2.0;
+                m.x += m.xa;
+                m.y += m.ya;
+            }
             return;
         }
         let keys = self.mario.keys;

@@ -99,11 +99,9 @@ pub struct Sprite {
     pub rest_time: i32,
     /// Flowers: the resting height.
     pub y_start: f32,
-    /// Wave goombas: the sine phase, its step and direction, and where it started.
+    /// Wave goombas: the last sin(x / 10), and the ticks flown since the last turn.
     pub wave_sin: f32,
-    pub wave_inc: f32,
-    pub wave_phase: i32,
-    pub start_x: f32,
+    pub wave_ticks: i32,
     /// Index of the spawn point it came from, or [`NO_TEMPLATE`].
     pub template: u16,
     /// Scheduled to leave the list at the end of this tick.
@@ -139,9 +137,7 @@ impl Sprite {
             rest_time: 0,
             y_start: y,
             wave_sin: 0.0,
-            wave_inc: 0.1,
-            wave_phase: 1,
-            start_x: x,
+            wave_ticks: 0,
             template: NO_TEMPLATE,
             removed: false,
             anim: 0,
@@ -155,6 +151,10 @@ impl Sprite {
         s.avoid_cliffs = kind == EnemyKind::RedKoopa;
         s.height = if kind.is_koopa() { 24 } else { 12 };
         s.facing = if dir == 0 { 1 } else { dir };
+        if kind == EnemyKind::WaveGoomba {
+            // The original starts from the sine of its whole-pixel x, not of x / 10.
+            s.wave_sin = (x as i32 as f64).sin() as f32;
+        }
         s
     }
 

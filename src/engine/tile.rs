@@ -12,6 +12,11 @@ pub enum Tile {
     Empty,
     /// Solid ground (`X`).
     Ground,
+    /// Ground at an inside corner of the terrain (`X` too): the cell whose only open
+    /// neighbour is a diagonal one. The original's "blockify" pass draws these with a
+    /// corner piece that its tile table leaves without blocking bits, so they are
+    /// passable; [`crate::engine::Level::new`] finds them.
+    GroundCorner,
     /// Pyramid or rock block (`#`): solid, never bumped.
     Block,
     /// Top of a jump-through platform (`%`): blocks only from above.
@@ -72,9 +77,10 @@ pub mod bits {
     pub const PICKUPABLE: u8 = 1 << 6;
 }
 
-pub const ALL_TILES: [Tile; 22] = [
+pub const ALL_TILES: [Tile; 23] = [
     Tile::Empty,
     Tile::Ground,
+    Tile::GroundCorner,
     Tile::Block,
     Tile::Platform,
     Tile::PlatformBack,
@@ -100,7 +106,7 @@ pub const ALL_TILES: [Tile; 22] = [
 const fn behaviour_of(tile: Tile) -> u8 {
     use bits::*;
     match tile {
-        Tile::Empty | Tile::PlatformBack => 0,
+        Tile::Empty | Tile::PlatformBack | Tile::GroundCorner => 0,
         Tile::Ground
         | Tile::Block
         | Tile::Used
@@ -121,8 +127,8 @@ const fn behaviour_of(tile: Tile) -> u8 {
     }
 }
 
-const BEHAVIOUR: [u8; 22] = {
-    let mut table = [0u8; 22];
+const BEHAVIOUR: [u8; ALL_TILES.len()] = {
+    let mut table = [0u8; ALL_TILES.len()];
     let mut i = 0;
     while i < ALL_TILES.len() {
         table[ALL_TILES[i] as usize] = behaviour_of(ALL_TILES[i]);
@@ -157,7 +163,7 @@ impl Tile {
     pub fn symbol(self) -> char {
         match self {
             Tile::Empty => '-',
-            Tile::Ground => 'X',
+            Tile::Ground | Tile::GroundCorner => 'X',
             Tile::Block => '#',
             Tile::Platform => '%',
             Tile::PlatformBack => '|',
@@ -178,6 +184,11 @@ impl Tile {
             Tile::PipeLeft => '[',
             Tile::PipeRight => ']',
         }
+    }
+
+    /// Ground of either kind: what the level text writes as `X`.
+    pub fn is_ground(self) -> bool {
+        matches!(self, Tile::Ground | Tile::GroundCorner)
     }
 
     pub fn is_pipe(self) -> bool {
@@ -214,7 +225,7 @@ impl Tile {
         match self {
             Tile::Empty | Tile::PlatformBack | Tile::HiddenCoin | Tile::HiddenOneUp => 0,
             Tile::Coin => 2,
-            Tile::Ground | Tile::Block | Tile::Used => -60,
+            Tile::Ground | Tile::GroundCorner | Tile::Block | Tile::Used => -60,
             Tile::Platform => -62,
             Tile::PipeTopLeft
             | Tile::PipeTopRight
@@ -255,5 +266,7 @@ mod tests {
         assert!(Tile::Ground.blocks(0.0));
         assert!(!Tile::Coin.blocks(1.0));
         assert!(!Tile::PlatformBack.blocks(1.0));
+        assert!(!Tile::GroundCorner.blocks(1.0));
+        assert!(!Tile::GroundCorner.blocks(-1.0));
     }
 }

@@ -4,12 +4,10 @@
 use std::ops::Range;
 use std::sync::{Arc, OnceLock};
 
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
-
 use super::buttons::Buttons;
 use super::creatures::{Surroundings, flower_move};
 use super::events::{DeathCause, TickEvents, Totals};
+use super::generator::JavaRandom;
 use super::level::{CELL, Level, read_index, trunc_i32, write_index};
 use super::mario::{Mario, Mode, Status};
 use super::observation::FIELD;
@@ -31,8 +29,11 @@ pub struct WorldConfig {
     pub time_limit: u32,
     /// Mario's pixel start (centre x, feet y); `None` uses the level's start cell.
     pub start: Option<(f32, f32)>,
-    /// Seeds the world's own randomness (which power-up a block gives at difficulty > 4).
-    pub seed: u64,
+    /// The seed of the world's own randomness: the original `LevelScene`'s
+    /// `java.util.Random`, which decides whether a bumped power-up block gives a green
+    /// mushroom at difficulty > 4 (one draw per bump of such a block, at any difficulty).
+    /// The benchmark starts it from 0 for every episode, so 0 plays its episodes.
+    pub seed: i64,
     /// The level's difficulty, for that same rule.
     pub difficulty: u32,
 }
@@ -95,7 +96,7 @@ pub struct World {
     pub(crate) view_height: i32,
     pub(crate) fireballs_on_screen: u32,
     pub(crate) difficulty: u32,
-    pub(crate) rng: ChaCha8Rng,
+    pub(crate) bump_random: JavaRandom,
     pub(crate) totals: Totals,
     pub(crate) events: TickEvents,
     /// Blocks bumped in the last few ticks, for drawing (x, y, tick).
@@ -137,7 +138,7 @@ impl World {
             view_height: VIEW_HEIGHT.max(height as i32 * CELL),
             fireballs_on_screen: 0,
             difficulty: config.difficulty,
-            rng: ChaCha8Rng::seed_from_u64(config.seed),
+            bump_random: JavaRandom::new(config.seed),
             totals: Totals::default(),
             events: TickEvents::default(),
             bumps: [(0, 0, i32::MIN); 4],
@@ -489,7 +490,7 @@ impl World {
             for v in [s.x, s.y, s.xa, s.ya, s.y_start, s.wave_sin] {
                 h.f32(v);
             }
-            for v in [s.facing, s.dead_time, s.life, s.rest_time, s.wave_phase] {
+            for v in [s.facing, s.dead_time, s.life, s.rest_time, s.wave_ticks] {
                 h.u32(v as u32);
             }
             h.u32(

@@ -343,15 +343,12 @@ fn start(
         (LevelSource::Generated(p), None) => (Arc::new(generate(p)), p.difficulty),
         (source @ LevelSource::File { .. }, None) => (Arc::new(source.load()?), 0),
     };
-    let seed = match &spec.level {
-        LevelSource::Generated(p) => p.seed,
-        LevelSource::File { hash, .. } => *hash,
-    };
     let config = WorldConfig {
         mode: spec.mode,
         time_limit: spec.time_limit,
         start: None,
-        seed,
+        // As the benchmark, whose bump generator starts afresh from 0 every episode.
+        seed: 0,
         difficulty,
     };
     let world = World::new(level, &config);

@@ -70,7 +70,7 @@ fn color_at(level: &Level, tx: i32, step: usize, ty: i32) -> Color {
             None => match level.tile(x, ty) {
                 Tile::Empty | Tile::HiddenCoin | Tile::HiddenOneUp => (0, pal.sky),
                 Tile::Coin => (1, colors::COIN),
-                Tile::Ground => (2, pal.ground),
+                Tile::Ground | Tile::GroundCorner => (2, pal.ground),
                 Tile::Block | Tile::Used => (2, pal.block),
                 Tile::Platform | Tile::PlatformBack => (2, colors::PLATFORM),
                 Tile::CannonHead | Tile::CannonNeck => (3, colors::CANNON),

@@ -96,7 +96,7 @@ fn tile_look(world: &World, tx: i32, ty: i32, right: bool, pal: &Palette) -> (ch
     let side = |left_char, right_char| if right { right_char } else { left_char };
     match world.tile_at(tx, ty) {
         Tile::Empty | Tile::HiddenCoin | Tile::HiddenOneUp => (' ', sky, sky),
-        Tile::Ground => ground_look(world, tx, ty, right, pal),
+        Tile::Ground | Tile::GroundCorner => ground_look(world, tx, ty, right, pal),
         Tile::Block => (side('▛', '▜'), pal.block_light, pal.block),
         Tile::Platform => ('▀', colors::PLATFORM, sky),
         Tile::PlatformBack => (side('▐', '▌'), colors::PLATFORM_BACK, sky),
@@ -134,7 +134,7 @@ fn ground_look(
     right: bool,
     pal: &Palette,
 ) -> (char, Color, Color) {
-    let is_ground = |x, y| world.tile_at(x, y) == Tile::Ground;
+    let is_ground = |x, y| world.tile_at(x, y).is_ground();
     let top = !is_ground(tx, ty - 1);
     let open_side = if right {
         !is_ground(tx + 1, ty)

@@ -1,9 +1,7 @@
-//! Creatures: which kind comes next, where each one waits, and the final clean-up of
-//! spawns that ended up inside something solid.
+//! Creatures: which kind comes next and where each one waits.
 
 use super::java_random::JavaRandom;
 use crate::engine::level::{EnemyKind, EnemySpawn, write_index};
-use crate::engine::tile::Tile;
 
 /// The kinds a difficulty-driven draw picks from, in the benchmark's order
 /// (goomba, winged goomba, green koopa ±wings, red koopa ±wings, spiky ±wings, wave goomba).
@@ -22,14 +20,6 @@ const KINDS: [EnemyKind; 9] = [
 /// At difficulty 1–2 only the first six kinds (no spikies, no wave goomba).
 const EASY_KINDS: usize = 6;
 
-/// A creature waiting in a cell, with how far the jitter moved it from the cell it was
-/// meant for.
-#[derive(Clone, Copy)]
-struct Waiting {
-    kind: EnemyKind,
-    jitter: i8,
-}
-
 /// The creature stream, the x-jitter stream and one spawn slot per map cell (a later
 /// creature in a cell replaces the earlier one, as in the original).
 pub(super) struct Creatures {
@@ -39,7 +29,7 @@ pub(super) struct Creatures {
     width: i32,
     height: i32,
     /// Column-major like the tile map.
-    cells: Vec<Option<Waiting>>,
+    cells: Vec<Option<EnemyKind>>,
     /// Every cell ever given a creature, so the end need not scan the whole map.
     used: Vec<usize>,
 }
@@ -73,12 +63,12 @@ impl Creatures {
         }
     }
 
-    fn put(&mut self, x: i32, y: i32, kind: EnemyKind, jitter: i8) {
+    fn put(&mut self, x: i32, y: i32, kind: EnemyKind) {
         if let Some(i) = self.index(x, y) {
             if self.cells[i].is_none() {
                 self.used.push(i);
             }
-            self.cells[i] = Some(Waiting { kind, jitter });
+            self.cells[i] = Some(kind);
         }
     }
 
@@ -99,12 +89,11 @@ impl Creatures {
     pub fn add_enemy(&mut self, x: i32, y: i32) {
         let jitter = self.jitter.next_gaussian() as i32;
         let kind = self.next_kind();
-        // |N(0,1)| stays below 9 for every double the polar method can produce.
-        self.put(x + jitter, y, kind, jitter as i8);
+        self.put(x + jitter, y, kind);
     }
 
     pub fn add_flower(&mut self, x: i32, y: i32) {
-        self.put(x, y, EnemyKind::Flower, 0);
+        self.put(x, y, EnemyKind::Flower);
     }
 
     fn next_kind(&mut self) -> EnemyKind {
@@ -120,56 +109,26 @@ impl Creatures {
     /// Non-flower creatures waiting, stuck ones included: what the original level holds.
     #[cfg(test)]
     pub fn waiting_enemies(&self) -> usize {
-        let enemy = |c: &&Option<Waiting>| c.is_some_and(|w| w.kind != EnemyKind::Flower);
+        let enemy = |c: &&Option<EnemyKind>| c.is_some_and(|k| k != EnemyKind::Flower);
         self.cells.iter().filter(enemy).count()
     }
 
-    /// The spawn list for the finished map `tiles`. A walker or flyer must wait in an empty
-    /// cell and a flower on a pipe's top-left cell. One the jitter pushed into something
-    /// solid goes back to the cell it was meant for when that is empty and free; otherwise
-    /// it is dropped (in the original it would start stuck inside the wall).
-    pub fn into_spawns(mut self, tiles: &mut [Tile]) -> Vec<EnemySpawn> {
-        // A hill's background is passable scenery: a creature there plays as in the
-        // original, and its cell is cleared so that the level prints as text.
-        let fits = |tile: Tile, kind: EnemyKind| match kind {
-            EnemyKind::Flower => tile == Tile::PipeTopLeft,
-            _ => matches!(tile, Tile::Empty | Tile::PlatformBack),
-        };
-        // A cleared cell may be listed twice; sorting also makes the order below the map's.
+    /// The spawn list for the finished map: every creature stays where the original puts
+    /// it, inside a tile or not (the x-jitter leaves many in ground, blocks, pipes and
+    /// hill backgrounds; they start there and act from there, as in the original). Only
+    /// a flower needs its pipe: one whose pipe-top cell was later taken by another
+    /// creature is gone, as in the original, where the later template replaces it.
+    pub fn into_spawns(mut self) -> Vec<EnemySpawn> {
         self.used.sort_unstable();
         self.used.dedup();
-        let mut stuck = Vec::new();
-        for &i in &self.used {
-            if let Some(w) = self.cells[i]
-                && !fits(tiles[i], w.kind)
-            {
-                self.cells[i] = None;
-                stuck.push((i, w));
-            }
-        }
-        let column = self.height as isize;
-        for (i, w) in stuck {
-            let home = i as isize - w.jitter as isize * column;
-            if let Ok(home) = usize::try_from(home)
-                && home < tiles.len()
-                && self.cells[home].is_none()
-                && fits(tiles[home], w.kind)
-            {
-                self.cells[home] = Some(Waiting { jitter: 0, ..w });
-                self.used.push(home);
-            }
-        }
         let height = self.height;
         self.used
             .iter()
             .filter_map(|&i| {
-                if self.cells[i].is_some_and(|w| w.kind != EnemyKind::Flower) {
-                    tiles[i] = Tile::Empty;
-                }
-                self.cells[i].take().map(|w| EnemySpawn {
+                self.cells[i].take().map(|kind| EnemySpawn {
                     x: i as i32 / height,
                     y: i as i32 % height,
-                    kind: w.kind,
+                    kind,
                 })
             })
             .collect()

@@ -22,12 +22,6 @@
 //!   flat levels and creature lists (`-le`). Their random draws that happen anyway are kept.
 //! * No "blockify" pass: ground edges are a matter of drawing, so every ground tile is
 //!   [`Tile::Ground`]. The exit's princess tile becomes an empty cell.
-//! * The x-jitter can leave a creature inside ground, a block or a pipe. Such a creature
-//!   goes back to the cell it was meant for if that is empty and free, and is dropped
-//!   otherwise (see [`creatures`]). This removes creatures the original starts stuck in walls
-//!   (about 6 a level at difficulty 1, 8 at difficulty 3, none at 0). A creature in front of
-//!   a hill's background keeps its place and the background cell under it is left empty,
-//!   so that every cell holds one thing and the level prints as text.
 //! * Seeds: the benchmark's seed is a Java `int`. Seeds 0 ≤ s < 2³¹ − 2 give exactly its
 //!   levels (a negative Java seed s is 2⁶⁴ + s here); other seeds are used as a 64-bit
 //!   Java seed, of which `Random` keeps 48 bits.
@@ -135,10 +129,11 @@ fn lay_out(p: &GenParams) -> (Builder, (i32, i32)) {
 }
 
 /// Turn the finished map into a [`Level`]: coin counts for the multi-coin blocks that
-/// survived, and spawns cleaned of creatures stuck in solid cells.
+/// survived, and every creature where the original leaves it (the x-jitter puts many
+/// inside tiles, where they start, as in the original).
 fn finish(p: &GenParams, b: Builder, exit: (i32, i32)) -> Level {
     let Builder {
-        mut tiles,
+        tiles,
         mut multi_coins,
         creatures,
         ..
@@ -149,7 +144,7 @@ fn finish(p: &GenParams, b: Builder, exit: (i32, i32)) -> Level {
         // A block holding N yields a coin per hit until the counter passes zero: N+1 coins.
         c.coins += 1;
     }
-    let spawns = creatures.into_spawns(&mut tiles);
+    let spawns = creatures.into_spawns();
     Level::new(
         p.length,
         p.height,
