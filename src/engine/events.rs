@@ -38,6 +38,10 @@ pub struct TickEvents {
     pub wing_removals: u8,
     /// Stomps on a shell (stopping, kicking or picking it up).
     pub shell_stomps: u8,
+    /// Every stomp Mario made alive (on a creature, its wings, a shell or a bullet bill):
+    /// the original's `Mario.stomp` calls that earn the stomp bonus. A dead Mario's
+    /// landing on a creature still kills it, but is not a stomp.
+    pub stomps: u8,
     pub coins: u8,
     pub mushrooms: u8,
     pub flowers: u8,
@@ -64,8 +68,7 @@ impl TickEvents {
     /// +10 per stomp of any kind, −42 per hurt, +1024 win, −512 death, +64 flower,
     /// +58 mushroom, +16 coin, +24 hidden block.
     pub fn original_reward(&self) -> i32 {
-        let stomps = self.stomp_kills as i32 + self.wing_removals as i32 + self.shell_stomps as i32;
-        10 * stomps - 42 * self.hurts as i32
+        10 * self.stomps as i32 - 42 * self.hurts as i32
             + 64 * self.flowers as i32
             + 58 * self.mushrooms as i32
             + 16 * self.coins as i32

@@ -291,9 +291,23 @@ fn column_starts(width: usize, xs: impl Iterator<Item = i32>) -> Vec<u32> {
 /// is inside the ground when the four cells around it are ground (cells beyond the map
 /// repeat its edge cells), and a ground cell is an inside corner when exactly three of
 /// its four corner points are.
-fn mark_ground_corners(tiles: &mut [Tile], width: usize, height: usize) {
-    let ground =
-        |x: usize, y: usize| tiles[x.min(width - 1) * height + y.min(height - 1)].is_ground() as u8;
+///
+/// The original runs that pass before it puts the princess tile on the exit, and the
+/// generator's last zone often leaves ground there. So an exit cell in the last column
+/// counts as ground when the cell left of it is ground, as it then mostly was: on 460
+/// levels recorded from the original this gives its passable cells on all but 3, which
+/// differ in one cell under the surface beside the exit, out of reach.
+fn mark_ground_corners(tiles: &mut [Tile], width: usize, height: usize, exit: (i32, i32)) {
+    let (ex, ey) = exit;
+    let exit_ground = (ex as usize == width - 1
+        && ex > 0
+        && (0..height as i32).contains(&ey)
+        && tiles[(ex as usize - 1) * height + ey as usize].is_ground())
+    .then(|| ex as usize * height + ey as usize);
+    let ground = |x: usize, y: usize| {
+        let i = x.min(width - 1) * height + y.min(height - 1);
+        (tiles[i].is_ground() || Some(i) == exit_ground) as u8
+    };
     // Point (x, y) is the top-left corner of cell (x, y); x in 0..=width, y in 0..=height.
     let points = height + 1;
     let mut inside = vec![0u8; (width + 1) * points];
@@ -399,7 +413,7 @@ impl Level {
             }
         }
         let mut tiles = tiles;
-        mark_ground_corners(&mut tiles, width, height);
+        mark_ground_corners(&mut tiles, width, height, exit);
         // One pass over the map: a multi-coin block without a count is a one-coin block,
         // and cannon barrels are indexed for spawning. Few cells hold either, so the map
         // is scanned a chunk at a time and only chunks holding one are looked into.

@@ -510,11 +510,13 @@ impl World {
         self.events.coins += 1;
     }
 
-    /// Mario lands on a creature (or a bullet bill): he bounces up from its middle.
+    /// Mario lands on a creature (or a bullet bill): he bounces up from its middle. A
+    /// dead Mario does not, and earns nothing, though the creature may still be killed.
     pub(crate) fn mario_stomp(&mut self, target_y: f32) {
         if self.mario.status == Status::Dead {
             return;
         }
+        self.events.stomps += 1;
         let dy = target_y - self.mario.y;
         self.mario_body_move(0.0, dy);
         let m = &mut self.mario;
@@ -536,6 +538,7 @@ impl World {
         }
         self.events.shell_stomps += 1;
         if self.mario.keys.has(Buttons::SPEED) && shell.facing == 0 {
+            self.events.stomps += 1;
             self.mario.carried = Some(shell.id);
             shell.carried = true;
         } else {
