@@ -32,14 +32,14 @@ fn mean(v: &[f32]) -> f64 {
 /// On a short run the last episodes pay better than the first ones.
 fn learns(choice: SpaceChoice) {
     let mut t = Trainer::new(agent(choice, 11)).unwrap();
-    for _ in 0..300 {
+    for _ in 0..600 {
         t.train_episode();
     }
     let curve = &t.agent.curve;
-    let (first, last) = (mean(&curve[..50]), mean(&curve[200..]));
+    let (first, last) = (mean(&curve[..100]), mean(&curve[500..]));
     assert!(
         last > first + 50.0,
-        "k={}: first 50 episodes {first:.1}, last 100 {last:.1}",
+        "k={}: first 100 episodes {first:.1}, last 100 {last:.1}",
         choice.label()
     );
 }
