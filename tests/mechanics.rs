@@ -153,10 +153,7 @@ fn a_stomped_koopa_leaves_a_shell_that_landing_on_again_kicks() {
     let mut w = stomp_koopa(&[], false);
     assert_eq!(shell(&w).facing, 0, "the shell lies still");
     // Mario comes down on the shell at rest: that sets it moving.
-    assert!(step_until(&mut w, NONE, 40, |w| w
-        .last_events()
-        .shell_stomps
-        > 0));
+    assert!(step_until(&mut w, NONE, 40, |w| w.last_events().stomps > 0));
     w.step(NONE);
     assert_ne!(shell(&w).facing, 0);
     assert!(

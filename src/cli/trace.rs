@@ -1,4 +1,5 @@
-//! `mario-pca trace`: replay a key script and print the state after every tick.
+//! `mario-pca trace`: replay a key script on a level file or a generated level and print
+//! the state and the reward after every tick.
 
 use std::io::{BufWriter, Write};
 use std::path::PathBuf;
@@ -7,18 +8,26 @@ use std::sync::Arc;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 
+use crate::cli::levels::GenArgs;
 use crate::engine::buttons::parse_script;
-use crate::engine::{Mode, World, WorldConfig, level_text};
+use crate::engine::{Mode, World};
+use crate::learn::env::{EpisodeSpec, LevelSource};
+use crate::learn::reward::RewardWeights;
 
 #[derive(Args, Debug)]
 pub struct TraceArgs {
-    /// Level file in the text format.
-    #[arg(long)]
-    pub level: PathBuf,
+    /// Level file in the text format; without it, `--seed` picks a generated level.
+    #[arg(long, required_unless_present = "seed", conflicts_with_all = ["seed", "theme", "length"])]
+    pub level: Option<PathBuf>,
+    /// The generated level (as `levels show`), played as an experiment episode plays it.
+    /// `--difficulty` also applies to a level file: above 4 a "?" block may give a green
+    /// mushroom.
+    #[command(flatten)]
+    pub gen_args: GenArgs,
     /// Mario's starting power.
     #[arg(long, default_value = "small", value_parser = parse_mode)]
     pub mode: Mode,
-    /// Mario's start in pixels, `X,Y` (x = centre, y = feet); default: the level's `M`.
+    /// Mario's start in pixels, `X,Y` (x = centre, y = feet); default: the level's.
     #[arg(long, value_parser = parse_start)]
     pub start: Option<(f32, f32)>,
     /// Ticks until a time-out death; 0 for none.
@@ -44,40 +53,63 @@ fn parse_start(s: &str) -> Result<(f32, f32), String> {
     Ok((x, y))
 }
 
+/// The world at the start of the episode: the experiment's (`Env`'s) setup of the level,
+/// with the start and, for a level file, the difficulty given here.
+fn world(args: &TraceArgs) -> Result<World> {
+    let (source, level) = match &args.level {
+        Some(path) => LevelSource::file(path)?,
+        None => {
+            let seed = args
+                .gen_args
+                .seed
+                .expect("clap requires --seed without --level");
+            let source = LevelSource::Generated(args.gen_args.params(seed));
+            let level = source.load()?;
+            (source, level)
+        }
+    };
+    let spec = EpisodeSpec {
+        level: source,
+        mode: args.mode,
+        time_limit: args.time_limit,
+    };
+    let mut config = spec.world_config();
+    config.start = args.start;
+    config.difficulty = args.gen_args.difficulty;
+    Ok(World::new(Arc::new(level), &config))
+}
+
 pub fn run(args: &TraceArgs) -> Result<()> {
-    let level = level_text::parse_file(&args.level)?;
     let script = parse_script(&args.keys)
         .map_err(anyhow::Error::msg)
         .context("--keys")?;
     if script.is_empty() {
         bail!("--keys: the script has no ticks");
     }
-    let config = WorldConfig {
-        mode: args.mode,
-        time_limit: args.time_limit,
-        start: args.start,
-        ..WorldConfig::default()
-    };
-    let mut world = World::new(Arc::new(level), &config);
+    let mut world = world(args)?;
+    let weights = RewardWeights::default();
     let stdout = std::io::stdout();
     let mut out = BufWriter::new(stdout.lock());
-    writeln!(out, "tick,x,y,xa,ya,onGround,mode,status,coins,kills")?;
-    write_row(&mut out, 0, &world)?;
+    writeln!(
+        out,
+        "tick,x,y,xa,ya,onGround,mode,status,coins,kills,reward"
+    )?;
+    write_row(&mut out, 0, &world, 0.0)?;
     for (i, keys) in script.iter().enumerate() {
-        world.step(*keys);
-        write_row(&mut out, i + 1, &world)?;
+        let events = world.step(*keys);
+        write_row(&mut out, i + 1, &world, weights.reward(&events))?;
     }
     out.flush()?;
     Ok(())
 }
 
 /// One CSV row; floats print in the shortest form that reads back as the same f32.
-fn write_row(out: &mut impl Write, tick: usize, world: &World) -> std::io::Result<()> {
+fn write_row(out: &mut impl Write, tick: usize, world: &World, reward: f64) -> std::io::Result<()> {
     let m = world.mario();
     let t = world.totals();
     writeln!(
         out,
-        "{tick},{:?},{:?},{:?},{:?},{},{},{},{},{}",
+        "{tick},{:?},{:?},{:?},{:?},{},{},{},{},{},{reward}",
         m.x,
         m.y,
         m.xa,

@@ -470,7 +470,6 @@ impl World {
             if s.winged {
                 s.winged = false;
                 s.ya = 0.0;
-                self.events.wing_removals += 1;
             } else {
                 self.kill_template(s);
                 s.dead_time = 10;

@@ -34,10 +34,10 @@ pub struct TickEvents {
     pub shell_kills: u8,
     /// Creatures flipped by bumping the block under them (the original counts none of these).
     pub bump_kills: u8,
-    /// Stomps that only took a creature's wings.
-    pub wing_removals: u8,
-    /// Stomps on a shell (stopping, kicking or picking it up).
-    pub shell_stomps: u8,
+    /// The original's `Mario.stomp` calls that counted (Mario alive): landing on a
+    /// creature (killing it or only taking its wings), a shell (stopping, setting off or
+    /// picking it up) or a bullet bill. A kick is not a stomp.
+    pub stomps: u8,
     pub coins: u8,
     pub mushrooms: u8,
     pub flowers: u8,
@@ -59,20 +59,6 @@ impl TickEvents {
             + self.shell_kills as u32
             + self.bump_kills as u32
     }
-
-    /// The original engine's intermediate reward for this tick (`appendBonusPoints`):
-    /// +10 per stomp of any kind, −42 per hurt, +1024 win, −512 death, +64 flower,
-    /// +58 mushroom, +16 coin, +24 hidden block.
-    pub fn original_reward(&self) -> i32 {
-        let stomps = self.stomp_kills as i32 + self.wing_removals as i32 + self.shell_stomps as i32;
-        10 * stomps - 42 * self.hurts as i32
-            + 64 * self.flowers as i32
-            + 58 * self.mushrooms as i32
-            + 16 * self.coins as i32
-            + 24 * self.hidden_blocks as i32
-            + if self.win { 1024 } else { 0 }
-            - if self.death.is_some() { 512 } else { 0 }
-    }
 }
 
 /// Totals since the episode began, as the original engine counts them.
@@ -83,6 +69,8 @@ pub struct Totals {
     pub kills_by_stomp: u32,
     pub kills_by_fire: u32,
     pub kills_by_shell: u32,
+    /// `Mario.stomp` calls, as [`TickEvents::stomps`].
+    pub stomps: u32,
     pub coins: u32,
     pub mushrooms: u32,
     pub flowers: u32,

@@ -507,6 +507,17 @@ impl World {
         if self.mario.status == Status::Dead {
             return;
         }
+        self.count_stomp();
+        self.stomp_bounce(target_y);
+    }
+
+    /// Where the original's `stomp` pays its points: only while Mario is alive.
+    fn count_stomp(&mut self) {
+        self.totals.stomps += 1;
+        self.events.stomps += 1;
+    }
+
+    fn stomp_bounce(&mut self, target_y: f32) {
         let dy = target_y - self.mario.y;
         self.mario_body_move(0.0, dy);
         let m = &mut self.mario;
@@ -526,12 +537,12 @@ impl World {
         if self.mario.status == Status::Dead {
             return;
         }
-        self.events.shell_stomps += 1;
+        self.count_stomp();
         if self.mario.keys.has(Buttons::SPEED) && shell.facing == 0 {
             self.mario.carried = Some(shell.id);
             shell.carried = true;
         } else {
-            self.mario_stomp(shell.y - (shell.height / 2) as f32);
+            self.stomp_bounce(shell.y - (shell.height / 2) as f32);
         }
     }
 

@@ -253,7 +253,14 @@ const DOCS: &[(&str, &str)] = &[
         "episode.time_limit",
         "Ticks before a time-out (24 a second); 0 for none.",
     ),
-    ("episode.reward", "Points per event (the paper's)."),
+    (
+        "episode.reward",
+        "Points per event: the benchmark's own intermediate reward, as in the paper.",
+    ),
+    (
+        "episode.reward.reading",
+        "What `stomp` pays: \"original\", each stomp (a creature killed or unwinged, a shell, a bullet bill); \"kills\", each kill by any means (an older reading).",
+    ),
     (
         "learner",
         "Tabular Watkins Q(λ), ε-greedy (the paper's values).",
@@ -312,6 +319,7 @@ fn comment(plain: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::learn::reward::Reading;
 
     #[test]
     fn the_default_prints_with_comments_and_parses_back() {
@@ -349,5 +357,12 @@ mod tests {
             bins: 10,
         };
         assert_ne!(a.trial_hash(), c.trial_hash());
+        let mut d = a.clone();
+        d.episode.reward.reading = Reading::Kills;
+        assert_ne!(
+            a.trial_hash(),
+            d.trial_hash(),
+            "the reward changes what is learned, so it changes every trial's seed"
+        );
     }
 }

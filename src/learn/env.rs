@@ -338,25 +338,31 @@ fn start(
     spec: &EpisodeSpec,
     loaded: Option<&Arc<Level>>,
 ) -> Result<(World, FeatureTracker), EnvError> {
-    let (level, difficulty) = match (&spec.level, loaded) {
-        (_, Some(level)) => (Arc::clone(level), 0),
-        (LevelSource::Generated(p), None) => (Arc::new(generate(p)), p.difficulty),
-        (source @ LevelSource::File { .. }, None) => (Arc::new(source.load()?), 0),
+    let level = match loaded {
+        Some(level) => Arc::clone(level),
+        None => Arc::new(spec.level.load()?),
     };
-    let seed = match &spec.level {
-        LevelSource::Generated(p) => p.seed,
-        LevelSource::File { hash, .. } => *hash,
-    };
-    let config = WorldConfig {
-        mode: spec.mode,
-        time_limit: spec.time_limit,
-        start: None,
-        seed,
-        difficulty,
-    };
-    let world = World::new(level, &config);
+    let world = World::new(level, &spec.world_config());
     let tracker = FeatureTracker::new(&world);
     Ok((world, tracker))
+}
+
+impl EpisodeSpec {
+    /// How the episode's world is set up besides its level: the mode, the time limit, and
+    /// what a block's power-up draw depends on. A level file plays at difficulty 0.
+    pub fn world_config(&self) -> WorldConfig {
+        let (seed, difficulty) = match &self.level {
+            LevelSource::Generated(p) => (p.seed, p.difficulty),
+            LevelSource::File { hash, .. } => (*hash, 0),
+        };
+        WorldConfig {
+            mode: self.mode,
+            time_limit: self.time_limit,
+            start: None,
+            seed,
+            difficulty,
+        }
+    }
 }
 
 #[cfg(test)]

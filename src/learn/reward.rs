@@ -1,16 +1,51 @@
-//! The reward: a weight per event, the paper's weights by default.
+//! The reward: a weight per event, the paper's by default. The paper's is the benchmark's
+//! own intermediate reward (`appendBonusPoints` in the original's Mario sprite), paid for
+//! the events that call it.
 
 use crate::engine::TickEvents;
 
-/// Points per event. The defaults are the paper's (and the benchmark's intermediate
-/// reward): kill 10, mushroom 58, fire flower 64, coin 16, hidden block 24, level
-/// finished 1024, hurt −42, death −512 (pit, creature and time-out alike).
+/// Which events earn the `stomp` weight.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Reading {
+    /// The benchmark's: every stomp (a creature killed or only unwinged, a shell stopped,
+    /// set off or picked up, a bullet bill); nothing for a kill by fireball, shell or
+    /// bumped block, nothing for a kick.
+    #[default]
+    Original,
+    /// An older reading of the paper: every creature killed by any means (stomp,
+    /// fireball, shell, bumped block); nothing for taking wings or landing on a shell.
+    Kills,
+}
+
+impl Reading {
+    pub fn name(self) -> &'static str {
+        match self {
+            Reading::Original => "original",
+            Reading::Kills => "kills",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Reading> {
+        [Reading::Original, Reading::Kills]
+            .into_iter()
+            .find(|r| r.name() == s)
+    }
+}
+
+/// Points per event. The defaults are the paper's (the benchmark's intermediate reward):
+/// stomp 10, mushroom 58, fire flower 64, coin 16, hidden block 24, level finished 1024,
+/// hurt −42, death −512 (pit, creature and time-out alike).
 #[derive(Copy, Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RewardWeights {
-    /// Per creature killed by any means (stomp, fireball, shell, bumped block).
-    pub kill: f64,
+    /// What `stomp` pays for.
+    pub reading: Reading,
+    /// Per stomp, or per kill of any kind under [`Reading::Kills`].
+    pub stomp: f64,
+    /// Per mushroom eaten (also when already large, which adds a coin).
     pub mushroom: f64,
+    /// Per fire flower eaten (also when already fire, which adds a coin).
     pub flower: f64,
     pub coin: f64,
     pub hidden_block: f64,
@@ -26,7 +61,8 @@ pub struct RewardWeights {
 impl Default for RewardWeights {
     fn default() -> Self {
         RewardWeights {
-            kill: 10.0,
+            reading: Reading::Original,
+            stomp: 10.0,
             mushroom: 58.0,
             flower: 64.0,
             coin: 16.0,
@@ -40,9 +76,21 @@ impl Default for RewardWeights {
 }
 
 impl RewardWeights {
+    /// The paper's weights under another reading.
+    pub fn with_reading(reading: Reading) -> RewardWeights {
+        RewardWeights {
+            reading,
+            ..RewardWeights::default()
+        }
+    }
+
     /// The reward for one tick's events.
     pub fn reward(&self, e: &TickEvents) -> f64 {
-        self.kill * e.kills() as f64
+        let stomps = match self.reading {
+            Reading::Original => e.stomps as u32,
+            Reading::Kills => e.kills(),
+        };
+        self.stomp * stomps as f64
             + self.mushroom * e.mushrooms as f64
             + self.flower * e.flowers as f64
             + self.coin * e.coins as f64
@@ -53,10 +101,10 @@ impl RewardWeights {
             + if e.death.is_some() { self.death } else { 0.0 }
     }
 
-    /// Names and values, for display.
+    /// The weights' names and values, for display and checks.
     pub fn entries(&self) -> [(&'static str, f64); 9] {
         [
-            ("kill", self.kill),
+            ("stomp", self.stomp),
             ("mushroom", self.mushroom),
             ("flower", self.flower),
             ("coin", self.coin),
@@ -78,8 +126,11 @@ mod tests {
     fn the_reward_sums_weighted_events() {
         let w = RewardWeights::default();
         assert_eq!(w.reward(&TickEvents::default()), 0.0);
+        // Three stomps (two kills and a landing on a shell), a kill by fire, two by a
+        // shell and one by a bumped block.
         let e = TickEvents {
-            stomp_kills: 1,
+            stomps: 3,
+            stomp_kills: 2,
             fire_kills: 1,
             shell_kills: 2,
             bump_kills: 1,
@@ -87,7 +138,9 @@ mod tests {
             mushrooms: 1,
             ..TickEvents::default()
         };
-        assert_eq!(w.reward(&e), 5.0 * 10.0 + 3.0 * 16.0 + 58.0);
+        assert_eq!(w.reward(&e), 3.0 * 10.0 + 3.0 * 16.0 + 58.0);
+        let kills = RewardWeights::with_reading(Reading::Kills);
+        assert_eq!(kills.reward(&e), 6.0 * 10.0 + 3.0 * 16.0 + 58.0);
         // A creature's hit on small Mario: hurt and death.
         let e = TickEvents {
             hurts: 1,
@@ -104,13 +157,14 @@ mod tests {
             win: true,
             flowers: 1,
             hidden_blocks: 1,
-            wing_removals: 2,
+            stomps: 2,
             ..TickEvents::default()
         };
+        assert_eq!(w.reward(&e), 1024.0 + 64.0 + 24.0 + 20.0);
         assert_eq!(
-            w.reward(&e),
+            kills.reward(&e),
             1024.0 + 64.0 + 24.0,
-            "taking wings is not a kill"
+            "stomps that kill nothing pay nothing under the kills reading"
         );
         let custom = RewardWeights {
             coin: 1.0,
@@ -123,5 +177,13 @@ mod tests {
             }),
             5.0
         );
+    }
+
+    #[test]
+    fn readings_parse_from_their_names() {
+        for r in [Reading::Original, Reading::Kills] {
+            assert_eq!(Reading::parse(r.name()), Some(r));
+        }
+        assert_eq!(Reading::parse("stomps"), None);
     }
 }
