@@ -1,35 +1,12 @@
 //! `mario-pca record` and `mario-pca pca`, run as a user would.
 
-use std::path::Path;
-use std::process::{Command, Output};
+mod cli_support;
 
+use std::path::Path;
+
+use cli_support::{fails, ok};
 use mario_pca::learn::demo::{DEFAULT_DEMOS_NAME, Demo};
 use mario_pca::learn::pca::{Pca, Scaling};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mario-pca"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn ok(args: &[&str]) -> String {
-    let out = run(args);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{args:?} failed: {stderr}");
-    String::from_utf8(out.stdout).unwrap()
-}
-
-/// The command fails with an `error:` line that contains `needle`.
-fn fails(args: &[&str], needle: &str) {
-    let out = run(args);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "{args:?} succeeded");
-    assert!(
-        stderr.starts_with("error: ") && stderr.contains(needle),
-        "{args:?}: {stderr}"
-    );
-}
 
 fn s(p: &Path) -> &str {
     p.to_str().unwrap()

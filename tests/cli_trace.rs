@@ -1,0 +1,178 @@
+//! `mario-pca trace`, run as a user would: on generated levels, against episodes of the
+//! original Java engine, and with its reward column.
+
+mod cli_support;
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use cli_support::{fails, ok};
+
+/// A CSV file's rows as maps from column name to field (fields may be quoted, without
+/// quotes inside).
+fn read_csv(text: &str) -> Vec<BTreeMap<String, String>> {
+    let split = |line: &str| -> Vec<String> {
+        let mut fields = vec![String::new()];
+        let mut quoted = false;
+        for c in line.chars() {
+            match c {
+                '"' => quoted = !quoted,
+                ',' if !quoted => fields.push(String::new()),
+                _ => fields.last_mut().unwrap().push(c),
+            }
+        }
+        fields
+    };
+    let mut lines = text.lines();
+    let header = split(lines.next().unwrap());
+    lines
+        .map(|l| header.iter().cloned().zip(split(l)).collect())
+        .collect()
+}
+
+fn fixture(name: &str) -> Vec<BTreeMap<String, String>> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/java-episodes")
+        .join(name);
+    read_csv(&std::fs::read_to_string(path).unwrap())
+}
+
+fn f32_of(s: &str) -> f32 {
+    s.parse().unwrap()
+}
+
+/// `trace`'s rows for a Java episode's level and script, played from the generator.
+fn trace_episode(
+    outcome: &BTreeMap<String, String>,
+    script: &str,
+) -> Vec<BTreeMap<String, String>> {
+    let args = [
+        "trace",
+        "--seed",
+        &outcome["seed"],
+        "--difficulty",
+        &outcome["difficulty"],
+        "--type",
+        &outcome["type"],
+        "--length",
+        "256",
+        "--mode",
+        "fire",
+        "--keys",
+        script,
+    ];
+    read_csv(&ok(&args))
+}
+
+/// The Java episodes this engine already plays exactly: the others still differ where
+/// the original leaves creatures inside tiles or moves Mario on the time-out tick.
+const MATCHING: [(&str, &str); 11] = [
+    ("d0-s250087-overground", "runright"),
+    ("d0-s580958-overground", "runright"),
+    ("d3-s258568-overground", "runright"),
+    ("d3-s258568-overground", "random"),
+    ("d3-s528032-overground", "runright"),
+    ("d3-s402091-overground", "random"),
+    ("d3-s940100-overground", "random"),
+    ("d2-s437625-underground", "runright"),
+    ("d2-s437625-underground", "random"),
+    ("d0-s242199-castle", "runright"),
+    ("d2-s174916-castle", "runright"),
+];
+
+#[test]
+fn trace_of_a_seed_ends_java_episodes_as_the_original_engine_did() {
+    let outcomes = fixture("java_outcomes.csv");
+    let scripts = fixture("scripts.csv");
+    let traces = fixture("traces_sample.csv");
+    let mut checked_ticks = 0;
+    for (id, agent) in MATCHING {
+        let is = |r: &&BTreeMap<String, String>| r["id"] == id && r["agent"] == agent;
+        let java = outcomes.iter().find(is).unwrap();
+        let rows = trace_episode(java, &scripts.iter().find(is).unwrap()["script"]);
+        let mut total = 0.0;
+        let mut running = Vec::new();
+        for r in &rows {
+            total += r["reward"].parse::<f64>().unwrap();
+            running.push(total);
+        }
+        let end = rows.iter().position(|r| r["status"] != "2").unwrap();
+        let (ours, theirs) = (&rows[end], java);
+        let what = format!("{id} {agent}");
+        assert_eq!(ours["tick"], theirs["ticks"], "{what}: length");
+        assert_eq!(ours["status"], theirs["status"], "{what}");
+        assert_eq!(f32_of(&ours["x"]), f32_of(&theirs["x"]), "{what}: x");
+        assert_eq!(f32_of(&ours["y"]), f32_of(&theirs["y"]), "{what}: y");
+        for key in ["mode", "coins", "kills"] {
+            assert_eq!(ours[key], theirs[key], "{what}: {key}");
+        }
+        assert_eq!(
+            running[end],
+            theirs["reward"].parse::<f64>().unwrap(),
+            "{what}: the episode's reward"
+        );
+        for t in traces.iter().filter(is) {
+            let tick: usize = t["tick"].parse().unwrap();
+            let what = format!("{what} tick {tick}");
+            assert_eq!(f32_of(&rows[tick]["x"]), f32_of(&t["x"]), "{what}: x");
+            assert_eq!(f32_of(&rows[tick]["y"]), f32_of(&t["y"]), "{what}: y");
+            let reward: f64 = t["reward"].parse().unwrap();
+            assert_eq!(running[tick], reward, "{what}: running reward");
+            checked_ticks += 1;
+        }
+    }
+    assert_eq!(
+        checked_ticks,
+        401 + 157,
+        "two episodes' traces were compared"
+    );
+}
+
+#[test]
+fn trace_of_a_seed_plays_the_level_that_levels_show_prints() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("level.txt");
+    let gen_args = ["--seed", "77", "--difficulty", "2", "--type", "underground"];
+    let text = ok(&[&["levels", "show"][..], &gen_args].concat());
+    std::fs::write(&path, text).unwrap();
+    let keys = [
+        "--mode",
+        "large",
+        "--keys",
+        "40:RS,12:RSJ,30:RS,12:RSJ,200:RS",
+    ];
+    let generated = ok(&[&["trace"][..], &gen_args, &keys].concat());
+    let from_file = ok(&[
+        &[
+            "trace",
+            "--level",
+            path.to_str().unwrap(),
+            "--difficulty",
+            "2",
+        ][..],
+        &keys,
+    ]
+    .concat());
+    assert_eq!(generated, from_file);
+    assert!(generated.starts_with("tick,x,y,xa,ya,onGround,mode,status,coins,kills,reward\n"));
+    assert_eq!(generated.lines().count(), 1 + 1 + 294);
+}
+
+#[test]
+fn trace_needs_one_level_and_says_so() {
+    fails(&["trace", "--keys", "5:R"], "--level");
+    fails(
+        &["trace", "--level", "x.txt", "--seed", "3", "--keys", "5:R"],
+        "cannot be used with",
+    );
+    fails(
+        &[
+            "trace", "--level", "x.txt", "--type", "castle", "--keys", "5:R",
+        ],
+        "cannot be used with",
+    );
+    fails(
+        &["trace", "--level", "no-such-level.txt", "--keys", "5:R"],
+        "no-such-level.txt",
+    );
+}
