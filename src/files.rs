@@ -33,6 +33,15 @@ pub enum FileError {
         found: u16,
         supported: u16,
     },
+    #[error(
+        "{path}: {what} format version {found} is older than this program reads (from {oldest}); make the file again"
+    )]
+    Older {
+        path: PathBuf,
+        what: &'static str,
+        found: u16,
+        oldest: u16,
+    },
     #[error("{path}: the file is truncated ({detail})")]
     Truncated { path: PathBuf, detail: String },
     #[error("{path}: the file is corrupted ({detail})")]
@@ -46,11 +55,12 @@ pub enum FileError {
 }
 
 /// A kind of save file: its four-byte tag, the newest version this program writes and
-/// reads, and a name for messages.
+/// reads, the oldest it still reads, and a name for messages.
 #[derive(Copy, Clone, Debug)]
 pub struct Kind {
     pub tag: [u8; 4],
     pub version: u16,
+    pub oldest: u16,
     pub name: &'static str,
 }
 
@@ -212,6 +222,14 @@ pub fn decode<T: DeserializeOwned>(
             supported: kind.version,
         });
     }
+    if version < kind.oldest {
+        return Err(FileError::Older {
+            path: path_buf(),
+            what: kind.name,
+            found: version,
+            oldest: kind.oldest,
+        });
+    }
     let made_by_len = u16::from_le_bytes(take(2, "writer")?.try_into().unwrap()) as usize;
     let made_by = String::from_utf8_lossy(take(made_by_len, "writer")?).into_owned();
     let body_len = u64::from_le_bytes(take(8, "length")?.try_into().unwrap());
@@ -252,6 +270,7 @@ mod tests {
     const KIND: Kind = Kind {
         tag: *b"TEST",
         version: 2,
+        oldest: 2,
         name: "test",
     };
 
@@ -315,6 +334,9 @@ mod tests {
         let e = err(&encode(newer, &body(), p).unwrap());
         assert!(e.contains("version 3 is newer"), "{e}");
         assert!(e.starts_with("saves/x.bin: "), "names the file: {e}");
+        let older = Kind { version: 1, ..KIND };
+        let e = err(&encode(older, &body(), p).unwrap());
+        assert!(e.contains("version 1 is older"), "{e}");
     }
 
     #[test]

@@ -41,10 +41,12 @@ fn f32_of(s: &str) -> f32 {
     s.parse().unwrap()
 }
 
-/// `trace`'s rows for a Java episode's level and script, played from the generator.
+/// `trace`'s rows for a Java episode's level and script, played from the generator,
+/// with `extra` options.
 fn trace_episode(
     outcome: &BTreeMap<String, String>,
     script: &str,
+    extra: &[&str],
 ) -> Vec<BTreeMap<String, String>> {
     let args = [
         "trace",
@@ -61,7 +63,7 @@ fn trace_episode(
         "--keys",
         script,
     ];
-    read_csv(&ok(&args))
+    read_csv(&ok(&[&args[..], extra].concat()))
 }
 
 /// The Java episodes this engine already plays exactly: the others still differ where
@@ -89,7 +91,7 @@ fn trace_of_a_seed_ends_java_episodes_as_the_original_engine_did() {
     for (id, agent) in MATCHING {
         let is = |r: &&BTreeMap<String, String>| r["id"] == id && r["agent"] == agent;
         let java = outcomes.iter().find(is).unwrap();
-        let rows = trace_episode(java, &scripts.iter().find(is).unwrap()["script"]);
+        let rows = trace_episode(java, &scripts.iter().find(is).unwrap()["script"], &[]);
         let mut total = 0.0;
         let mut running = Vec::new();
         for r in &rows {
@@ -126,6 +128,29 @@ fn trace_of_a_seed_ends_java_episodes_as_the_original_engine_did() {
         401 + 157,
         "two episodes' traces were compared"
     );
+}
+
+#[test]
+fn the_kills_reading_pays_kills_instead_of_stomps() {
+    let (id, agent) = ("d2-s174916-castle", "runright");
+    let is = |r: &&BTreeMap<String, String>| r["id"] == id && r["agent"] == agent;
+    let outcomes = fixture("java_outcomes.csv");
+    let java = outcomes.iter().find(is).unwrap();
+    let scripts = fixture("scripts.csv");
+    let script = &scripts.iter().find(is).unwrap()["script"];
+    let total = |reading: &str| -> f64 {
+        let rows = trace_episode(java, script, &["--reward", reading]);
+        let end = rows.iter().position(|r| r["status"] != "2").unwrap();
+        rows[..=end]
+            .iter()
+            .map(|r| r["reward"].parse::<f64>().unwrap())
+            .sum()
+    };
+    let n = |key: &str| java[key].parse::<f64>().unwrap();
+    assert_eq!(total("original"), n("reward"));
+    // Seven stomps, four of them kills: three took wings or landed on shells.
+    assert_eq!((n("stomps"), n("kills")), (7.0, 4.0));
+    assert_eq!(total("kills"), n("reward") - 10.0 * 7.0 + 10.0 * 4.0);
 }
 
 #[test]

@@ -12,7 +12,7 @@ use crate::cli::levels::GenArgs;
 use crate::engine::buttons::parse_script;
 use crate::engine::{Mode, World};
 use crate::learn::env::{EpisodeSpec, LevelSource};
-use crate::learn::reward::RewardWeights;
+use crate::learn::reward::{Reading, RewardWeights};
 
 #[derive(Args, Debug)]
 pub struct TraceArgs {
@@ -36,6 +36,15 @@ pub struct TraceArgs {
     /// Comma-separated runs `COUNT:KEYS`, KEYS from L R D J S or `-`, e.g. `30:-,40:RS`.
     #[arg(long)]
     pub keys: String,
+    /// What the reward column's stomp weight pays for: `original` (each stomp) or
+    /// `kills` (each kill of any kind).
+    #[arg(long, default_value = "original", value_parser = parse_reading)]
+    pub reward: Reading,
+}
+
+pub(crate) fn parse_reading(s: &str) -> Result<Reading, String> {
+    Reading::parse(s)
+        .ok_or_else(|| format!("`{s}` is not a reading of the reward: use original or kills"))
 }
 
 pub(crate) fn parse_mode(s: &str) -> Result<Mode, String> {
@@ -87,7 +96,7 @@ pub fn run(args: &TraceArgs) -> Result<()> {
         bail!("--keys: the script has no ticks");
     }
     let mut world = world(args)?;
-    let weights = RewardWeights::default();
+    let weights = RewardWeights::with_reading(args.reward);
     let stdout = std::io::stdout();
     let mut out = BufWriter::new(stdout.lock());
     writeln!(

@@ -10,12 +10,14 @@ use clap::Args;
 
 use crate::app::terminal::InputChoice;
 use crate::app::{self, AppOptions};
+use crate::cli::trace::parse_reading;
 use crate::experiment::{ExperimentConfig, LearnerConfig, PcaConfig, Space};
 use crate::learn::agent::Agent;
 use crate::learn::discretize::Discretization;
 use crate::learn::env::EpisodeConfig;
 use crate::learn::pca::Scaling;
 use crate::learn::qlambda::{QLambdaParams, TraceKind};
+use crate::learn::reward::{Reading, RewardWeights};
 use crate::learn::setup::{DemoSet, SpaceChoice};
 use crate::learn::train::{Trainer, evaluate};
 
@@ -71,6 +73,10 @@ pub struct TrainArgs {
     /// Train on this level file in every episode.
     #[arg(long)]
     pub level: Option<PathBuf>,
+    /// What the reward's stomp weight pays for: `original` (each stomp, the benchmark's)
+    /// or `kills` (each kill of any kind). A resumed agent keeps its own.
+    #[arg(long, default_value = "original", value_parser = parse_reading, conflicts_with = "resume")]
+    pub reward: Reading,
     /// In the app: how held keys are read.
     #[arg(long, value_enum, default_value_t, conflicts_with = "headless")]
     pub input: InputChoice,
@@ -130,6 +136,7 @@ impl TrainArgs {
         EpisodeConfig {
             difficulty: self.difficulty,
             level_file: self.level.clone(),
+            reward: RewardWeights::with_reading(self.reward),
             ..EpisodeConfig::default()
         }
     }

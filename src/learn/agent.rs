@@ -17,9 +17,12 @@ use super::qlambda::{Choice, MAX_TILINGS, QLambda, QLambdaParams, Tiles, choose}
 use super::qtable::{QTable, QTableData, Row};
 use crate::files::{self, FileError, Kind};
 
+/// Version 2: the episode's reward has a reading and pays `stomp` (version 1's `kill`
+/// weight paid per kill and cannot be read as it).
 const KIND: Kind = Kind {
     tag: *b"AGNT",
-    version: 1,
+    version: 2,
+    oldest: 2,
     name: "saved agent",
 };
 

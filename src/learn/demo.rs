@@ -13,6 +13,7 @@ use crate::learn::features::{Features, N_FEATURES};
 const KIND: Kind = Kind {
     tag: *b"DEMO",
     version: 1,
+    oldest: 1,
     name: "demonstration",
 };
 

@@ -16,6 +16,7 @@ const N: usize = N_FEATURES;
 const KIND: Kind = Kind {
     tag: *b"PCA ",
     version: 1,
+    oldest: 1,
     name: "PCA basis",
 };
 
