@@ -15,6 +15,7 @@ use mario_pca::engine::level_text::{parse, print};
 use mario_pca::engine::{
     GenParams, Level, Mode, Status, Theme, Tile, World, WorldConfig, generate,
 };
+use mario_pca::learn::reward::RewardWeights;
 
 /// The fixture set, and any named by `MARIO_PCA_JAVA_EPISODES`.
 fn sets() -> Vec<PathBuf> {
@@ -176,7 +177,7 @@ fn play(level: Level, e: &Episode) -> (Outcome, Vec<(f32, f32, i64)>) {
         if world.is_over() {
             break;
         }
-        reward += world.step(keys).original_reward() as i64;
+        reward += RewardWeights::default().reward(&world.step(keys)) as i64;
         trace.push((world.mario().x, world.mario().y, reward));
     }
     assert!(world.is_over(), "{} {}: the script ran out", e.id, e.agent);

@@ -510,13 +510,22 @@ impl World {
         self.events.coins += 1;
     }
 
-    /// Mario lands on a creature (or a bullet bill): he bounces up from its middle. A
-    /// dead Mario does not, and earns nothing, though the creature may still be killed.
+    /// Mario lands on a creature (or a bullet bill): he bounces up from its middle.
     pub(crate) fn mario_stomp(&mut self, target_y: f32) {
         if self.mario.status == Status::Dead {
             return;
         }
+        self.count_stomp();
+        self.stomp_bounce(target_y);
+    }
+
+    /// Where the original's `stomp` pays its points: only while Mario is alive.
+    fn count_stomp(&mut self) {
+        self.totals.stomps += 1;
         self.events.stomps += 1;
+    }
+
+    fn stomp_bounce(&mut self, target_y: f32) {
         let dy = target_y - self.mario.y;
         self.mario_body_move(0.0, dy);
         let m = &mut self.mario;
@@ -536,13 +545,12 @@ impl World {
         if self.mario.status == Status::Dead {
             return;
         }
-        self.events.shell_stomps += 1;
+        self.count_stomp();
         if self.mario.keys.has(Buttons::SPEED) && shell.facing == 0 {
-            self.events.stomps += 1;
             self.mario.carried = Some(shell.id);
             shell.carried = true;
         } else {
-            self.mario_stomp(shell.y - (shell.height / 2) as f32);
+            self.stomp_bounce(shell.y - (shell.height / 2) as f32);
         }
     }
 

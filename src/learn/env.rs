@@ -338,22 +338,32 @@ fn start(
     spec: &EpisodeSpec,
     loaded: Option<&Arc<Level>>,
 ) -> Result<(World, FeatureTracker), EnvError> {
-    let (level, difficulty) = match (&spec.level, loaded) {
-        (_, Some(level)) => (Arc::clone(level), 0),
-        (LevelSource::Generated(p), None) => (Arc::new(generate(p)), p.difficulty),
-        (source @ LevelSource::File { .. }, None) => (Arc::new(source.load()?), 0),
+    let level = match loaded {
+        Some(level) => Arc::clone(level),
+        None => Arc::new(spec.level.load()?),
     };
-    let config = WorldConfig {
-        mode: spec.mode,
-        time_limit: spec.time_limit,
-        start: None,
-        // As the benchmark, whose bump generator starts afresh from 0 every episode.
-        seed: 0,
-        difficulty,
-    };
-    let world = World::new(level, &config);
+    let world = World::new(level, &spec.world_config());
     let tracker = FeatureTracker::new(&world);
     Ok((world, tracker))
+}
+
+impl EpisodeSpec {
+    /// How the episode's world is set up besides its level: the mode, the time limit, and
+    /// what a block's power-up draw depends on. A level file plays at difficulty 0.
+    pub fn world_config(&self) -> WorldConfig {
+        let difficulty = match &self.level {
+            LevelSource::Generated(p) => p.difficulty,
+            LevelSource::File { .. } => 0,
+        };
+        WorldConfig {
+            mode: self.mode,
+            time_limit: self.time_limit,
+            start: None,
+            // As the benchmark, whose bump generator starts afresh from 0 every episode.
+            seed: 0,
+            difficulty,
+        }
+    }
 }
 
 #[cfg(test)]
