@@ -119,3 +119,50 @@ fn merging_what_is_not_a_results_folder_fails_clearly() {
     let stderr = String::from_utf8_lossy(&run.stderr);
     assert!(stderr.contains("not a results folder"), "{stderr}");
 }
+
+#[test]
+fn the_report_compares_every_space_with_the_full_state_on_paired_trials() {
+    let dir = tempfile::tempdir().unwrap();
+    let config = tiny_config(dir.path());
+    let out = dir.path().join("run");
+    run_into(&config, &out, &[]);
+    let report = |extra: &[&str]| {
+        let args = [&["experiment", "report", out.to_str().unwrap()][..], extra].concat();
+        let run = mario_pca(&args);
+        let stderr = String::from_utf8_lossy(&run.stderr).into_owned();
+        assert!(run.status.success(), "{stderr}");
+        String::from_utf8(run.stdout).unwrap()
+    };
+    let said = report(&[]);
+    assert!(said.contains("paired differences from full"), "{said}");
+    assert!(said.contains("bootstrap"), "says which interval: {said}");
+    let csv = std::fs::read_to_string(out.join("paired.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(rows.len(), 3, "{csv}");
+    assert!(rows[0].starts_with("k,against,trials,span,first_diff,"));
+    assert!(rows[1].starts_with("2,full,2,3,"), "{csv}");
+    assert!(rows[2].starts_with("full,full,2,3,0,0,0,"), "{csv}");
+    // Against k = 2 instead: full's difference is k = 2's, negated.
+    report(&["--against", "2"]);
+    let against_two = std::fs::read_to_string(out.join("paired.csv")).unwrap();
+    let diff = |csv: &str, row: usize| -> f64 {
+        csv.lines()
+            .nth(row)
+            .unwrap()
+            .split(',')
+            .nth(4)
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    assert_eq!(diff(&against_two, 2), -diff(&csv, 1));
+    let run = mario_pca(&[
+        "experiment",
+        "report",
+        out.to_str().unwrap(),
+        "--against",
+        "5",
+    ]);
+    assert!(!run.status.success());
+    assert!(String::from_utf8_lossy(&run.stderr).contains("no space 5"));
+}

@@ -29,14 +29,14 @@ fn mean(v: &[f32]) -> f64 {
     v.iter().map(|&r| r as f64).sum::<f64>() / v.len() as f64
 }
 
-/// On a short run the last episodes pay better than the first ones.
-fn learns(choice: SpaceChoice) {
+/// On a short run the last 100 episodes pay better than the first 50.
+fn learns(choice: SpaceChoice, episodes: usize) {
     let mut t = Trainer::new(agent(choice, 11)).unwrap();
-    for _ in 0..300 {
+    for _ in 0..episodes {
         t.train_episode();
     }
     let curve = &t.agent.curve;
-    let (first, last) = (mean(&curve[..50]), mean(&curve[200..]));
+    let (first, last) = (mean(&curve[..50]), mean(&curve[episodes - 100..]));
     assert!(
         last > first + 50.0,
         "k={}: first 50 episodes {first:.1}, last 100 {last:.1}",
@@ -46,12 +46,15 @@ fn learns(choice: SpaceChoice) {
 
 #[test]
 fn an_agent_in_four_components_learns() {
-    learns(SpaceChoice::Components(4));
+    // Under the benchmark's reward (no points for fireball kills) k = 4 needs more than
+    // 300 episodes to pull ahead: of seeds 11 to 15, two were below their start at 300
+    // episodes; seeds 11 to 13 were all 150 to 470 up at 1000.
+    learns(SpaceChoice::Components(4), 1000);
 }
 
 #[test]
 fn an_agent_in_the_full_state_learns() {
-    learns(SpaceChoice::Full);
+    learns(SpaceChoice::Full, 300);
 }
 
 #[test]

@@ -8,7 +8,7 @@ use clap::{Args, Subcommand};
 
 use super::config::{Overrides, effective_config};
 use crate::experiment::config::hex;
-use crate::experiment::{self, ExperimentConfig, RunOptions, Shard, trial};
+use crate::experiment::{self, ExperimentConfig, RunOptions, Shard, Space, paired, trial};
 
 #[derive(Args, Debug)]
 #[command(args_conflicts_with_subcommands = true)]
@@ -23,11 +23,16 @@ pub struct ExperimentArgs {
 pub enum ExperimentCommand {
     /// Join the results folders of a sharded run into the folder one unsharded run makes.
     Merge(MergeArgs),
-    /// Sum up a finished run per state space: first and last window, wins, best, overall.
+    /// Sum up a finished run per state space: first and last window, wins, best, overall;
+    /// then each space against a baseline on paired differences (also written as
+    /// `paired.csv` in the folder).
     Report {
         /// A results folder.
         #[arg(value_name = "DIR")]
         dir: PathBuf,
+        /// The baseline space [default: full, when the run has it].
+        #[arg(long, value_name = "K")]
+        against: Option<Space>,
     },
 }
 
@@ -63,15 +68,27 @@ pub struct MergeArgs {
 pub fn run(args: &ExperimentArgs) -> Result<()> {
     match &args.command {
         Some(ExperimentCommand::Merge(m)) => merge(m),
-        Some(ExperimentCommand::Report { dir }) => {
-            print!(
-                "{}",
-                experiment::report::table(&experiment::report::read(dir)?)
-            );
-            Ok(())
-        }
+        Some(ExperimentCommand::Report { dir, against }) => report(dir, *against),
         None => run_experiment(&args.run),
     }
+}
+
+fn report(dir: &Path, against: Option<Space>) -> Result<()> {
+    print!(
+        "{}",
+        experiment::report::table(&experiment::report::read(dir)?)
+    );
+    let config = ExperimentConfig::load(&dir.join(experiment::outputs::CONFIG))?;
+    let base = against.unwrap_or(Space::Full);
+    if against.is_none() && !config.experiment.spaces.contains(&base) {
+        println!("\nno paired comparison: the run has no full state (choose one with --against K)");
+        return Ok(());
+    }
+    let p = paired::compare(dir, base, paired::SPAN, config.experiment.window)?;
+    print!("{}", paired::table(&p));
+    paired::write(dir, &p)?;
+    println!("written to {}", dir.join(paired::PAIRED).display());
+    Ok(())
 }
 
 fn run_experiment(args: &RunArgs) -> Result<()> {

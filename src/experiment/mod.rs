@@ -6,7 +6,8 @@
 //!
 //! A results folder holds `trials/` (one CSV per finished trial: the checkpoint),
 //! `config.toml`, and, once every trial is there, `episodes.csv`, `summary.csv`,
-//! `curves.svg`; `loadings.svg` when a PCA basis is given; `run.json` (timings).
+//! `curves.svg`; `loadings.svg` when a PCA basis is given; `run.json` (timings); and
+//! `paired.csv` once `experiment report` has compared the spaces.
 //! Everything but `run.json` depends only on the configuration, byte for byte.
 
 pub mod checkpoint;
@@ -15,6 +16,7 @@ pub mod jobs;
 pub mod live;
 pub mod merge;
 pub mod outputs;
+pub mod paired;
 mod progress;
 pub mod records;
 pub mod report;

@@ -1,0 +1,404 @@
+//! Each state space against a baseline on paired differences: trial t plays the same
+//! levels and starting modes in every space (its seed never depends on the space), so
+//! the difference of two spaces' rewards in trial t is free of the level-to-level noise
+//! that both share. Read from `episodes.csv`; written as `paired.csv` by
+//! `mario-pca experiment report`.
+//!
+//! Per space and trial, the mean reward over the first [`SPAN`] episodes, the last
+//! [`SPAN`] and the whole run; its difference from the baseline's in the same trial; the
+//! mean of those differences over the trials both spaces have, with a 95 % percentile
+//! bootstrap interval over trials ([`RESAMPLES`] resamples from a fixed seed, so the
+//! numbers are the same on every run). And the episodes each space needs to reach 90 %
+//! of the baseline's final level (its mean over the last [`SPAN`] episodes): the end of
+//! the first summary window whose mean over trials gets there.
+
+use std::fmt::Write;
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::experiment::Space;
+use crate::experiment::outputs::EPISODES;
+use crate::files::write_atomic;
+
+/// Episodes in the first and the last span compared.
+pub const SPAN: u32 = 500;
+/// Bootstrap resamples per interval.
+pub const RESAMPLES: usize = 10_000;
+/// The bootstrap's seed, the same for every interval.
+pub const BOOTSTRAP_SEED: u64 = 0;
+/// The file written in the results folder.
+pub const PAIRED: &str = "paired.csv";
+
+/// A mean paired difference and its 95 % interval.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Interval {
+    pub mean: f64,
+    pub low: f64,
+    pub high: f64,
+}
+
+/// One space against the baseline.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Comparison {
+    pub k: Space,
+    /// Trials both spaces have.
+    pub trials: usize,
+    pub first: Interval,
+    pub last: Interval,
+    pub whole: Interval,
+    /// Episodes to reach the target, if the space reaches it.
+    pub episodes_to_target: Option<u32>,
+}
+
+/// Every space of a run against one of them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Paired {
+    pub against: Space,
+    /// Episodes per trial, and in the first and last spans (fewer than `SPAN` in a
+    /// shorter run).
+    pub episodes: u32,
+    pub span: u32,
+    /// 90 % of the baseline's final level; none when that level is not positive, where
+    /// "90 % of it" would lie above it.
+    pub target: Option<f64>,
+    pub rows: Vec<Comparison>,
+}
+
+/// Each trial's rewards, episode by episode, for one space.
+struct SpaceRewards {
+    k: Space,
+    trials: Vec<(u32, Vec<f64>)>,
+}
+
+/// Read `episodes.csv`'s space, trial and reward columns, in the file's order.
+fn read_rewards(path: &Path) -> Result<Vec<SpaceRewards>> {
+    let file = std::fs::File::open(path).with_context(|| {
+        format!(
+            "{}: cannot read it (is the run finished or merged?)",
+            path.display()
+        )
+    })?;
+    let mut spaces: Vec<SpaceRewards> = Vec::new();
+    for (i, line) in BufReader::new(file).lines().enumerate() {
+        let line = line.with_context(|| path.display().to_string())?;
+        if i == 0 {
+            if !line.starts_with("k,trial,episode,reward,") {
+                bail!("{}: not an episodes.csv header: {line}", path.display());
+            }
+            continue;
+        }
+        let bad = |what: &str| format!("{}:{}: {what}", path.display(), i + 1);
+        let mut f = line.split(',');
+        let mut next = |name: &str| f.next().with_context(|| bad(&format!("no {name}")));
+        let k: Space = next("k")?
+            .parse()
+            .map_err(|e: String| anyhow::anyhow!(bad(&e)))?;
+        let trial: u32 = next("trial")?.parse().with_context(|| bad("bad trial"))?;
+        let episode: usize = next("episode")?
+            .parse()
+            .with_context(|| bad("bad episode"))?;
+        let reward: f64 = next("reward")?.parse().with_context(|| bad("bad reward"))?;
+        if spaces.last().is_none_or(|s| s.k != k) {
+            spaces.push(SpaceRewards {
+                k,
+                trials: Vec::new(),
+            });
+        }
+        let trials = &mut spaces.last_mut().expect("pushed").trials;
+        if trials.last().is_none_or(|t| t.0 != trial) {
+            trials.push((trial, Vec::new()));
+        }
+        let rewards = &mut trials.last_mut().expect("pushed").1;
+        if episode != rewards.len() {
+            bail!(bad(&format!("episode {episode} out of order")));
+        }
+        rewards.push(reward);
+    }
+    Ok(spaces)
+}
+
+fn mean(xs: &[f64]) -> f64 {
+    xs.iter().sum::<f64>() / xs.len() as f64
+}
+
+/// The mean of `d` and its 95 % percentile bootstrap interval: the 2.5 % and 97.5 %
+/// points of the sorted means of `RESAMPLES` resamples of `d` with replacement.
+pub fn bootstrap(d: &[f64]) -> Interval {
+    let mut rng = ChaCha8Rng::seed_from_u64(BOOTSTRAP_SEED);
+    let n = d.len();
+    let mut means: Vec<f64> = (0..RESAMPLES)
+        .map(|_| (0..n).map(|_| d[rng.random_range(0..n)]).sum::<f64>() / n as f64)
+        .collect();
+    means.sort_by(f64::total_cmp);
+    Interval {
+        mean: mean(d),
+        low: means[RESAMPLES * 25 / 1000],
+        high: means[RESAMPLES * 975 / 1000 - 1],
+    }
+}
+
+/// Compare every space of the run in `dir` with `against`: the first and last `span`
+/// episodes ([`SPAN`] for the report), the run's summary `window` for the target.
+pub fn compare(dir: &Path, against: Space, span: u32, window: u32) -> Result<Paired> {
+    let path = dir.join(EPISODES);
+    let spaces = read_rewards(&path)?;
+    let Some(base) = spaces.iter().find(|s| s.k == against) else {
+        bail!("{}: the run has no space {against}", path.display());
+    };
+    let episodes = base.trials.first().map_or(0, |t| t.1.len());
+    for s in &spaces {
+        if let Some((t, r)) = s.trials.iter().find(|t| t.1.len() != episodes) {
+            bail!(
+                "{}: space {} trial {t} has {} episodes, space {against} {episodes}",
+                path.display(),
+                s.k,
+                r.len()
+            );
+        }
+    }
+    if episodes == 0 {
+        bail!("{}: no episodes in it", path.display());
+    }
+    let span = (span.max(1) as usize).min(episodes);
+    let spans = [0..span, episodes - span..episodes, 0..episodes];
+    let final_level = mean(
+        &base
+            .trials
+            .iter()
+            .map(|t| mean(&t.1[spans[1].clone()]))
+            .collect::<Vec<_>>(),
+    );
+    let target = (final_level > 0.0).then_some(0.9 * final_level);
+    let window = (window as usize).clamp(1, episodes);
+    let rows = spaces
+        .iter()
+        .filter_map(|s| {
+            let pairs: Vec<(&[f64], &[f64])> = s
+                .trials
+                .iter()
+                .filter_map(|(t, r)| {
+                    let b = base.trials.iter().find(|(bt, _)| bt == t)?;
+                    Some((&r[..], &b.1[..]))
+                })
+                .collect();
+            if pairs.is_empty() {
+                return None;
+            }
+            let [first, last, whole] = spans.clone().map(|span| {
+                let d: Vec<f64> = pairs
+                    .iter()
+                    .map(|(r, b)| mean(&r[span.clone()]) - mean(&b[span.clone()]))
+                    .collect();
+                bootstrap(&d)
+            });
+            let episodes_to_target = target.and_then(|target| {
+                (0..episodes.div_ceil(window)).find_map(|w| {
+                    let end = ((w + 1) * window).min(episodes);
+                    let level = mean(
+                        &s.trials
+                            .iter()
+                            .map(|(_, r)| mean(&r[w * window..end]))
+                            .collect::<Vec<_>>(),
+                    );
+                    (level >= target).then_some(end as u32)
+                })
+            });
+            Some(Comparison {
+                k: s.k,
+                trials: pairs.len(),
+                first,
+                last,
+                whole,
+                episodes_to_target,
+            })
+        })
+        .collect();
+    Ok(Paired {
+        against,
+        episodes: episodes as u32,
+        span: span as u32,
+        target,
+        rows,
+    })
+}
+
+/// The comparison as a table.
+pub fn table(p: &Paired) -> String {
+    let span = p.span;
+    let mut out = format!(
+        "\npaired differences from {}: mean reward per episode, space minus {0}, over the trials\n\
+         both have, with a 95% interval (percentile bootstrap over trials, {RESAMPLES} resamples)\n",
+        p.against
+    );
+    let target = match p.target {
+        Some(t) => format!("episodes to {t:.1}"),
+        None => "episodes to 90%".to_string(),
+    };
+    let _ = writeln!(
+        out,
+        "    k  trials   {:<27}{:<27}{:<27}{target}",
+        format!("first {span}"),
+        format!("last {span}"),
+        format!("whole run ({})", p.episodes)
+    );
+    let cell = |i: &Interval| format!("{:.1} [{:.1}, {:.1}]", i.mean, i.low, i.high);
+    for r in &p.rows {
+        let reach = r
+            .episodes_to_target
+            .map_or_else(|| "never".to_string(), |e| e.to_string());
+        let _ = writeln!(
+            out,
+            "{:>5}  {:>6}   {:<27}{:<27}{:<27}{}",
+            r.k.to_string(),
+            r.trials,
+            cell(&r.first),
+            cell(&r.last),
+            cell(&r.whole),
+            if p.target.is_some() {
+                reach
+            } else {
+                "-".into()
+            }
+        );
+    }
+    let _ = writeln!(
+        out,
+        "{}",
+        match p.target {
+            Some(_) => format!(
+                "the target is 90% of {}'s mean reward over its last {span} episodes; episodes = end of the first summary window whose mean reaches it",
+                p.against
+            ),
+            None => format!(
+                "{}'s final level is not positive, so there is no 90% target",
+                p.against
+            ),
+        }
+    );
+    out
+}
+
+/// The columns of `paired.csv`.
+pub const CSV_HEADER: &str = "k,against,trials,span,first_diff,first_low,first_high,\
+     last_diff,last_low,last_high,whole_diff,whole_low,whole_high,target,episodes_to_target";
+
+/// The comparison as CSV; an empty field where there is no target or it is never reached.
+pub fn csv(p: &Paired) -> String {
+    let mut out = format!("{CSV_HEADER}\n");
+    let target = p.target.map_or(String::new(), |t| t.to_string());
+    for r in &p.rows {
+        let _ = write!(out, "{},{},{},{}", r.k, p.against, r.trials, p.span);
+        for i in [&r.first, &r.last, &r.whole] {
+            let _ = write!(out, ",{},{},{}", i.mean, i.low, i.high);
+        }
+        let reach = r
+            .episodes_to_target
+            .map_or(String::new(), |e| e.to_string());
+        let _ = writeln!(out, ",{target},{reach}");
+    }
+    out
+}
+
+/// Write `paired.csv` into the results folder, atomically.
+pub fn write(dir: &Path, p: &Paired) -> Result<()> {
+    Ok(write_atomic(&dir.join(PAIRED), csv(p).as_bytes())?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_bootstrap_interval_holds_the_resampled_means() {
+        let same = bootstrap(&[3.0, 3.0, 3.0]);
+        assert_eq!((same.mean, same.low, same.high), (3.0, 3.0, 3.0));
+        // Resampling two trials gives a mean of 0, 1 or 2 with odds 1:2:1, so the 2.5 %
+        // and 97.5 % points are the two ends.
+        let two = bootstrap(&[0.0, 2.0]);
+        assert_eq!((two.mean, two.low, two.high), (1.0, 0.0, 2.0));
+        assert_eq!(bootstrap(&[0.0, 2.0]), two, "seeded");
+    }
+
+    /// Three trials of four episodes in space 2 and in the full state (episodes.csv's
+    /// other columns do not matter here).
+    fn run(full: [[f64; 4]; 3], two: [[f64; 4]; 3]) -> tempfile::TempDir {
+        let dir = tempfile::tempdir().unwrap();
+        let mut text =
+            String::from("k,trial,episode,reward,win,distance,kills,coins,ticks,states\n");
+        for (k, trials) in [("2", two), ("full", full)] {
+            for (t, rewards) in trials.iter().enumerate() {
+                for (e, r) in rewards.iter().enumerate() {
+                    text += &format!("{k},{t},{e},{r},0,0,0,0,0,0\n");
+                }
+            }
+        }
+        std::fs::write(dir.path().join(EPISODES), text).unwrap();
+        dir
+    }
+
+    #[test]
+    fn paired_differences_by_hand() {
+        let full = [
+            [0.0, 0.0, 10.0, 10.0],
+            [0.0, 0.0, 20.0, 20.0],
+            [0.0, 0.0, 30.0, 30.0],
+        ];
+        let two = [
+            [40.0, 40.0, 10.0, 10.0],
+            [30.0, 30.0, 40.0, 40.0],
+            [-10.0, -10.0, 30.0, 30.0],
+        ];
+        let dir = run(full, two);
+        let p = compare(dir.path(), Space::Full, 2, 1).unwrap();
+        assert_eq!((p.episodes, p.span), (4, 2));
+        // full's final level: the mean of its trials' last two episodes, (10 + 20 + 30) / 3.
+        assert_eq!(p.target, Some(18.0));
+        let [two, full] = &p.rows[..] else {
+            panic!("two rows")
+        };
+        assert_eq!((two.k, two.trials), (Space::Pca(2), 3));
+        // Trial by trial, first two episodes: 40 − 0, 30 − 0, −10 − 0.
+        assert_eq!(two.first.mean, 20.0);
+        assert!(two.first.low >= -10.0 && two.first.low < 20.0 && two.first.high > 20.0);
+        assert!(two.first.high <= 40.0);
+        // Last two: 10 − 10, 40 − 20, 30 − 30; whole run: 25 − 5, 35 − 10, 10 − 15.
+        assert!((two.last.mean - 20.0 / 3.0).abs() < 1e-12);
+        assert!((two.whole.mean - 40.0 / 3.0).abs() < 1e-12);
+        // Episode 0's mean over trials is already (40 + 30 − 10) / 3 = 20 ≥ 18; full gets
+        // there at its third episode.
+        assert_eq!(two.episodes_to_target, Some(1));
+        assert_eq!(full.episodes_to_target, Some(3));
+        let zero = Interval {
+            mean: 0.0,
+            low: 0.0,
+            high: 0.0,
+        };
+        assert_eq!((full.first, full.last, full.whole), (zero, zero, zero));
+        let csv = csv(&p);
+        assert!(csv.starts_with(CSV_HEADER));
+        assert!(
+            csv.ends_with("\nfull,full,3,2,0,0,0,0,0,0,0,0,0,18,3\n"),
+            "{csv}"
+        );
+        assert!(table(&p).contains("episodes to 18.0"));
+        assert!(
+            compare(dir.path(), Space::Pca(3), 2, 1).is_err(),
+            "no such space"
+        );
+    }
+
+    #[test]
+    fn a_final_level_below_zero_sets_no_target() {
+        let full = [[-500.0; 4]; 3];
+        let dir = run(full, [[0.0; 4]; 3]);
+        let p = compare(dir.path(), Space::Full, 500, 100).unwrap();
+        assert_eq!((p.span, p.target), (4, None));
+        assert_eq!(p.rows[0].whole.mean, 500.0);
+        assert!(p.rows.iter().all(|r| r.episodes_to_target.is_none()));
+        assert!(csv(&p).ends_with("\nfull,full,3,4,0,0,0,0,0,0,0,0,0,,\n"));
+    }
+}
