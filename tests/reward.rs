@@ -3,7 +3,7 @@
 //! and the older "kills" reading (+10 per kill of any kind, nothing for other stomps).
 
 use mario_pca::engine::buttons::parse_script;
-use mario_pca::engine::{DeathCause, Mode, SpriteKind, TickEvents};
+use mario_pca::engine::{DeathCause, Mode, Sprite, SpriteKind, TickEvents};
 use mario_pca::learn::env::{Env, EpisodeConfig, Step};
 use mario_pca::learn::reward::{Reading, RewardWeights};
 
@@ -27,9 +27,19 @@ struct Tick {
     original: f64,
     kills: f64,
     step: Step,
-    /// The first shell's facing after the tick (0 at rest), if there is a shell.
-    shell_facing: Option<i32>,
+    /// The sprites after the tick.
+    sprites: Vec<Sprite>,
     mode: Mode,
+}
+
+impl Tick {
+    /// The first shell's facing after the tick (0 at rest), if there is a shell.
+    fn shell_facing(&self) -> Option<i32> {
+        self.sprites
+            .iter()
+            .find(|s| matches!(s.kind, SpriteKind::Shell { .. }))
+            .map(|s| s.facing)
+    }
 }
 
 /// Steps the default environment (the original reading) and one with the kills reading
@@ -65,10 +75,7 @@ fn episode(text: &str, mode: Mode, keys: &str) -> Vec<Tick> {
             original: step.reward,
             kills: other.reward,
             step,
-            shell_facing: world
-                .sprites()
-                .find(|s| matches!(s.kind, SpriteKind::Shell { .. }))
-                .map(|s| s.facing),
+            sprites: world.sprites().copied().collect(),
             mode: world.mario().mode(),
         });
         if step.done() {
@@ -138,14 +145,33 @@ fn a_stomp_on_a_shell_pays_10_but_nothing_under_the_kills_reading() {
     let ticks = episode(&koopa, Mode::Small, "14:-,2:R,10:-");
     let kill = the_tick(&ticks, |_, t| events(t).stomp_kills == 1);
     let shell = the_tick(&ticks, |i, t| {
-        events(t).stomps == 1 && events(t).stomp_kills == 0 && ticks[i - 1].shell_facing == Some(0)
+        events(t).stomps == 1
+            && events(t).stomp_kills == 0
+            && ticks[i - 1].shell_facing() == Some(0)
     });
     assert_ne!(
-        ticks[shell - 1].shell_facing,
+        ticks[shell - 1].shell_facing(),
         Some(0),
         "the stomp set it off"
     );
     assert_eq!(paid(&ticks), [(kill, 10.0, 10.0), (shell, 10.0, 0.0)]);
+}
+
+#[test]
+fn a_stomp_on_a_bullet_bill_pays_10() {
+    // A cannon on the ground fires at Mario, who jumps at the right moment.
+    let cannon = level(&[(15, 11, 'B')], (3, 11));
+    let ticks = episode(&cannon, Mode::Small, "60:-,11:J,40:-");
+    let stomp = the_tick(&ticks, |_, t| events(t).stomp_kills == 1);
+    assert!(
+        ticks[stomp - 1]
+            .sprites
+            .iter()
+            .any(|s| s.kind == SpriteKind::BulletBill && s.dead),
+        "the stomp killed the bill"
+    );
+    assert_eq!(events(&ticks[stomp - 1]).stomps, 1);
+    assert_eq!(paid(&ticks), [(stomp, 10.0, 10.0)]);
 }
 
 /// Small Mario stomps a koopa walking at him, drifts back left, then walks right into
@@ -159,7 +185,7 @@ fn kick_a_shell_into_a_goomba() -> Vec<Tick> {
 fn a_kick_pays_nothing() {
     let ticks = kick_a_shell_into_a_goomba();
     let kick = the_tick(&ticks, |i, t| {
-        i > 0 && ticks[i - 1].shell_facing == Some(0) && t.shell_facing == Some(1)
+        i > 0 && ticks[i - 1].shell_facing() == Some(0) && t.shell_facing() == Some(1)
     });
     let t = &ticks[kick - 1];
     assert_eq!(*events(t), TickEvents::default(), "a kick is no stomp");
