@@ -29,14 +29,14 @@ fn mean(v: &[f32]) -> f64 {
     v.iter().map(|&r| r as f64).sum::<f64>() / v.len() as f64
 }
 
-/// On a short run the last episodes pay better than the first ones.
-fn learns(choice: SpaceChoice) {
+/// On a short run the last 100 episodes pay better than the first 100.
+fn learns(choice: SpaceChoice, episodes: usize) {
     let mut t = Trainer::new(agent(choice, 11)).unwrap();
-    for _ in 0..600 {
+    for _ in 0..episodes {
         t.train_episode();
     }
     let curve = &t.agent.curve;
-    let (first, last) = (mean(&curve[..100]), mean(&curve[500..]));
+    let (first, last) = (mean(&curve[..100]), mean(&curve[episodes - 100..]));
     assert!(
         last > first + 50.0,
         "k={}: first 100 episodes {first:.1}, last 100 {last:.1}",
@@ -46,12 +46,15 @@ fn learns(choice: SpaceChoice) {
 
 #[test]
 fn an_agent_in_four_components_learns() {
-    learns(SpaceChoice::Components(4));
+    // Under the benchmark's reward and levels, at seed 11: −481 over the first 100
+    // episodes, −205 over the last 100 of 1000 (300 episodes were too few to tell).
+    learns(SpaceChoice::Components(4), 1000);
 }
 
 #[test]
 fn an_agent_in_the_full_state_learns() {
-    learns(SpaceChoice::Full);
+    // At seed 11: −433 over the first 100 episodes, −258 over the last 100 of 1000.
+    learns(SpaceChoice::Full, 1000);
 }
 
 #[test]
