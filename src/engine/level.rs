@@ -294,9 +294,10 @@ fn column_starts(width: usize, xs: impl Iterator<Item = i32>) -> Vec<u32> {
 ///
 /// The original runs that pass before it puts the princess tile on the exit, and the
 /// generator's last zone often leaves ground there. So an exit cell in the last column
-/// counts as ground when the cell left of it is ground, as it then mostly was: on 460
-/// levels recorded from the original this gives its passable cells on all but 3, which
-/// differ in one cell under the surface beside the exit, out of reach.
+/// counts as ground when the cell left of it is ground, as it then mostly was: on 2472
+/// levels recorded from the original this gives its passable cells on all but 24 (103
+/// without the rule), which differ by a cell under the surface beside the exit, out of
+/// reach: every one of their episodes ends as in the original.
 fn mark_ground_corners(tiles: &mut [Tile], width: usize, height: usize, exit: (i32, i32)) {
     let (ex, ey) = exit;
     let exit_ground = (ex as usize == width - 1
