@@ -78,33 +78,61 @@ impl Running {
         self.writer.flush().unwrap();
     }
 
-    /// Wait until the screen shows `what` (a few seconds at most).
+    /// Wait until the screen shows `what`.
     fn wait_for(&mut self, what: &str) {
-        let deadline = Instant::now() + Duration::from_secs(10);
+        self.wait_until(what, |screen| screen.contains(what));
+    }
+
+    /// Wait until the screen's text satisfies `done`, `what` naming it for the failure.
+    /// The deadline is generous: on a loaded machine the app may draw slowly, and a
+    /// test must wait for what it needs to see, not for a fixed time.
+    fn wait_until(&mut self, what: &str, mut done: impl FnMut(&str) -> bool) {
+        let deadline = Instant::now() + PATIENCE;
         loop {
             self.pump();
-            if self.screen.screen().contents().contains(what) {
+            if done(&self.screen.screen().contents()) {
                 return;
             }
             assert!(
                 Instant::now() < deadline,
-                "`{what}` never appeared; the screen:\n{}",
+                "{what} never showed; the screen:\n{}",
                 self.screen.screen().contents()
             );
             std::thread::sleep(Duration::from_millis(20));
         }
     }
 
+    /// Wait until Mario's x (as the HUD shows it) satisfies `done`; then his x.
+    fn wait_for_x(&mut self, what: &str, mut done: impl FnMut(i32) -> bool) -> i32 {
+        self.wait_until(what, |screen| hud_x(screen).is_some_and(&mut done));
+        self.mario_x()
+    }
+
+    /// Wait until Mario's x has not changed for `ticks` ticks of the game's clock (the
+    /// count of recorded states), not of the wall's, which a loaded machine stretches;
+    /// then his x.
+    fn wait_until_still(&mut self, ticks: u64) -> i32 {
+        let mut last = None;
+        self.wait_until("Mario standing still", |screen| {
+            let (Some(x), Some(tick)) = (hud_x(screen), hud_tick(screen)) else {
+                return false;
+            };
+            match last {
+                Some((x0, tick0)) if x0 == x => tick >= tick0 + ticks,
+                _ => {
+                    last = Some((x, tick));
+                    false
+                }
+            }
+        });
+        self.mario_x()
+    }
+
     /// Mario's x as the HUD shows it.
     fn mario_x(&mut self) -> i32 {
         self.pump();
         let contents = self.screen.screen().contents();
-        let hud = contents.lines().next().unwrap_or_default();
-        let after = hud
-            .split(" x ")
-            .nth(1)
-            .unwrap_or_else(|| panic!("no x in the HUD: {hud}"));
-        after.split_whitespace().next().unwrap().parse().unwrap()
+        hud_x(&contents).unwrap_or_else(|| panic!("no x in the HUD: {contents}"))
     }
 
     /// Quit with Ctrl-C and wait for the process to end; returns all it wrote.
@@ -115,7 +143,7 @@ impl Running {
     /// [`Running::quit`], keeping the folder the app ran in.
     fn quit_in_folder(mut self) -> (Vec<u8>, tempfile::TempDir) {
         self.send(b"\x03");
-        let deadline = Instant::now() + Duration::from_secs(10);
+        let deadline = Instant::now() + PATIENCE;
         loop {
             if let Some(status) = self.child.try_wait().unwrap() {
                 assert!(status.success(), "the app exits cleanly: {status:?}");
@@ -134,6 +162,32 @@ impl Running {
         }
         (self.raw, self.dir)
     }
+}
+
+/// How long a test waits for something it expects before it fails: far more than it
+/// takes on an idle machine.
+const PATIENCE: Duration = Duration::from_secs(60);
+
+/// Mario's x in the HUD, the screen's first line.
+fn hud_x(screen: &str) -> Option<i32> {
+    let hud = screen.lines().next()?;
+    hud.split(" x ")
+        .nth(1)?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
+}
+
+/// The game's tick as the HUD shows it: the number of states recorded so far.
+fn hud_tick(screen: &str) -> Option<u64> {
+    let hud = screen.lines().next()?;
+    hud.split("REC ")
+        .nth(1)?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
 }
 
 fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
@@ -175,19 +229,18 @@ fn legacy_terminal_repeated_presses_move_mario_and_quitting_restores_the_termina
     app.wait_for("REC");
     app.wait_for("legacy");
     // Let Mario land first.
-    std::thread::sleep(Duration::from_millis(600));
-    let before = app.mario_x();
-    // A held key in a legacy terminal: one press, then auto-repeats at about 30 Hz.
-    let start = Instant::now();
-    while start.elapsed() < Duration::from_secs(1) {
+    let before = app.wait_until_still(8);
+    // A held key in a legacy terminal: one press, then auto-repeats at about 30 Hz,
+    // for as long as it takes the app to walk him 48 pixels.
+    let deadline = Instant::now() + PATIENCE;
+    while app.mario_x() <= before + 48 {
+        assert!(
+            Instant::now() < deadline,
+            "Mario never walked right while the key was held"
+        );
         app.send(b"\x1b[C");
         std::thread::sleep(Duration::from_millis(33));
     }
-    let after = app.mario_x();
-    assert!(
-        after > before + 48,
-        "Mario walked right while the key was held: {before} -> {after}"
-    );
     let raw = app.quit();
     assert_restored(&raw, false);
 }
@@ -197,21 +250,17 @@ fn kitty_protocol_press_and_release_hold_right_for_exactly_that_long() {
     let mut app = Running::start(&["play", "--seed", "1", "--input", "kitty"]);
     app.wait_for("REC");
     app.wait_for("key releases");
-    std::thread::sleep(Duration::from_millis(600));
-    let before = app.mario_x();
-    // Right arrow pressed (event type 1), held a second with no repeats, released (3).
+    let before = app.wait_until_still(8);
+    // Right arrow pressed (event type 1), held with no repeats until he has walked
+    // 48 pixels, released (3).
     app.send(b"\x1b[1;1:1C");
-    std::thread::sleep(Duration::from_secs(1));
+    app.wait_for_x("Mario walking right while the key is held", |x| {
+        x > before + 48
+    });
     app.send(b"\x1b[1;1:3C");
-    let after = app.mario_x();
-    assert!(
-        after > before + 48,
-        "Mario walked right while the key was held: {before} -> {after}"
-    );
-    // Released: he slides to a stop (speed × 0.89 a tick, about 20 ticks).
-    std::thread::sleep(Duration::from_millis(1200));
-    let stopped = app.mario_x();
-    std::thread::sleep(Duration::from_millis(300));
+    // Released: he slides to a stop (speed × 0.89 a tick, about 20 ticks), and stays.
+    let stopped = app.wait_until_still(12);
+    app.wait_until_still(12);
     assert_eq!(
         app.mario_x(),
         stopped,
@@ -234,7 +283,15 @@ fn training_in_the_app_quit_mid_session_saves_the_agent_and_restores_the_termina
     ]);
     app.wait_for("training");
     app.wait_for("k2 t0");
-    std::thread::sleep(Duration::from_millis(500));
+    app.wait_until("an episode done", |screen| {
+        screen
+            .split("/1000000 episodes")
+            .next()
+            .is_some_and(|before| {
+                let done = before.rsplit(' ').next().unwrap_or_default();
+                done.parse::<u64>().is_ok_and(|n| n > 0)
+            })
+    });
     let (raw, dir) = app.quit_in_folder();
     let agents = dir.path().join("saves/agents");
     let saved: Vec<String> = std::fs::read_dir(&agents)

@@ -1,9 +1,10 @@
-//! `World::step` and `World::observe` allocate nothing once a world is warmed up. This
-//! file is its own test binary, so the counting allocator below sees only this test.
+//! `World::step` and `World::observe` allocate nothing once a world is warmed up. The
+//! counting allocator below counts only the allocations of the thread that measures, so
+//! the test harness's own threads (output capture, timers) cannot make it fail.
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use mario_pca::engine::generator::{GenParams, generate};
 use mario_pca::engine::{Observation, World, WorldConfig};
@@ -11,18 +12,32 @@ use mario_pca::learn::demonstrators::{RandomButtons, RunRight};
 
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    // Const-initialised, so reading them never allocates (which would recurse).
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+/// One more allocation on this thread. `try_with`, because the allocator also serves
+/// threads that are being torn down.
+fn count() {
+    let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
+}
+
+/// The allocations this thread has made so far.
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count();
         unsafe { System.realloc(ptr, layout, size) }
     }
 }
@@ -57,10 +72,10 @@ fn stepping_and_observing_do_not_allocate() {
             } else {
                 random.act()
             };
-            let before = ALLOCATIONS.load(Ordering::Relaxed);
+            let before = allocations();
             world.step(keys);
             world.observe(&mut obs);
-            let after = ALLOCATIONS.load(Ordering::Relaxed);
+            let after = allocations();
             // The first ticks may size the reusable buffers.
             if tick >= 50 {
                 allocated += after - before;
