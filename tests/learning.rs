@@ -106,3 +106,52 @@ fn damaged_or_foreign_agent_files_are_errors_that_name_the_file() {
         assert!(e.contains(what) && e.starts_with(&name), "{what}: {e}");
     }
 }
+
+#[test]
+fn an_agent_file_whose_learner_parameters_are_out_of_range_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("a.agent");
+    let name = path.display().to_string();
+    let default = QLambdaParams::default();
+    for (what, params) in [
+        (
+            "epsilon is 1.5",
+            QLambdaParams {
+                epsilon: 1.5,
+                ..default
+            },
+        ),
+        (
+            "alpha is NaN",
+            QLambdaParams {
+                alpha: f64::NAN,
+                ..default
+            },
+        ),
+        (
+            "trace_cutoff is 0",
+            QLambdaParams {
+                cutoff: 0.0,
+                ..default
+            },
+        ),
+    ] {
+        Agent::new(Space::Full, params, EpisodeConfig::default(), 1)
+            .save(&path)
+            .unwrap();
+        let e = Agent::load(&path).unwrap_err().to_string();
+        assert!(e.contains(what) && e.starts_with(&name), "{what}: {e}");
+    }
+}
+
+#[test]
+fn an_agent_whose_episodes_have_no_time_limit_neither_trains_nor_plays() {
+    let episode = EpisodeConfig {
+        time_limit: 0,
+        ..EpisodeConfig::default()
+    };
+    let a = Agent::new(Space::Full, QLambdaParams::default(), episode, 1);
+    let e = Trainer::new(a.clone()).unwrap_err().to_string();
+    assert!(e.contains("no time limit"), "{e}");
+    assert!(evaluate(&a, 1, 1).is_err());
+}

@@ -25,7 +25,7 @@ pub struct RecordArgs {
     /// Generator difficulty of the levels.
     #[arg(long, default_value_t = 0)]
     pub difficulty: u32,
-    /// Ticks before a time-out; 0 for none.
+    /// Ticks before a time-out (at least 1).
     #[arg(long, default_value_t = 3000)]
     pub time_limit: u32,
     /// Play this level file in every episode instead of generated levels.

@@ -82,20 +82,7 @@ fn parse_scaling(s: &str) -> Result<Scaling, String> {
 
 impl TrainArgs {
     fn params(&self) -> Result<QLambdaParams> {
-        for (name, v, lo_open) in [
-            ("alpha", self.alpha, true),
-            ("gamma", self.gamma, false),
-            ("lambda", self.lambda, false),
-            ("epsilon", self.epsilon, false),
-        ] {
-            if !(v.is_finite() && v <= 1.0 && (v > 0.0 || (!lo_open && v == 0.0))) {
-                bail!(
-                    "--{name} must be in {}0, 1], not {v}",
-                    if lo_open { "(" } else { "[" }
-                );
-            }
-        }
-        Ok(QLambdaParams {
+        let params = QLambdaParams {
             alpha: self.alpha,
             gamma: self.gamma,
             lambda: self.lambda,
@@ -106,7 +93,11 @@ impl TrainArgs {
                 TraceKind::Accumulating
             },
             ..QLambdaParams::default()
-        })
+        };
+        if let Some((name, message)) = params.problems().into_iter().next() {
+            bail!("--{name} {message}");
+        }
+        Ok(params)
     }
 
     fn discretization(&self) -> Discretization {

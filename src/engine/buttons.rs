@@ -105,7 +105,8 @@ pub fn parse_script(script: &str) -> Result<Vec<Buttons>, String> {
                 i + 1
             )
         })?;
-        if out.len() + count > 10_000_000 {
+        // Compared this way round, a huge count cannot overflow.
+        if count > 10_000_000 - out.len() {
             return Err("the script is longer than 10 million ticks".into());
         }
         out.extend(std::iter::repeat_n(b, count));
@@ -140,5 +141,7 @@ mod tests {
         assert!(parse_script("2:-,x:R").unwrap_err().contains("run 2"));
         assert!(parse_script("3:RQ").unwrap_err().contains("`Q`"));
         assert!(parse_script("3").is_err());
+        let huge = parse_script("1:R,18446744073709551615:R").unwrap_err();
+        assert!(huge.contains("10 million"), "{huge}");
     }
 }

@@ -251,7 +251,7 @@ const DOCS: &[(&str, &str)] = &[
     ),
     (
         "episode.time_limit",
-        "Ticks before a time-out (24 a second); 0 for none.",
+        "Ticks before a time-out (24 a second), at least 1.",
     ),
     ("episode.reward", "Points per event (the paper's)."),
     (

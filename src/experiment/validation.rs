@@ -54,6 +54,11 @@ pub fn problems(config: &ExperimentConfig) -> Vec<Problem> {
         "episode.modes",
         "lists no starting mode".into(),
     );
+    check(
+        ep.time_limit >= 1,
+        "episode.time_limit",
+        "must be at least 1 tick: every episode must end".into(),
+    );
     for (name, weight) in ep.reward.entries() {
         check(
             weight.is_finite(),
@@ -63,28 +68,9 @@ pub fn problems(config: &ExperimentConfig) -> Vec<Problem> {
     }
 
     let l = &config.learner;
-    let unit = |x: f64| (0.0..=1.0).contains(&x);
-    check(
-        l.alpha > 0.0 && l.alpha <= 1.0,
-        "learner.alpha",
-        format!("is {}; it must be in (0, 1]", l.alpha),
-    );
-    for (key, value) in [
-        ("learner.gamma", l.gamma),
-        ("learner.lambda", l.lambda),
-        ("learner.epsilon", l.epsilon),
-    ] {
-        check(
-            unit(value),
-            key,
-            format!("is {value}; it must be in [0, 1]"),
-        );
+    for (name, message) in crate::experiment::trial::params(l).problems() {
+        check(false, &format!("learner.{name}"), message);
     }
-    check(
-        (0.0..1.0).contains(&l.trace_cutoff),
-        "learner.trace_cutoff",
-        format!("is {}; it must be in [0, 1)", l.trace_cutoff),
-    );
     let discretization = l.discretization.problem();
     check(
         discretization.is_none(),
@@ -162,6 +148,23 @@ mod tests {
                 "x.toml:6: learner.alpha: is 0; it must be in (0, 1]",
                 "x.toml:7: learner.discretization: tilings must be 1 to 16, not 0",
                 "x.toml:3: experiment.k: lists 1 twice",
+            ]
+        );
+    }
+
+    #[test]
+    fn limits_that_would_never_end_an_episode_or_drop_a_trace_are_refused() {
+        let text = "[episode]\ntime_limit = 0\n\n[learner]\ntrace_cutoff = 0.0\nepsilon = 2\n";
+        let err = ExperimentConfig::from_toml(text, "x.toml")
+            .unwrap_err()
+            .to_string();
+        let lines: Vec<&str> = err.lines().collect();
+        assert_eq!(
+            lines,
+            [
+                "x.toml:2: episode.time_limit: must be at least 1 tick: every episode must end",
+                "x.toml:6: learner.epsilon: is 2; it must be in [0, 1]",
+                "x.toml:5: learner.trace_cutoff: is 0; it must be in (0, 1)",
             ]
         );
     }

@@ -351,6 +351,9 @@ impl Agent {
         };
         let table =
             QTable::from_data(file.table).ok_or_else(|| corrupted("its table is inconsistent"))?;
+        if let Some((name, message)) = file.params.problems().into_iter().next() {
+            return Err(corrupted(&format!("its learner's {name} {message}")));
+        }
         if let Space::Pca {
             k,
             ranges,

@@ -40,7 +40,7 @@ pub struct EpisodeConfig {
     pub level_file: Option<PathBuf>,
     /// Starting modes, one drawn uniformly per episode.
     pub modes: Vec<Mode>,
-    /// Ticks before a time-out; 0 for none.
+    /// Ticks before a time-out, at least 1: every episode ends.
     pub time_limit: u32,
     pub reward: RewardWeights,
 }
@@ -178,6 +178,11 @@ pub enum EnvError {
     Level(#[from] LevelTextError),
     #[error("the episode configuration lists no starting modes")]
     NoModes,
+    #[error(
+        "the episode configuration sets no time limit: an agent that stands still would never \
+         finish; give a number of ticks (24 a second)"
+    )]
+    NoTimeLimit,
 }
 
 /// The environment.
@@ -197,6 +202,9 @@ impl Env {
     pub fn new(config: EpisodeConfig) -> Result<Env, EnvError> {
         if config.modes.is_empty() {
             return Err(EnvError::NoModes);
+        }
+        if config.time_limit == 0 {
+            return Err(EnvError::NoTimeLimit);
         }
         let file_level = match &config.level_file {
             Some(path) => {

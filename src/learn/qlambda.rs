@@ -34,6 +34,34 @@ pub struct QLambdaParams {
     pub cutoff: f64,
 }
 
+impl QLambdaParams {
+    /// What is out of range, each as (the configuration's name of the parameter, what is
+    /// wrong); empty when every parameter can be learned with. The one place these
+    /// ranges are written: the configuration, the command line and a loaded agent all
+    /// check through it. A cutoff of 0 would keep every trace, making an episode's
+    /// updates quadratic in its length.
+    pub fn problems(&self) -> Vec<(&'static str, String)> {
+        let mut out = Vec::new();
+        let mut check = |name: &'static str, value: f64, low_open: bool, high_open: bool| {
+            let above = if low_open { value > 0.0 } else { value >= 0.0 };
+            let below = if high_open { value < 1.0 } else { value <= 1.0 };
+            if !(above && below) {
+                let (l, h) = (
+                    if low_open { "(" } else { "[" },
+                    if high_open { ")" } else { "]" },
+                );
+                out.push((name, format!("is {value}; it must be in {l}0, 1{h}")));
+            }
+        };
+        check("alpha", self.alpha, true, false);
+        check("gamma", self.gamma, false, false);
+        check("lambda", self.lambda, false, false);
+        check("epsilon", self.epsilon, false, false);
+        check("trace_cutoff", self.cutoff, true, true);
+        out
+    }
+}
+
 impl Default for QLambdaParams {
     fn default() -> Self {
         QLambdaParams {
