@@ -26,6 +26,11 @@ struct Running {
 
 impl Running {
     fn start(args: &[&str]) -> Running {
+        Running::start_with(args, &[])
+    }
+
+    /// [`Running::start`] with these environment variables set.
+    fn start_with(args: &[&str], vars: &[(&str, &str)]) -> Running {
         let pty = native_pty_system()
             .openpty(PtySize {
                 rows: ROWS.get(),
@@ -40,6 +45,9 @@ impl Running {
         cmd.args(args);
         cmd.cwd(dir.path());
         cmd.env("TERM", "xterm-256color");
+        for (name, value) in vars {
+            cmd.env(name, value);
+        }
         let child = pty.slave.spawn_command(cmd).expect("the app starts");
         drop(pty.slave);
         let mut reader = pty.master.try_clone_reader().unwrap();
@@ -143,15 +151,21 @@ impl Running {
     /// [`Running::quit`], keeping the folder the app ran in.
     fn quit_in_folder(mut self) -> (Vec<u8>, tempfile::TempDir) {
         self.send(b"\x03");
+        let (raw, dir, status) = self.wait_for_exit();
+        assert!(status.success(), "the app exits cleanly: {status:?}");
+        (raw, dir)
+    }
+
+    /// Wait for the process to end on its own; all it wrote, its folder, its status.
+    fn wait_for_exit(mut self) -> (Vec<u8>, tempfile::TempDir, portable_pty::ExitStatus) {
         let deadline = Instant::now() + PATIENCE;
-        loop {
+        let status = loop {
             if let Some(status) = self.child.try_wait().unwrap() {
-                assert!(status.success(), "the app exits cleanly: {status:?}");
-                break;
+                break status;
             }
-            assert!(Instant::now() < deadline, "the app did not quit");
+            assert!(Instant::now() < deadline, "the app did not end");
             std::thread::sleep(Duration::from_millis(20));
-        }
+        };
         // The reader thread ends when the terminal closes; take the rest.
         let until = Instant::now() + Duration::from_secs(2);
         while Instant::now() < until {
@@ -160,7 +174,7 @@ impl Running {
                 Err(_) => break,
             }
         }
-        (self.raw, self.dir)
+        (self.raw, self.dir, status)
     }
 }
 
@@ -308,4 +322,37 @@ fn training_in_the_app_quit_mid_session_saves_the_agent_and_restores_the_termina
         .unwrap();
     assert!((1..1_000_000).contains(&episodes), "{episodes}");
     assert_restored_then_printed(&raw, false, &format!("saved saves/agents/{}\r\n", saved[0]));
+}
+
+#[test]
+fn a_background_task_that_panics_ends_the_app_and_its_message_follows_the_restored_terminal() {
+    let app = Running::start_with(
+        &["play", "--seed", "1", "--input", "kitty"],
+        &[("MARIO_PCA_TEST_PANIC", "1")],
+    );
+    let (raw, _dir, status) = app.wait_for_exit();
+    assert!(!status.success(), "the app fails: {status:?}");
+    let leave = find(&raw, b"\x1b[?1049l").expect("the alternate screen is left");
+    assert!(leave > find(&raw, b"\x1b[?1049h").expect("the alternate screen was entered"));
+    let pop = find(&raw, b"\x1b[<1u").expect("the keyboard flags are popped");
+    assert!(find(&raw, b"\x1b[>").unwrap() < pop && pop < leave);
+    let shown = find(&raw, b"\x1b[?25h").expect("the cursor is shown again");
+    assert!(shown > find(&raw, b"\x1b[?25l").unwrap_or(0));
+    // After the terminal is back: the panic's message (with its thread and place), and
+    // the error that ended the app; nothing drawn.
+    let tail = String::from_utf8_lossy(&raw[leave..]);
+    let message = "a background task panicked, as MARIO_PCA_TEST_PANIC asks";
+    let at = tail
+        .find(message)
+        .unwrap_or_else(|| panic!("{message:?} in {tail:?}"));
+    assert!(
+        tail[..at].contains("thread 'background' panicked at src/app/background.rs"),
+        "{tail:?}"
+    );
+    let after = tail[at..].replace("\x1b[?25h", "");
+    assert!(
+        after.contains("error: a background task panicked"),
+        "{tail:?}"
+    );
+    assert!(!after.contains('\x1b'), "drawn after the message: {tail:?}");
 }

@@ -412,6 +412,11 @@ impl App {
         let size = terminal.size()?;
         self.set_size(size.width, size.height);
         while !self.quit {
+            if background::panicked() {
+                return Err(io::Error::other(
+                    "a background task panicked (its message is above)",
+                ));
+            }
             execute!(terminal.backend_mut(), BeginSynchronizedUpdate)?;
             terminal.draw(|frame| frame.render_widget(&*self, frame.area()))?;
             execute!(terminal.backend_mut(), EndSynchronizedUpdate)?;
@@ -435,12 +440,13 @@ impl App {
 pub fn run(options: &AppOptions) -> anyhow::Result<()> {
     let mut session = Session::start(options.input)?;
     let mut app = App::new(options, session.input, Instant::now());
+    background::panic_if_testing();
     let result = app.run(&mut session.terminal);
     if result.is_err() {
         // The workers stop with the app; save what they trained first.
         app.farewell = app.train.shutdown();
     }
-    drop(session);
+    session.end();
     for line in app.farewell() {
         println!("{line}");
     }
