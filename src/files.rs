@@ -1,7 +1,7 @@
 //! Save files: a small header (magic, format version, what made it, a checksum of the
 //! body), then a postcard body; written atomically (temporary file in the same folder,
-//! fsync, rename), read back with clear errors for foreign, truncated, corrupted or
-//! newer files.
+//! fsync, rename), read back with clear errors for foreign, truncated, corrupted,
+//! older or newer files.
 
 use std::fs;
 use std::io::Write;
@@ -32,6 +32,17 @@ pub enum FileError {
         what: &'static str,
         found: u16,
         supported: u16,
+    },
+    #[error(
+        "{path}: {what} format version {found} is older than this program reads ({supported}); \
+         it was written by {made_by}: make it again with this one"
+    )]
+    Older {
+        path: PathBuf,
+        what: &'static str,
+        found: u16,
+        supported: u16,
+        made_by: String,
     },
     #[error("{path}: the file is truncated ({detail})")]
     Truncated { path: PathBuf, detail: String },
@@ -214,6 +225,16 @@ pub fn decode<T: DeserializeOwned>(
     }
     let made_by_len = u16::from_le_bytes(take(2, "writer")?.try_into().unwrap()) as usize;
     let made_by = String::from_utf8_lossy(take(made_by_len, "writer")?).into_owned();
+    // Each format is read in its newest version only: an older body would not decode.
+    if version < kind.version {
+        return Err(FileError::Older {
+            path: path_buf(),
+            what: kind.name,
+            found: version,
+            supported: kind.version,
+            made_by,
+        });
+    }
     let body_len = u64::from_le_bytes(take(8, "length")?.try_into().unwrap());
     let sum = u64::from_le_bytes(take(8, "checksum")?.try_into().unwrap());
     let body = &bytes[at..];
@@ -283,7 +304,7 @@ mod tests {
     }
 
     #[test]
-    fn damaged_foreign_and_newer_files_are_told_apart() {
+    fn damaged_foreign_older_and_newer_files_are_told_apart() {
         let p = Path::new("saves/x.bin");
         let good = encode(KIND, &body(), p).unwrap();
         let err = |bytes: &[u8]| decode::<Body>(KIND, bytes, p).unwrap_err().to_string();
@@ -315,6 +336,13 @@ mod tests {
         let e = err(&encode(newer, &body(), p).unwrap());
         assert!(e.contains("version 3 is newer"), "{e}");
         assert!(e.starts_with("saves/x.bin: "), "names the file: {e}");
+        let older = Kind { version: 1, ..KIND };
+        let e = err(&encode(older, &body(), p).unwrap());
+        assert!(
+            e.contains("version 1 is older than this program reads (2)"),
+            "{e}"
+        );
+        assert!(e.contains("written by mario-pca "), "{e}");
     }
 
     #[test]

@@ -11,7 +11,7 @@ use clap::Args;
 use crate::app::terminal::InputChoice;
 use crate::app::{self, AppOptions};
 use crate::experiment::{ExperimentConfig, LearnerConfig, PcaConfig, Space};
-use crate::learn::agent::Agent;
+use crate::learn::agent::{Agent, Space as AgentSpace};
 use crate::learn::discretize::Discretization;
 use crate::learn::env::EpisodeConfig;
 use crate::learn::pca::Scaling;
@@ -22,7 +22,7 @@ use crate::learn::train::{Trainer, evaluate};
 #[derive(Args, Debug)]
 pub struct TrainArgs {
     /// Learn in the first K principal components (1–9).
-    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=9), conflicts_with = "full", required_unless_present = "full")]
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=9), conflicts_with = "full", required_unless_present_any = ["full", "resume"])]
     pub k: Option<u8>,
     /// Learn in the full 9-variable state.
     #[arg(long)]
@@ -31,43 +31,49 @@ pub struct TrainArgs {
     #[arg(long, default_value_t = 5000)]
     pub episodes: u32,
     /// Seeds the episodes and the agent's exploration (with --headless, the agent's
-    /// seed; in the app, the session's master seed, as the experiment's).
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
+    /// seed; in the app, the session's master seed, as the experiment's) [default: 1].
+    #[arg(long)]
+    pub seed: Option<u64>,
     /// Train here, without the app, printing progress to stderr.
     #[arg(long)]
     pub headless: bool,
     /// Where to save the agent; default `saves/agents/k<K>-<N>ep-s<S>.agent`.
     #[arg(long, requires = "headless")]
     pub out: Option<PathBuf>,
-    /// Go on training this saved agent instead of a new one.
+    /// Go on training this saved agent, exactly as if it had never stopped: it keeps its
+    /// own state space, learner, levels and seed, so options that set those are refused.
     #[arg(long, requires = "headless")]
     pub resume: Option<PathBuf>,
     /// Demonstrations to fit PCA on; default: the built-in set.
     #[arg(long, num_args = 1..)]
     pub demos: Vec<PathBuf>,
-    #[arg(long, default_value = "standard", value_parser = parse_scaling)]
-    pub scaling: Scaling,
-    /// Bins per component.
-    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..=1000))]
-    pub bins: u32,
-    /// Tile coding with this many tilings (1 = a plain grid).
-    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=16))]
-    pub tilings: u32,
-    #[arg(long, default_value_t = 0.01)]
-    pub alpha: f64,
-    #[arg(long, default_value_t = 0.9)]
-    pub gamma: f64,
-    #[arg(long, default_value_t = 0.5)]
-    pub lambda: f64,
-    #[arg(long, default_value_t = 0.05)]
-    pub epsilon: f64,
+    /// How features are scaled before PCA: standard, range or none [default: standard].
+    #[arg(long, value_parser = parse_scaling)]
+    pub scaling: Option<Scaling>,
+    /// Bins per component [default: 10].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub bins: Option<u32>,
+    /// Tile coding with this many tilings (1 = a plain grid) [default: 1].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=16))]
+    pub tilings: Option<u32>,
+    /// Learning rate [default: 0.01].
+    #[arg(long)]
+    pub alpha: Option<f64>,
+    /// Discount [default: 0.9].
+    #[arg(long)]
+    pub gamma: Option<f64>,
+    /// Trace decay [default: 0.5].
+    #[arg(long)]
+    pub lambda: Option<f64>,
+    /// Exploration rate [default: 0.05].
+    #[arg(long)]
+    pub epsilon: Option<f64>,
     /// Replacing instead of accumulating traces.
     #[arg(long)]
     pub replacing: bool,
-    /// Generator difficulty of the training levels.
-    #[arg(long, default_value_t = 0)]
-    pub difficulty: u32,
+    /// Generator difficulty of the training levels [default: 0].
+    #[arg(long)]
+    pub difficulty: Option<u32>,
     /// Train on this level file in every episode.
     #[arg(long)]
     pub level: Option<PathBuf>,
@@ -81,18 +87,23 @@ fn parse_scaling(s: &str) -> Result<Scaling, String> {
 }
 
 impl TrainArgs {
+    fn seed(&self) -> u64 {
+        self.seed.unwrap_or(1)
+    }
+
     fn params(&self) -> Result<QLambdaParams> {
+        let default = QLambdaParams::default();
         let params = QLambdaParams {
-            alpha: self.alpha,
-            gamma: self.gamma,
-            lambda: self.lambda,
-            epsilon: self.epsilon,
+            alpha: self.alpha.unwrap_or(default.alpha),
+            gamma: self.gamma.unwrap_or(default.gamma),
+            lambda: self.lambda.unwrap_or(default.lambda),
+            epsilon: self.epsilon.unwrap_or(default.epsilon),
             traces: if self.replacing {
                 TraceKind::Replacing
             } else {
                 TraceKind::Accumulating
             },
-            ..QLambdaParams::default()
+            ..default
         };
         if let Some((name, message)) = params.problems().into_iter().next() {
             bail!("--{name} {message}");
@@ -101,12 +112,10 @@ impl TrainArgs {
     }
 
     fn discretization(&self) -> Discretization {
-        match self.tilings {
-            1 => Discretization::Grid { bins: self.bins },
-            tilings => Discretization::Tiles {
-                tilings,
-                bins: self.bins,
-            },
+        let bins = self.bins.unwrap_or(10);
+        match self.tilings.unwrap_or(1) {
+            1 => Discretization::Grid { bins },
+            tilings => Discretization::Tiles { tilings, bins },
         }
     }
 
@@ -119,10 +128,105 @@ impl TrainArgs {
 
     fn episode(&self) -> EpisodeConfig {
         EpisodeConfig {
-            difficulty: self.difficulty,
+            difficulty: self.difficulty.unwrap_or(0),
             level_file: self.level.clone(),
             ..EpisodeConfig::default()
         }
+    }
+
+    /// The options given that would change what a resumed `agent` is, each as `--name
+    /// value (the agent's: value)`.
+    fn conflicts_with(&self, agent: &Agent) -> Vec<String> {
+        let mut out = Vec::new();
+        let mut differs = |given: bool, name: &str, value: String, saved: String| {
+            if given && value != saved {
+                let flag = match value.as_str() {
+                    "" => format!("--{name}"),
+                    value => format!("--{name} {value}"),
+                };
+                out.push(format!("{flag} (the agent's: {saved})"));
+            }
+        };
+        let p = agent.learner.params;
+        for (name, given, saved) in [
+            ("alpha", self.alpha, p.alpha),
+            ("gamma", self.gamma, p.gamma),
+            ("lambda", self.lambda, p.lambda),
+            ("epsilon", self.epsilon, p.epsilon),
+        ] {
+            differs(
+                given.is_some(),
+                name,
+                given.unwrap_or_default().to_string(),
+                saved.to_string(),
+            );
+        }
+        differs(
+            self.replacing,
+            "replacing",
+            "traces".into(),
+            format!("{:?} traces", p.traces).to_lowercase(),
+        );
+        let space = match &agent.space {
+            AgentSpace::Full => "full".to_string(),
+            AgentSpace::Pca { k, .. } => format!("k {k}"),
+        };
+        match self.k {
+            Some(k) => differs(true, "k", k.to_string(), space.replace("k ", "")),
+            None => differs(self.full, "full", String::new(), space.replace("full", "")),
+        }
+        if let AgentSpace::Pca { discretization, .. } = &agent.space {
+            let (tilings, bins) = match *discretization {
+                Discretization::Grid { bins } => (1, bins),
+                Discretization::Tiles { tilings, bins } => (tilings, bins),
+            };
+            let given = |v: Option<u32>| v.map(|v| v.to_string()).unwrap_or_default();
+            differs(
+                self.bins.is_some(),
+                "bins",
+                given(self.bins),
+                bins.to_string(),
+            );
+            differs(
+                self.tilings.is_some(),
+                "tilings",
+                given(self.tilings),
+                tilings.to_string(),
+            );
+        }
+        // The basis is fitted once, when the agent is made.
+        differs(
+            self.scaling.is_some() || !self.demos.is_empty(),
+            "scaling/--demos",
+            "(a new basis)".into(),
+            "its own basis".into(),
+        );
+        differs(
+            self.difficulty.is_some(),
+            "difficulty",
+            self.difficulty.unwrap_or_default().to_string(),
+            agent.episode.difficulty.to_string(),
+        );
+        let saved_level = match &agent.episode.level_file {
+            Some(path) => path.display().to_string(),
+            None => "generated levels".into(),
+        };
+        differs(
+            self.level.is_some(),
+            "level",
+            self.level
+                .as_ref()
+                .map(|p| p.display().to_string())
+                .unwrap_or_default(),
+            saved_level,
+        );
+        differs(
+            self.seed.is_some(),
+            "seed",
+            self.seed().to_string(),
+            agent.seed.to_string(),
+        );
+        out
     }
 
     /// The app's training session for these settings: one trial in one space.
@@ -140,7 +244,7 @@ impl TrainArgs {
                 discretization: self.discretization(),
             },
             pca: PcaConfig {
-                scaling: self.scaling,
+                scaling: self.scaling.unwrap_or_default(),
                 demos: self.demos.clone(),
             },
             ..ExperimentConfig::default()
@@ -152,10 +256,25 @@ impl TrainArgs {
         }];
         e.trials = 1;
         e.episodes = self.episodes;
-        e.seed = self.seed;
+        e.seed = self.seed();
         config.validate()?;
         Ok(config)
     }
+}
+
+/// The agent `--resume` names, refused if other options given would change it.
+fn resumed(path: &std::path::Path, args: &TrainArgs) -> Result<Agent> {
+    let agent = Agent::load(path)?;
+    let conflicts = args.conflicts_with(&agent);
+    if !conflicts.is_empty() {
+        bail!(
+            "{}: a resumed agent goes on with its own settings, and these options would \
+             change them: {}; leave them out (or train a new agent)",
+            path.display(),
+            conflicts.join(", ")
+        );
+    }
+    Ok(agent)
 }
 
 pub fn run(args: &TrainArgs) -> Result<()> {
@@ -167,8 +286,8 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             ..AppOptions::default()
         });
     }
-    let mut agent = match &args.resume {
-        Some(path) => Agent::load(path)?,
+    let agent = match &args.resume {
+        Some(path) => resumed(path, args)?,
         None => new_agent(args)?,
     };
     let out = args.out.clone().unwrap_or_else(|| {
@@ -176,10 +295,9 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             "saves/agents/k{}-{}ep-s{}.agent",
             agent.space.label(),
             agent.episodes() + args.episodes as usize,
-            args.seed
+            agent.seed
         ))
     });
-    agent.episode.level_file = args.level.clone().or(agent.episode.level_file.take());
     let mut trainer = Trainer::new(agent)?;
     let start = Instant::now();
     let mut last_report = Instant::now();
@@ -217,7 +335,7 @@ fn new_agent(args: &TrainArgs) -> Result<Agent> {
     let choice = args.choice();
     let disc = args.discretization();
     let space = match choice {
-        SpaceChoice::Full => crate::learn::agent::Space::Full,
+        SpaceChoice::Full => AgentSpace::Full,
         SpaceChoice::Components(_) => {
             let demos = DemoSet::load(&args.demos)?;
             eprintln!(
@@ -225,11 +343,16 @@ fn new_agent(args: &TrainArgs) -> Result<Agent> {
                 demos.name,
                 demos.rows.len()
             );
-            let pca = demos.fit(args.scaling)?;
+            let pca = demos.fit(args.scaling.unwrap_or_default())?;
             choice.build(&pca, &demos, disc)
         }
     };
-    Ok(Agent::new(space, args.params()?, args.episode(), args.seed))
+    Ok(Agent::new(
+        space,
+        args.params()?,
+        args.episode(),
+        args.seed(),
+    ))
 }
 
 #[derive(Args, Debug)]

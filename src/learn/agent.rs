@@ -19,7 +19,8 @@ use crate::files::{self, FileError, Kind};
 
 const KIND: Kind = Kind {
     tag: *b"AGNT",
-    version: 1,
+    // 2: the episode stream is saved.
+    version: 2,
     name: "saved agent",
 };
 
@@ -132,6 +133,9 @@ pub struct Agent {
     /// Reward of every episode trained, in order.
     pub curve: Vec<f32>,
     pub wins: u32,
+    /// The stream its training episodes (levels, starting modes) are drawn from, where
+    /// the next episode starts; saved, so that training resumed goes on exactly.
+    pub(crate) episode_stream: ChaCha8Rng,
     encoder: Encoder,
     rng: ChaCha8Rng,
     /// The last state looked up: features often stay the same from one tick to the next.
@@ -153,6 +157,7 @@ struct AgentFile {
     curve: Vec<f32>,
     wins: u32,
     rng: ChaCha8Rng,
+    episode_stream: ChaCha8Rng,
 }
 
 impl Agent {
@@ -165,6 +170,7 @@ impl Agent {
             seed,
             curve: Vec::new(),
             wins: 0,
+            episode_stream: ChaCha8Rng::seed_from_u64(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15)),
             rng: ChaCha8Rng::seed_from_u64(seed ^ 0x5eed_a9e7),
             last: None,
             projected: FxHashMap::default(),
@@ -339,6 +345,7 @@ impl Agent {
             curve: self.curve.clone(),
             wins: self.wins,
             rng: self.rng.clone(),
+            episode_stream: self.episode_stream.clone(),
         };
         files::save(path, KIND, &file)
     }
@@ -375,6 +382,7 @@ impl Agent {
             curve: file.curve,
             wins: file.wins,
             rng: file.rng,
+            episode_stream: file.episode_stream,
             last: None,
             projected: FxHashMap::default(),
         })

@@ -245,6 +245,16 @@ impl Env {
         self.rng = ChaCha8Rng::seed_from_u64(seed);
     }
 
+    /// The episode stream where it stands: the next `reset(None)` draws from here.
+    pub fn stream(&self) -> &ChaCha8Rng {
+        &self.rng
+    }
+
+    /// Go on with `stream` (one taken from [`Env::stream`]) as the episode stream.
+    pub fn set_stream(&mut self, stream: ChaCha8Rng) {
+        self.rng = stream;
+    }
+
     /// Start a given episode.
     pub fn reset_to(&mut self, spec: EpisodeSpec) -> Result<(Features, Info), EnvError> {
         let file = match (&spec.level, &self.file_level) {

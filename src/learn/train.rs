@@ -3,12 +3,6 @@
 use super::agent::{Agent, EpisodeOutcome};
 use super::env::{Env, EnvError};
 
-/// The seed of the episode stream an agent trains on after `done` episodes: a loaded
-/// agent goes on with episodes it has not seen, and a fresh one starts from its seed.
-fn stream_seed(seed: u64, done: usize) -> u64 {
-    seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ done as u64
-}
-
 /// An agent and the environment it trains in.
 #[derive(Clone, Debug)]
 pub struct Trainer {
@@ -19,13 +13,17 @@ pub struct Trainer {
 impl Trainer {
     pub fn new(agent: Agent) -> Result<Trainer, EnvError> {
         let mut env = Env::new(agent.episode.clone())?;
-        env.reseed(stream_seed(agent.seed, agent.episodes()));
+        // Where the agent's episodes stand, so that a saved agent trained further goes
+        // on with exactly the episodes it would have met had it never stopped.
+        env.set_stream(agent.episode_stream.clone());
         Ok(Trainer { agent, env })
     }
 
     /// Learn from one more episode.
     pub fn train_episode(&mut self) -> EpisodeOutcome {
-        self.agent.run_episode(&mut self.env, true)
+        let outcome = self.agent.run_episode(&mut self.env, true);
+        self.agent.episode_stream.clone_from(self.env.stream());
+        outcome
     }
 
     pub fn env(&self) -> &Env {

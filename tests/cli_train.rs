@@ -1,0 +1,124 @@
+//! `mario-pca train --headless`, run as a user would: resuming a saved agent continues
+//! its run exactly, and options that would change the agent are refused.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn run(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mario-pca"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap()
+}
+
+fn ok(dir: &Path, args: &[&str]) -> String {
+    let out = run(dir, args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{args:?} failed: {stderr}");
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// Train `episodes` of a new agent, or of `resume`, into `out`.
+fn train(dir: &Path, space: &[&str], episodes: &str, resume: Option<&str>, out: &str) {
+    let mut args = vec!["train", "--headless", "--episodes", episodes, "--out", out];
+    match resume {
+        Some(file) => args.extend(["--resume", file]),
+        None => args.extend(space.iter().chain(&["--seed", "4"])),
+    }
+    ok(dir, &args);
+}
+
+#[test]
+fn n_episodes_then_a_resume_for_m_is_the_n_plus_m_run_byte_for_byte() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    for space in [&["--full"][..], &["--k", "3", "--tilings", "2"][..]] {
+        train(d, space, "4", None, "first.agent");
+        train(d, space, "3", Some("first.agent"), "resumed.agent");
+        train(d, space, "7", None, "once.agent");
+        let resumed = std::fs::read(d.join("resumed.agent")).unwrap();
+        let once = std::fs::read(d.join("once.agent")).unwrap();
+        assert!(resumed == once, "{space:?}: resumed differs from one run");
+    }
+}
+
+#[test]
+fn a_resume_needs_no_space_and_is_named_after_the_agents_own_seed() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    train(d, &["--full"], "2", None, "a.agent");
+    let said = ok(
+        d,
+        &[
+            "train",
+            "--headless",
+            "--resume",
+            "a.agent",
+            "--episodes",
+            "1",
+        ],
+    );
+    assert!(d.join("saves/agents/kfull-3ep-s4.agent").exists(), "{said}");
+    // Options that agree with the agent are no conflict.
+    ok(
+        d,
+        &[
+            "train",
+            "--headless",
+            "--resume",
+            "a.agent",
+            "--full",
+            "--seed",
+            "4",
+            "--alpha",
+            "0.01",
+            "--episodes",
+            "1",
+            "--out",
+            "b.agent",
+        ],
+    );
+}
+
+#[test]
+fn options_that_would_change_a_resumed_agent_are_refused_by_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    train(d, &["--full"], "1", None, "a.agent");
+    let out = run(
+        d,
+        &[
+            "train",
+            "--headless",
+            "--resume",
+            "a.agent",
+            "--k",
+            "3",
+            "--alpha",
+            "0.5",
+            "--epsilon",
+            "0.05",
+            "--difficulty",
+            "2",
+            "--seed",
+            "9",
+            "--episodes",
+            "1",
+        ],
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    for named in [
+        "--k 3 (the agent's: full)",
+        "--alpha 0.5 (the agent's: 0.01)",
+        "--difficulty 2 (the agent's: 0)",
+        "--seed 9 (the agent's: 4)",
+    ] {
+        assert!(stderr.contains(named), "{named:?} in {stderr}");
+    }
+    // ε agrees with the agent's, so it is not named.
+    assert!(!stderr.contains("--epsilon"), "{stderr}");
+    assert!(stderr.starts_with("error: a.agent: "), "{stderr}");
+    assert!(!d.join("saves").exists(), "nothing was trained");
+}
