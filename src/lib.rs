@@ -11,3 +11,8 @@ pub mod engine;
 pub mod experiment;
 pub mod files;
 pub mod learn;
+
+/// The version of the rules that decide results: the engine's mechanics, the reward and
+/// the learner. Bump it whenever a change to them makes a run give other results; a
+/// results folder records it, and resuming or merging across a change is refused.
+pub const RULES_VERSION: u32 = 1;

@@ -285,6 +285,60 @@ fn a_folder_of_another_configuration_is_refused() {
 }
 
 #[test]
+fn a_changed_input_file_or_rules_version_is_refused_saying_what_changed() {
+    let root = tempfile::tempdir().unwrap();
+    let level = root.path().join("level.txt");
+    std::fs::write(&level, "one level").unwrap();
+    let mut with_level = config();
+    with_level.episode.level_file = Some(level.clone());
+    let dir = root.path().join("run");
+    run_experiment(&with_level, &dir, &options(2), None, fake_trial).unwrap();
+    // The same contents under another name are the same configuration.
+    let moved = root.path().join("moved.txt");
+    std::fs::copy(&level, &moved).unwrap();
+    let mut renamed = with_level.clone();
+    renamed.episode.level_file = Some(moved);
+    run_experiment(&renamed, &dir, &options(2), None, fake_trial).unwrap();
+
+    std::fs::write(&level, "another level").unwrap();
+    let err = run_experiment(&with_level, &dir, &options(2), None, fake_trial).unwrap_err();
+    let err = err.to_string();
+    assert!(
+        err.contains("the contents of the input files changed") && err.contains("level.txt"),
+        "{err}"
+    );
+    assert!(!err.contains("rules"), "{err}");
+
+    // A trial of an earlier version of the rules.
+    std::fs::write(&level, "one level").unwrap();
+    let trial = dir.join("trials/k1-t00000.csv");
+    let text = std::fs::read_to_string(&trial).unwrap();
+    let rules = format!("rules={}", mario_pca::RULES_VERSION);
+    assert!(text.contains(&rules), "{text}");
+    std::fs::write(&trial, text.replacen(&rules, "rules=0", 1)).unwrap();
+    let err = run_experiment(&with_level, &dir, &options(2), None, fake_trial).unwrap_err();
+    assert!(
+        err.to_string().contains(&format!(
+            "rules version 0 there, {} in this program",
+            mario_pca::RULES_VERSION
+        )),
+        "{err}"
+    );
+    let err = merge(std::slice::from_ref(&dir), &root.path().join("merged")).unwrap_err();
+    assert!(err.to_string().contains("rules version 0"), "{err}");
+
+    // A trial file of the format before the rules version was recorded.
+    let first = text.lines().next().unwrap();
+    std::fs::write(
+        &trial,
+        text.replacen(first, "# mario-pca-trial v1 trial_hash=00", 1),
+    )
+    .unwrap();
+    let err = run_experiment(&with_level, &dir, &options(2), None, fake_trial).unwrap_err();
+    assert!(err.to_string().contains("an older mario-pca (v1)"), "{err}");
+}
+
+#[test]
 fn a_learner_that_skips_episodes_is_an_error() {
     let dir = tempfile::tempdir().unwrap();
     let short = |c: &ExperimentConfig, job: &Job, report: &mut dyn FnMut(&EpisodeRecord)| {

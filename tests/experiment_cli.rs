@@ -105,6 +105,47 @@ fn the_real_learner_gives_the_same_results_whatever_the_threads_shards_or_interr
 }
 
 #[test]
+fn two_runs_started_at_once_on_one_folder_end_with_the_folder_one_run_makes() {
+    let dir = tempfile::tempdir().unwrap();
+    let config = tiny_config(dir.path());
+    let single = dir.path().join("single");
+    run_into(&config, &single, &["--threads", "1"]);
+    let shared = dir.path().join("shared");
+    let start = || {
+        Command::new(env!("CARGO_BIN_EXE_mario-pca"))
+            .args(["experiment", "--config", config.to_str().unwrap()])
+            .args(["--out", shared.to_str().unwrap(), "--threads", "1"])
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    let (a, b) = (start(), start());
+    for run in [a, b] {
+        let out = run.wait_with_output().unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    assert_eq!(outputs(&single), outputs(&shared));
+    let trials = |d: &Path| -> Vec<(PathBuf, Vec<u8>)> {
+        let mut files: Vec<_> = std::fs::read_dir(d.join("trials"))
+            .unwrap()
+            .map(|e| {
+                let path = e.unwrap().path();
+                let bytes = std::fs::read(&path).unwrap();
+                (PathBuf::from(path.file_name().unwrap()), bytes)
+            })
+            .collect();
+        files.sort();
+        files
+    };
+    // The same trial files, and no temporary file left behind.
+    assert_eq!(trials(&single), trials(&shared));
+}
+
+#[test]
 fn merging_what_is_not_a_results_folder_fails_clearly() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("merged");

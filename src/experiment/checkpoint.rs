@@ -3,8 +3,9 @@
 //! interruption of any kind the same command carries on where it stopped.
 //!
 //! A trial file starts with a line naming what it belongs to:
-//! `# mario-pca-trial v1 trial_hash=… episodes=… k=… trial=… seed=…`, then
-//! `EpisodeRecord::CSV_HEADER` and one row per episode.
+//! `# mario-pca-trial v2 rules=… settings=… inputs=… episodes=… k=… trial=… seed=…`
+//! (the parts of the configuration's [`TrialIdentity`]), then `EpisodeRecord::CSV_HEADER`
+//! and one row per episode.
 
 use std::fs;
 use std::io::{BufRead, BufReader};
@@ -12,28 +13,67 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 
-use crate::experiment::config::hex;
+use crate::experiment::config::{TrialIdentity, hex};
 use crate::experiment::jobs::trial_seed;
 use crate::experiment::outputs::{CONFIG, DERIVED};
 use crate::experiment::{EpisodeRecord, ExperimentConfig, Job, Space};
 use crate::files::write_atomic;
 
 const TRIALS: &str = "trials";
-const MAGIC: &str = "# mario-pca-trial v1";
+const MAGIC_WORD: &str = "# mario-pca-trial";
+const MAGIC: &str = "# mario-pca-trial v2";
 
 /// What a trial file must match to be one of a run's trials.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub struct TrialKey {
-    pub trial_hash: u64,
+    pub identity: TrialIdentity,
     pub episodes: u32,
 }
 
 impl TrialKey {
     pub fn of(config: &ExperimentConfig) -> TrialKey {
         TrialKey {
-            trial_hash: config.trial_hash(),
+            identity: config.identity(),
             episodes: config.experiment.episodes,
         }
+    }
+
+    /// What differs between a folder's trials (`self`) and those of `run`, one phrase
+    /// each; `config` is the run's, to name its input files.
+    fn changes(&self, run: &TrialKey, config: &ExperimentConfig) -> Vec<String> {
+        let (was, now) = (self.identity, run.identity);
+        let mut out = Vec::new();
+        if was.rules != now.rules {
+            out.push(format!(
+                "the rules that decide results (engine, reward, learner) changed: rules \
+                 version {} there, {} in this program",
+                was.rules, now.rules
+            ));
+        }
+        if was.settings != now.settings {
+            out.push("the master seed or the [episode], [learner] or [pca] settings differ".into());
+        }
+        if was.inputs != now.inputs {
+            let files: Vec<String> = config
+                .input_files()
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect();
+            out.push(match files.as_slice() {
+                [] => "the trials there were run on input files; this run names none".into(),
+                _ => format!(
+                    "the contents of the input files changed (or which files): {}",
+                    files.join(", ")
+                ),
+            });
+        }
+        if self.episodes != run.episodes {
+            out.push(format!(
+                "{} episodes a trial there, {} in this run",
+                self.episodes, run.episodes
+            ));
+        }
+        out
     }
 }
 
@@ -58,9 +98,12 @@ pub fn write_trial(dir: &Path, key: TrialKey, job: &Job, records: &[EpisodeRecor
 }
 
 fn header_line(key: TrialKey, job: &Job) -> String {
+    let id = key.identity;
     format!(
-        "{MAGIC} trial_hash={} episodes={} k={} trial={} seed={}",
-        hex(key.trial_hash),
+        "{MAGIC} rules={} settings={} inputs={} episodes={} k={} trial={} seed={}",
+        id.rules,
+        hex(id.settings),
+        hex(id.inputs),
         key.episodes,
         job.space,
         job.trial,
@@ -77,16 +120,18 @@ struct Header {
 fn parse_header(line: &str) -> Option<Header> {
     let mut fields = line.strip_prefix(MAGIC)?.split_whitespace();
     let mut field = |name: &str| fields.next()?.strip_prefix(name)?.strip_prefix('=');
-    let trial_hash = u64::from_str_radix(field("trial_hash")?, 16).ok()?;
+    let hash = |text: &str| u64::from_str_radix(text, 16).ok();
+    let identity = TrialIdentity {
+        rules: field("rules")?.parse().ok()?,
+        settings: hash(field("settings")?)?,
+        inputs: hash(field("inputs")?)?,
+    };
     let episodes = field("episodes")?.parse().ok()?;
     let space: Space = field("k")?.parse().ok()?;
     let trial = field("trial")?.parse().ok()?;
     let seed = field("seed")?.parse().ok()?;
     Some(Header {
-        key: TrialKey {
-            trial_hash,
-            episodes,
-        },
+        key: TrialKey { identity, episodes },
         job: Job { space, trial, seed },
     })
 }
@@ -139,7 +184,7 @@ pub fn read_trial(path: &Path, key: TrialKey, job: &Job) -> Result<Vec<EpisodeRe
 pub fn prepare_folder(dir: &Path, config: &ExperimentConfig) -> Result<()> {
     let trials = dir.join(TRIALS);
     fs::create_dir_all(&trials).with_context(|| trials.display().to_string())?;
-    check_trials(dir, TrialKey::of(config))?;
+    check_trials(dir, config)?;
     let text = config.to_toml();
     let config_path = dir.join(CONFIG);
     if fs::read_to_string(&config_path).ok().as_deref() != Some(text.as_str()) {
@@ -156,8 +201,10 @@ pub fn prepare_folder(dir: &Path, config: &ExperimentConfig) -> Result<()> {
     Ok(())
 }
 
-/// Check the first line of every trial file in `dir` against `key`.
-pub fn check_trials(dir: &Path, key: TrialKey) -> Result<()> {
+/// Check the first line of every trial file in `dir` against `config`'s trials; the
+/// error says what changed.
+pub fn check_trials(dir: &Path, config: &ExperimentConfig) -> Result<()> {
+    let key = TrialKey::of(config);
     let trials = dir.join(TRIALS);
     let entries = match fs::read_dir(&trials) {
         Ok(entries) => entries,
@@ -174,23 +221,32 @@ pub fn check_trials(dir: &Path, key: TrialKey) -> Result<()> {
         BufReader::new(fs::File::open(&path).with_context(|| path.display().to_string())?)
             .read_line(&mut first)
             .with_context(|| path.display().to_string())?;
-        let Some(h) = parse_header(first.trim_end()) else {
+        let first = first.trim_end();
+        let Some(h) = parse_header(first) else {
+            if first.starts_with(MAGIC_WORD) {
+                bail!(
+                    "{}: a trial file of an older mario-pca ({}); its results may not be \
+                     this program's: choose another --out, or delete {} to rerun",
+                    path.display(),
+                    first.split_whitespace().nth(2).unwrap_or("?"),
+                    trials.display()
+                );
+            }
             bail!("{}: not a mario-pca trial file", path.display());
         };
-        let named_right = trial_path(dir, &h.job) == path;
-        if h.key != key || !named_right || h.job.seed != trial_seed(key.trial_hash, h.job.trial) {
+        if h.key != key {
             bail!(
-                "{} holds results of another configuration ({}: trial hash {}, {} episodes; \
-                 this run: trial hash {}, {} episodes). Choose another --out, or run it with \
-                 the configuration in {}",
+                "{} holds results of another configuration ({}): {}. Choose another \
+                 --out, or run it with the configuration in {} and the same input files",
                 dir.display(),
                 path.display(),
-                hex(h.key.trial_hash),
-                h.key.episodes,
-                hex(key.trial_hash),
-                key.episodes,
+                h.key.changes(&key, config).join("; "),
                 dir.join(CONFIG).display()
             );
+        }
+        let named_right = trial_path(dir, &h.job) == path;
+        if !named_right || h.job.seed != trial_seed(key.identity.hash(), h.job.trial) {
+            bail!("{}: not the trial file its name says", path.display());
         }
     }
     Ok(())

@@ -179,18 +179,59 @@ impl ExperimentConfig {
         json_hash(self)
     }
 
-    /// A hash of what makes a trial what it is: the master seed and the `[episode]`,
-    /// `[learner]` and `[pca]` sections; not the numbers of trials and episodes, the
-    /// spaces or the summary window. Trials with the same trial hash, number and
-    /// episodes are the same trial, so a results folder may be extended with more
-    /// trials, spaces or a different window.
+    /// What makes a trial what it is: the rules version, the master seed and the
+    /// `[episode]`, `[learner]` and `[pca]` sections, and the contents (not the paths) of
+    /// the files they name; not the numbers of trials and episodes, the spaces or the
+    /// summary window. Trials with the same identity, number and episodes are the same
+    /// trial, so a results folder may be extended with more trials, spaces or a
+    /// different window.
+    pub fn identity(&self) -> TrialIdentity {
+        let mut episode = self.episode.clone();
+        let level = episode.level_file.take();
+        let mut pca = self.pca.clone();
+        let demos = std::mem::take(&mut pca.demos);
+        // A file that cannot be read hashes as absent; the run then fails on reading it.
+        let contents = |path: &Path| std::fs::read(path).ok().map(|b| content_hash(&b));
+        TrialIdentity {
+            rules: crate::RULES_VERSION,
+            settings: json_hash(&(self.experiment.seed, &episode, &self.learner, &pca)),
+            inputs: json_hash(&(
+                level.as_deref().map(contents),
+                demos.iter().map(|d| contents(d)).collect::<Vec<_>>(),
+            )),
+        }
+    }
+
+    /// The input files the identity covers: the level file, then the demonstrations.
+    pub fn input_files(&self) -> Vec<&Path> {
+        let level = self.episode.level_file.as_deref();
+        level
+            .into_iter()
+            .chain(self.pca.demos.iter().map(PathBuf::as_path))
+            .collect()
+    }
+
+    /// [`ExperimentConfig::identity`] as one number; the trial seeds derive from it.
     pub fn trial_hash(&self) -> u64 {
-        json_hash(&(
-            self.experiment.seed,
-            &self.episode,
-            &self.learner,
-            &self.pca,
-        ))
+        self.identity().hash()
+    }
+}
+
+/// What a trial's results depend on, in parts, so that a folder of other trials can
+/// say what changed.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct TrialIdentity {
+    /// [`crate::RULES_VERSION`] of the program that ran it.
+    pub rules: u32,
+    /// The seed and the settings, paths of files left out.
+    pub settings: u64,
+    /// The contents of the input files.
+    pub inputs: u64,
+}
+
+impl TrialIdentity {
+    pub fn hash(&self) -> u64 {
+        json_hash(&(self.rules, self.settings, self.inputs))
     }
 }
 
@@ -349,5 +390,29 @@ mod tests {
             bins: 10,
         };
         assert_ne!(a.trial_hash(), c.trial_hash());
+    }
+
+    #[test]
+    fn the_identity_covers_the_contents_of_input_files_not_their_paths() {
+        let dir = tempfile::tempdir().unwrap();
+        let (one, two) = (dir.path().join("one.txt"), dir.path().join("two.txt"));
+        std::fs::write(&one, "same").unwrap();
+        std::fs::write(&two, "same").unwrap();
+        let with = |level: &Path, demo: &Path| {
+            let mut c = ExperimentConfig::default();
+            c.episode.level_file = Some(level.to_path_buf());
+            c.pca.demos = vec![demo.to_path_buf()];
+            c
+        };
+        let a = with(&one, &two);
+        let before = a.identity();
+        assert_eq!(before, with(&two, &one).identity());
+        assert_eq!(a.input_files(), [one.as_path(), two.as_path()]);
+        // Read when asked: the same configuration, its file changed, is another.
+        std::fs::write(&two, "changed").unwrap();
+        let after = a.identity();
+        assert_ne!(before.inputs, after.inputs);
+        assert_eq!(before.settings, after.settings);
+        assert_ne!(before.hash(), after.hash());
     }
 }

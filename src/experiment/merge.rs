@@ -7,9 +7,7 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 
-use crate::experiment::checkpoint::{
-    TrialKey, check_trials, folder_config, prepare_folder, trial_path,
-};
+use crate::experiment::checkpoint::{check_trials, folder_config, prepare_folder, trial_path};
 use crate::experiment::config::hex;
 use crate::experiment::jobs::jobs;
 use crate::experiment::outputs::{LOADINGS, RunReport, write_outputs};
@@ -21,9 +19,8 @@ use crate::files::write_atomic;
 pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<RunReport> {
     let start = Instant::now();
     let config = common_config(inputs)?;
-    let key = TrialKey::of(&config);
     for dir in inputs {
-        check_trials(dir, key)?;
+        check_trials(dir, &config)?;
     }
     let all = jobs(&config);
     let mut sources = Vec::with_capacity(all.len());
