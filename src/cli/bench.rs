@@ -47,52 +47,52 @@ pub fn run(args: &BenchArgs) -> Result<()> {
             engine: &f,
             training: &t,
         };
-        println!("{}", serde_json::to_string_pretty(&all)?);
+        say!("{}", serde_json::to_string_pretty(&all)?)?;
         return Ok(());
     }
-    println!(
+    say!(
         "engine, single thread, difficulty-0 levels, resets included (median of {} runs)",
         args.reps
-    );
-    println!(
+    )?;
+    say!(
         "  run-right agent            {:>12.0} ticks/s",
         f.engine_ticks_per_s
-    );
-    println!(
+    )?;
+    say!(
         "  run-right + observation    {:>12.0} ticks/s",
         f.engine_obs_ticks_per_s
-    );
-    println!(
+    )?;
+    say!(
         "  random agent               {:>12.0} ticks/s",
         f.random_ticks_per_s
-    );
-    println!(
+    )?;
+    say!(
         "  random + observation       {:>12.0} ticks/s",
         f.random_obs_ticks_per_s
-    );
-    println!("  level generation           {:>12.1} µs", f.level_gen_us);
-    println!("  world clone                {:>12.0} ns", f.world_clone_ns);
-    println!(
+    )?;
+    say!("  level generation           {:>12.1} µs", f.level_gen_us)?;
+    say!("  world clone                {:>12.0} ns", f.world_clone_ns)?;
+    say!(
         "  run-right episode length   {:>12.0} ticks",
         f.run_right_ticks_per_episode
-    );
-    println!("training (an engine tick, features, projection, discretization, Q(λ) update)");
-    println!(
+    )?;
+    say!("training (an engine tick, features, projection, discretization, Q(λ) update)")?;
+    say!(
         "  k = 4 agent                {:>12.0} steps/s",
         t.train_steps_per_s
-    );
-    println!(
+    )?;
+    say!(
         "  full-state agent           {:>12.0} steps/s",
         t.train_full_steps_per_s
-    );
-    println!(
+    )?;
+    say!(
         "  episode length             {:>12.0} ticks",
         t.train_ticks_per_episode
-    );
-    println!(
+    )?;
+    say!(
         "  paper's experiment         {:>12.1} hours on {} cores (estimate)",
         t.paper_experiment_estimate_s / 3600.0,
         t.cores
-    );
+    )?;
     Ok(())
 }

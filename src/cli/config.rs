@@ -53,6 +53,6 @@ pub fn effective_config(file: Option<&Path>, overrides: &Overrides) -> Result<Ex
 
 pub fn run(args: &ConfigArgs) -> Result<()> {
     let config = effective_config(args.config.as_deref(), &args.overrides)?;
-    print!("{}", config.to_toml());
+    super::put(&config.to_toml())?;
     Ok(())
 }

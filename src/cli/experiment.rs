@@ -64,10 +64,7 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
     match &args.command {
         Some(ExperimentCommand::Merge(m)) => merge(m),
         Some(ExperimentCommand::Report { dir }) => {
-            print!(
-                "{}",
-                experiment::report::table(&experiment::report::read(dir)?)
-            );
+            super::put(&experiment::report::table(&experiment::report::read(dir)?))?;
             Ok(())
         }
         None => run_experiment(&args.run),

@@ -103,7 +103,7 @@ pub fn run(cmd: &LevelsCommand) -> Result<()> {
                 (None, Some(seed)) => generator::generate(&args.gen_args.params(seed)),
                 (None, None) => bail!("give a level file or --seed N"),
             };
-            print!("{}", level_text::print(&level));
+            super::put(&level_text::print(&level))?;
             Ok(())
         }
         LevelsCommand::Stats(args) => stats(args),
@@ -114,7 +114,7 @@ fn check(files: &[PathBuf]) -> Result<()> {
     let mut failed = 0;
     for path in files {
         match level_text::parse_file(path) {
-            Ok(level) => println!("ok   {}: {}", path.display(), describe(&level)),
+            Ok(level) => say!("ok   {}: {}", path.display(), describe(&level))?,
             Err(e) => {
                 eprintln!("{e}");
                 failed += 1;
@@ -141,16 +141,16 @@ fn describe(level: &Level) -> String {
 fn stats(args: &StatsArgs) -> Result<()> {
     let s = LevelStats::mean(args.gen_args.params(0), args.seeds.clone());
     if args.json {
-        println!("{}", serde_json::to_string(&s).context("writing JSON")?);
+        say!("{}", serde_json::to_string(&s).context("writing JSON")?)?;
         return Ok(());
     }
-    println!(
+    say!(
         "per-level means over seeds {}..{} (difficulty {}, {}):",
         args.seeds.start,
         args.seeds.end,
         args.gen_args.difficulty,
         args.gen_args.theme.name()
-    );
+    )?;
     for (name, v) in [
         ("enemies", s.enemies),
         ("goombas", s.goombas),
@@ -162,7 +162,7 @@ fn stats(args: &StatsArgs) -> Result<()> {
         ("gap_columns", s.gap_columns),
         ("cannons", s.cannons),
     ] {
-        println!("  {name:<16} {v:8.2}");
+        say!("  {name:<16} {v:8.2}")?;
     }
     Ok(())
 }

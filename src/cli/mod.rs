@@ -1,5 +1,15 @@
 //! The command line: one subcommand per job, each a thin call into the layers.
 
+/// `println!` that returns the failure to write (a full disk, say) as an error naming
+/// standard output, where `println!` would panic.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout(), $($arg)*)
+            .map_err(|e| anyhow::anyhow!("writing to standard output: {e}"))
+    }};
+}
+
 mod bench;
 mod config;
 mod experiment;
@@ -11,6 +21,7 @@ mod trace;
 mod train;
 mod watch;
 
+use std::io::Write as _;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
@@ -52,6 +63,13 @@ pub enum Command {
     Watch(watch::WatchArgs),
     /// Play a saved agent greedily and report wins, reward, distance, kills, coins.
     Evaluate(train::EvaluateArgs),
+}
+
+/// Write `text` to standard output as it is; a failure to write is an error.
+fn put(text: &str) -> anyhow::Result<()> {
+    std::io::stdout()
+        .write_all(text.as_bytes())
+        .map_err(|e| anyhow::anyhow!("writing to standard output: {e}"))
 }
 
 /// Run the command line; errors go to stderr with a non-zero exit.

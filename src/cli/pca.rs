@@ -51,7 +51,7 @@ pub fn run(cmd: &PcaCommand) -> Result<()> {
 
 fn fit(args: &FitArgs) -> Result<()> {
     let (rows, source): (Vec<[f64; 9]>, String) = if args.demos.is_empty() {
-        println!("no --demos given: fitting on the default set");
+        say!("no --demos given: fitting on the default set")?;
         let demo = default_demos();
         (demo.feature_rows().collect(), DEFAULT_DEMOS_NAME.into())
     } else {

@@ -50,12 +50,12 @@ pub fn run(args: &RecordArgs) -> Result<()> {
     };
     let demo = record_agent(args.agent, args.episodes as usize, args.seed, &config)?;
     demo.save(&args.out).context("writing the demonstration")?;
-    println!(
+    say!(
         "recorded {} episodes of the {} ({} states) to {}",
         demo.episodes.len(),
         demo.source,
         demo.states(),
         args.out.display()
-    );
+    )?;
     Ok(())
 }

@@ -321,13 +321,13 @@ pub fn run(args: &TrainArgs) -> Result<()> {
         }
     }
     trainer.agent.save(&out).context("saving the agent")?;
-    println!(
+    say!(
         "trained k={} for {} episodes (total {}), saved to {}",
         trainer.agent.space.label(),
         args.episodes,
         trainer.agent.episodes(),
         out.display()
-    );
+    )?;
     Ok(())
 }
 
@@ -408,9 +408,9 @@ pub fn run_evaluate(args: &EvaluateArgs) -> Result<()> {
         mean_ticks: mean(&|o| o.ticks as f64),
     };
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&e)?);
+        say!("{}", serde_json::to_string_pretty(&e)?)?;
     } else {
-        println!(
+        say!(
             "{} (k={}, {} episodes trained), {} greedy episodes:\n  wins {} ({:.1}%)\n  mean reward {:.1}\n  mean distance {:.0} px\n  mean kills {:.2}\n  mean coins {:.2}\n  mean length {:.0} ticks",
             e.agent,
             e.space,
@@ -423,7 +423,7 @@ pub fn run_evaluate(args: &EvaluateArgs) -> Result<()> {
             e.mean_kills,
             e.mean_coins,
             e.mean_ticks
-        );
+        )?;
     }
     Ok(())
 }
