@@ -100,17 +100,18 @@ fn watch_an_agent_step_and_rewind_it_and_see_its_episode_summary() {
     // Paused, time passes and nothing moves.
     let later = play_for(&mut app, now, 24);
     assert_eq!(tick_and_x(&app), (tick, x));
-    // Ten ticks back, then forward again to the same place.
-    for _ in 0..10 {
+    // Back to the start a tick at a time (the agent may stand still for a while, so
+    // all the way: it has moved since), then forward again to the same place.
+    for _ in 0..tick {
         press(&mut app, KeyCode::Left, later);
     }
     let (back, x_back) = tick_and_x(&app);
-    assert_eq!(back, tick - 10);
+    assert_eq!(back, 0);
     assert!(
         x_back < x,
-        "Mario was further left ten ticks ago: {x_back} vs {x}"
+        "Mario was further left at the start: {x_back} vs {x}"
     );
-    for _ in 0..10 {
+    for _ in 0..tick {
         press(&mut app, KeyCode::Right, later);
     }
     assert_eq!(tick_and_x(&app), (tick, x));

@@ -19,8 +19,8 @@ use crate::files::{self, FileError, Kind};
 
 const KIND: Kind = Kind {
     tag: *b"AGNT",
-    // 2: the episode stream is saved.
-    version: 2,
+    // 2: the episode stream is saved; 3: action values in f64.
+    version: 3,
     name: "saved agent",
 };
 
@@ -239,7 +239,7 @@ impl Agent {
     pub fn values(&self, f: &Features) -> (Row, bool) {
         let mut keys = [0u64; MAX_TILINGS];
         let n = self.encoder.keys(f, &mut keys);
-        let mut q = [0.0f32; N_ACTIONS];
+        let mut q = [0.0f64; N_ACTIONS];
         let mut visited = true;
         for k in &keys[..n] {
             match self.learner.table.find(*k) {
@@ -263,7 +263,7 @@ impl Agent {
     /// Everything the agent makes of `f`, for display.
     pub fn think(&self, f: &Features) -> Thought {
         let (values, visited) = self.values(f);
-        let best = values.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+        let best = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let greedy = values.iter().position(|&v| v == best).unwrap_or(0);
         let projected = match &self.space {
             Space::Full => Vec::new(),

@@ -110,7 +110,7 @@ impl Tiles {
 pub struct Choice {
     pub action: usize,
     pub greedy: bool,
-    pub best: f32,
+    pub best: f64,
 }
 
 /// Pick the greedy action of `q` (ties broken at random) or, with probability `epsilon`,
@@ -157,7 +157,7 @@ pub fn choose(q: &Row, epsilon: f64, rng: &mut impl Rng) -> Choice {
 struct Trace {
     row: u32,
     action: u8,
-    e: f32,
+    e: f64,
 }
 
 /// The learner: its table and its traces.
@@ -194,8 +194,8 @@ impl QLambda {
     /// action chosen there, or `None` when the episode ended (nothing to bootstrap from).
     pub fn update(&mut self, s: &Tiles, a: usize, r: f64, next: Option<Choice>) {
         let p = self.params;
-        let q_sa = self.values(s)[a] as f64;
-        let target = r + next.map_or(0.0, |c| p.gamma * c.best as f64);
+        let q_sa = self.values(s)[a];
+        let target = r + next.map_or(0.0, |c| p.gamma * c.best);
         let delta = target - q_sa;
         for &row in s.rows() {
             match self
@@ -218,13 +218,12 @@ impl QLambda {
         }
         let step = p.alpha / s.rows().len() as f64 * delta;
         for t in &self.traces {
-            self.table.row_mut(t.row)[t.action as usize] += (step * t.e as f64) as f32;
+            self.table.row_mut(t.row)[t.action as usize] += step * t.e;
         }
         match next {
             // After a greedy action the traces fade; small ones are dropped.
             Some(c) if c.greedy => {
-                let decay = (p.gamma * p.lambda) as f32;
-                let cutoff = p.cutoff as f32;
+                let (decay, cutoff) = (p.gamma * p.lambda, p.cutoff);
                 self.traces.retain_mut(|t| {
                     t.e *= decay;
                     t.e >= cutoff
@@ -268,7 +267,7 @@ mod tests {
         Choice {
             action: 2,
             greedy: true,
-            best: v.iter().copied().fold(f32::NEG_INFINITY, f32::max),
+            best: v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
         }
     }
 
@@ -331,9 +330,9 @@ mod tests {
             // Taking action 0 twice in the same state with no reward leaves e at
             // 1·γλ + 1 (accumulating) or 1 (replacing); a reward of 1 then shows e.
             q.update(&s, 0, 0.0, Some(stay));
-            let before = q.values(&s)[0] as f64;
+            let before = q.values(&s)[0];
             q.update(&s, 0, 1.0 - before, None);
-            let got = q.values(&s)[0] as f64 - before;
+            let got = q.values(&s)[0] - before;
             assert!((got - 0.5 * 1.0 * want).abs() < 1e-6, "{kind:?}: {got}");
         }
     }
@@ -370,7 +369,7 @@ mod tests {
     #[test]
     fn choices_break_ties_at_random_and_explore_at_epsilon() {
         let mut rng = ChaCha8Rng::seed_from_u64(1);
-        let mut q = [0.0f32; N_ACTIONS];
+        let mut q = [0.0f64; N_ACTIONS];
         let mut seen = [0; N_ACTIONS];
         for _ in 0..1200 {
             seen[choose(&q, 0.0, &mut rng).action] += 1;

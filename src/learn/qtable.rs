@@ -6,8 +6,9 @@ use rustc_hash::FxHashMap;
 
 use super::actions::N_ACTIONS;
 
-/// Action values of one state (or one tile, with tile coding).
-pub type Row = [f32; N_ACTIONS];
+/// Action values of one state (or one tile, with tile coding). In `f64`, as the original
+/// learners kept them: in `f32`, near |Q| ≈ 500 an update below about 3·10⁻⁵ is lost.
+pub type Row = [f64; N_ACTIONS];
 
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct QTable {

@@ -21,7 +21,7 @@ const NAMES: u16 = 18;
 const VALUES: u16 = 9;
 
 pub struct QValues<'a> {
-    pub values: &'a [f32; N_ACTIONS],
+    pub values: &'a [f64; N_ACTIONS],
     pub chosen: usize,
 }
 
@@ -30,7 +30,7 @@ impl Widget for QValues<'_> {
         let (lo, hi) = self
             .values
             .iter()
-            .fold((f32::INFINITY, f32::NEG_INFINITY), |(l, h), &v| {
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
                 (l.min(v), h.max(v))
             });
         let width = area.width.saturating_sub(NAMES + VALUES);
@@ -38,7 +38,7 @@ impl Widget for QValues<'_> {
             let chosen = a == self.chosen;
             // The lowest value gets no bar; all equal, none does.
             let share = if hi > lo { (v - lo) / (hi - lo) } else { 0.0 };
-            let cells = (share * f32::from(width)).round() as usize;
+            let cells = (share * f64::from(width)).round() as usize;
             let (mark, name_style, color) = if chosen {
                 ("▶ ", THEME.title, CHOSEN)
             } else {
