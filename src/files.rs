@@ -70,8 +70,9 @@ fn made_by() -> String {
     format!("mario-pca {}", env!("CARGO_PKG_VERSION"))
 }
 
-/// 64-bit FNV-1a over the body, to tell a damaged file from a good one.
-fn checksum(bytes: &[u8]) -> u64 {
+/// 64-bit FNV-1a: a save file's checksum, to tell a damaged file from a good one, and
+/// the hash of every file's contents and of configurations elsewhere.
+pub fn content_hash(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
         (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
     })
@@ -171,7 +172,7 @@ pub fn encode<T: Serialize>(kind: Kind, body: &T, path: &Path) -> Result<Vec<u8>
     out.extend_from_slice(&(made_by.len() as u16).to_le_bytes());
     out.extend_from_slice(made_by.as_bytes());
     out.extend_from_slice(&(body.len() as u64).to_le_bytes());
-    out.extend_from_slice(&checksum(&body).to_le_bytes());
+    out.extend_from_slice(&content_hash(&body).to_le_bytes());
     out.extend_from_slice(&body);
     Ok(out)
 }
@@ -244,7 +245,7 @@ pub fn decode<T: DeserializeOwned>(
             body.len()
         )));
     }
-    if body.len() as u64 > body_len || checksum(body) != sum {
+    if body.len() as u64 > body_len || content_hash(body) != sum {
         return Err(FileError::Corrupted {
             path: path_buf(),
             detail: "its checksum does not match".into(),

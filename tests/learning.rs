@@ -40,13 +40,13 @@ fn learns(choice: SpaceChoice) {
     assert!(
         last > first + 50.0,
         "k={}: first 50 episodes {first:.1}, last 100 {last:.1}",
-        choice.label()
+        choice
     );
 }
 
 #[test]
 fn an_agent_in_four_components_learns() {
-    learns(SpaceChoice::Components(4));
+    learns(SpaceChoice::Pca(4));
 }
 
 #[test]
@@ -58,7 +58,7 @@ fn an_agent_in_the_full_state_learns() {
 fn a_saved_agent_loads_back_and_trains_on_exactly_as_before() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("agents").join("k3.agent");
-    let mut a = Trainer::new(agent(SpaceChoice::Components(3), 5)).unwrap();
+    let mut a = Trainer::new(agent(SpaceChoice::Pca(3), 5)).unwrap();
     for _ in 0..10 {
         a.train_episode();
     }

@@ -73,18 +73,18 @@ fn the_basis_matches_numpy_for_every_scaling() {
                 &numbers(c),
             );
         }
-        let full = pca.projection(9);
+        // The projection training runs (`Pca::linear`, which the encoder folds with
+        // the bins), checked against numpy's.
+        let full = pca.linear(9);
+        let first3 = pca.linear(3);
         for (&r, p) in rows.iter().zip(want["projections"].as_array().unwrap()) {
             let p = numbers(p);
             let mut out = [0.0; 9];
-            pca.project(&x[r], &mut out);
+            full.apply_row(&x[r], &mut out);
             assert_close(&name(&format!("row {r} projected")), &out, &p);
-            let mut fast = [0.0; 9];
-            full.apply_row(&x[r], &mut fast);
-            assert_close(&name(&format!("row {r} through Projection")), &fast, &p);
-            let mut first3 = [0.0; 3];
-            pca.project(&x[r], &mut first3);
-            assert_eq!(first3, out[..3]);
+            let mut three = [0.0; 3];
+            first3.apply_row(&x[r], &mut three);
+            assert_eq!(three, out[..3]);
         }
     }
 }
@@ -95,7 +95,10 @@ fn a_constant_feature_centres_to_zero_and_carries_no_variance() {
     for scaling in Scaling::ALL {
         let pca = Pca::fit(&x, scaling).unwrap();
         assert_eq!((pca.mean[3], pca.scale[3]), (7.0, 1.0));
-        assert_eq!(pca.scale_sample(&x[17])[3], 0.0);
+        // Its own component (the last) reads 0 for every sample.
+        let mut y = [f64::NAN; 9];
+        pca.linear(9).apply_row(&x[17], &mut y);
+        assert_eq!(y[8], 0.0);
         assert_eq!(pca.variances[8], 0.0, "{scaling:?}");
         assert_eq!(
             pca.components[8],
@@ -138,30 +141,31 @@ fn components_are_sorted_orthonormal_and_signed_by_their_largest_loading() {
 }
 
 #[test]
-fn ranges_and_feature_projection_agree_with_project() {
+fn ranges_and_feature_projection_agree_with_the_projection() {
     let x = input();
     let pca = Pca::fit(&x, Scaling::Range).unwrap();
-    let ranges = pca.range_of(&x, 4);
+    let ranges = pca.ranges(&x, 4);
     assert_eq!(ranges.len(), 4);
+    let linear = pca.linear(4);
     for (c, &(lo, hi)) in ranges.iter().enumerate() {
         let coord = |row: &[f64; 9]| {
             let mut out = [0.0; 4];
-            pca.project(row, &mut out);
+            linear.apply_row(row, &mut out);
             out[c]
         };
         let want_lo = x.iter().map(coord).fold(f64::INFINITY, f64::min);
         let want_hi = x.iter().map(coord).fold(f64::NEG_INFINITY, f64::max);
-        assert!((lo - want_lo).abs() < 1e-12 && (hi - want_hi).abs() < 1e-12);
+        assert_eq!((lo, hi), (want_lo, want_hi));
         assert!(lo < hi);
     }
     let f = Features([1, 0, 1, 4, 128, 3, 8, 12, 21]);
-    let p = pca.projection(2);
+    let p = pca.linear(2);
     assert_eq!(p.k(), 2);
     let mut out = [f64::NAN; 9];
     p.apply(&f, &mut out);
-    let mut want = [0.0; 2];
-    pca.project(&f.as_f64(), &mut want);
-    assert!((out[0] - want[0]).abs() < 1e-12 && (out[1] - want[1]).abs() < 1e-12);
+    let mut want = [0.0; 4];
+    linear.apply_row(&f.as_f64(), &mut want);
+    assert_eq!(out[..2], want[..2]);
     assert!(out[2].is_nan(), "only k coordinates are written");
 }
 

@@ -48,28 +48,12 @@ impl DemoSource {
             }
             DemoSource::File(path) => {
                 let demo = Demo::load(path).map_err(|e| e.to_string())?;
-                // Named as `DemoSet::load` names a file.
-                let set = DemoSet {
-                    name: format!("{} ({})", path.display(), demo.source),
-                    rows: demo.feature_rows().collect(),
-                };
+                let set = DemoSet::of_file(path, &demo);
                 Ok(LoadedDemos {
                     player: demo.source,
                     set: Arc::new(set),
                 })
             }
         }
-    }
-}
-
-/// Several sets as one, named as `DemoSet::load` names them.
-pub fn combine(sets: &[&DemoSet]) -> DemoSet {
-    DemoSet {
-        name: sets
-            .iter()
-            .map(|s| s.name.as_str())
-            .collect::<Vec<_>>()
-            .join(", "),
-        rows: sets.iter().flat_map(|s| s.rows.iter().copied()).collect(),
     }
 }

@@ -3,6 +3,7 @@
 //! its trials, window by window, with the standard error.
 
 use crate::experiment::live::Report;
+use crate::experiment::summary::mean_and_stderr;
 use crate::experiment::{Job, Space};
 
 /// One agent's record so far.
@@ -127,14 +128,7 @@ impl RunStats {
         (0..longest)
             .map(|w| {
                 let values: Vec<f64> = trials.iter().filter_map(|t| t.get(w).copied()).collect();
-                let n = values.len() as f64;
-                let mean = values.iter().sum::<f64>() / n;
-                let stderr = if values.len() < 2 {
-                    0.0
-                } else {
-                    let ss: f64 = values.iter().map(|v| (v - mean).powi(2)).sum();
-                    (ss / (n * (n - 1.0))).sqrt()
-                };
+                let (mean, stderr) = mean_and_stderr(&values);
                 CurvePoint {
                     episode: (w as u32 + 1) * self.window,
                     mean,

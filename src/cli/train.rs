@@ -10,7 +10,7 @@ use clap::Args;
 
 use crate::app::terminal::InputChoice;
 use crate::app::{self, AppOptions};
-use crate::experiment::{ExperimentConfig, LearnerConfig, PcaConfig, Space};
+use crate::experiment::{ExperimentConfig, LearnerConfig, PcaConfig};
 use crate::learn::agent::{Agent, Space as AgentSpace};
 use crate::learn::discretize::Discretization;
 use crate::learn::env::EpisodeConfig;
@@ -121,7 +121,7 @@ impl TrainArgs {
 
     fn choice(&self) -> SpaceChoice {
         match self.k {
-            Some(k) if !self.full => SpaceChoice::Components(k as usize),
+            Some(k) if !self.full => SpaceChoice::Pca(k as usize),
             _ => SpaceChoice::Full,
         }
     }
@@ -250,10 +250,7 @@ impl TrainArgs {
             ..ExperimentConfig::default()
         };
         let e = &mut config.experiment;
-        e.spaces = vec![match self.choice() {
-            SpaceChoice::Full => Space::Full,
-            SpaceChoice::Components(k) => Space::Pca(k),
-        }];
+        e.spaces = vec![self.choice()];
         e.trials = 1;
         e.episodes = self.episodes;
         e.seed = self.seed();
@@ -336,7 +333,7 @@ fn new_agent(args: &TrainArgs) -> Result<Agent> {
     let disc = args.discretization();
     let space = match choice {
         SpaceChoice::Full => AgentSpace::Full,
-        SpaceChoice::Components(_) => {
+        SpaceChoice::Pca(_) => {
             let demos = DemoSet::load(&args.demos)?;
             eprintln!(
                 "fitting PCA on {} ({} states)",

@@ -116,16 +116,17 @@ pub fn parse(bytes: &[u8], origin: &str) -> Result<Level, LevelTextError> {
 
 /// Read a level file; an unreadable file is an error naming it.
 pub fn parse_file(path: &Path) -> Result<Level, LevelTextError> {
-    let origin = path.display().to_string();
-    match std::fs::read(path) {
-        Ok(bytes) => parse(&bytes, &origin),
-        Err(e) => Err(LevelTextError {
-            origin,
-            line: 0,
-            column: 0,
-            message: format!("cannot read the file: {e}"),
-        }),
-    }
+    parse(&read_file(path)?, &path.display().to_string())
+}
+
+/// The bytes of a level file, or an error naming it.
+pub fn read_file(path: &Path) -> Result<Vec<u8>, LevelTextError> {
+    std::fs::read(path).map_err(|e| LevelTextError {
+        origin: path.display().to_string(),
+        line: 0,
+        column: 0,
+        message: format!("cannot read the file: {e}"),
+    })
 }
 
 /// The canonical text of a level (see the module doc for what it cannot express).

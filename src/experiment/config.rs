@@ -9,8 +9,9 @@ use serde::{Deserialize, Serialize};
 use crate::experiment::Space;
 use crate::experiment::validation;
 pub use crate::experiment::validation::Problem;
+use crate::files::content_hash;
 use crate::learn::discretize::Discretization;
-use crate::learn::env::{EpisodeConfig, content_hash};
+use crate::learn::env::EpisodeConfig;
 use crate::learn::pca::Scaling;
 use crate::learn::qlambda::TraceKind;
 

@@ -5,95 +5,9 @@ use std::fmt;
 use std::str::FromStr;
 
 use crate::experiment::ExperimentConfig;
-use crate::learn::env::content_hash;
-use crate::learn::features::N_FEATURES;
-
-/// Which state space a run learns in: the full 9-variable state, or a PCA projection to
-/// k dimensions (k in 1..=9).
-///
-/// Written `"full"` or `1`…`9` (TOML and JSON take the integer or the string `"4"`);
-/// displayed `full` or `4`, as in the CSV's `k` column.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash)]
-pub enum Space {
-    Full,
-    Pca(usize),
-}
-
-impl Space {
-    /// k = 1…9, then the full state: the paper's experiment.
-    pub fn all() -> Vec<Space> {
-        (1..=N_FEATURES)
-            .map(Space::Pca)
-            .chain([Space::Full])
-            .collect()
-    }
-
-    fn from_k(k: u64) -> Result<Space, String> {
-        if (1..=N_FEATURES as u64).contains(&k) {
-            Ok(Space::Pca(k as usize))
-        } else {
-            Err(format!(
-                "k = {k} is not a state space: use 1 to {N_FEATURES}, or \"full\""
-            ))
-        }
-    }
-}
-
-impl fmt::Display for Space {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Space::Full => f.write_str("full"),
-            Space::Pca(k) => write!(f, "{k}"),
-        }
-    }
-}
-
-impl FromStr for Space {
-    type Err = String;
-
-    fn from_str(s: &str) -> Result<Space, String> {
-        match s.trim() {
-            "full" => Ok(Space::Full),
-            t => match t.parse::<u64>() {
-                Ok(k) => Space::from_k(k),
-                Err(_) => Err(format!(
-                    "`{s}` is not a state space: use 1 to {N_FEATURES}, or \"full\""
-                )),
-            },
-        }
-    }
-}
-
-impl serde::Serialize for Space {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        match self {
-            Space::Full => s.serialize_str("full"),
-            Space::Pca(k) => s.serialize_u64(*k as u64),
-        }
-    }
-}
-
-impl<'de> serde::Deserialize<'de> for Space {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Space, D::Error> {
-        struct Visitor;
-        impl serde::de::Visitor<'_> for Visitor {
-            type Value = Space;
-            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-                write!(f, "a k from 1 to {N_FEATURES}, or \"full\"")
-            }
-            fn visit_u64<E: serde::de::Error>(self, k: u64) -> Result<Space, E> {
-                Space::from_k(k).map_err(E::custom)
-            }
-            fn visit_i64<E: serde::de::Error>(self, k: i64) -> Result<Space, E> {
-                Space::from_k(u64::try_from(k).unwrap_or(u64::MAX)).map_err(E::custom)
-            }
-            fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<Space, E> {
-                s.parse().map_err(E::custom)
-            }
-        }
-        d.deserialize_any(Visitor)
-    }
-}
+use crate::files::content_hash;
+/// Which state space a job learns in (the one "k or full" type, shared with `learn`).
+pub use crate::learn::space_choice::SpaceChoice as Space;
 
 /// One trial in one state space.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]

@@ -57,18 +57,13 @@ pub struct SpaceSummary {
 /// episodes) into a curve.
 pub fn summarize(space: Space, trials: &[Vec<Means>], window: u32, episodes: u32) -> SpaceSummary {
     let n_windows = trials.first().map_or(0, Vec::len);
-    let n = trials.len() as f64;
     let windows = (0..n_windows)
         .map(|w| {
-            let column = |m: usize| trials.iter().map(move |t| t[w][m]);
-            let mean: Means = std::array::from_fn(|m| column(m).sum::<f64>() / n);
-            let stderr = std::array::from_fn(|m| {
-                if trials.len() < 2 {
-                    return 0.0;
-                }
-                let ss: f64 = column(m).map(|x| (x - mean[m]).powi(2)).sum();
-                (ss / (n * (n - 1.0))).sqrt()
-            });
+            let column = |m: usize| -> Vec<f64> { trials.iter().map(|t| t[w][m]).collect() };
+            let stats: [(f64, f64); METRICS.len()] =
+                std::array::from_fn(|m| mean_and_stderr(&column(m)));
+            let mean: Means = std::array::from_fn(|m| stats[m].0);
+            let stderr: Means = std::array::from_fn(|m| stats[m].1);
             let first = w as u32 * window;
             WindowStats {
                 first,
@@ -80,6 +75,19 @@ pub fn summarize(space: Space, trials: &[Vec<Means>], window: u32, episodes: u32
         })
         .collect();
     SpaceSummary { space, windows }
+}
+
+/// The mean of `values` and its standard error (the sample standard deviation over
+/// √n; 0 for fewer than two values). The one place the curves' error bars are computed:
+/// the results' and the app's.
+pub fn mean_and_stderr(values: &[f64]) -> (f64, f64) {
+    let n = values.len() as f64;
+    let mean = values.iter().sum::<f64>() / n;
+    if values.len() < 2 {
+        return (mean, 0.0);
+    }
+    let ss: f64 = values.iter().map(|v| (v - mean).powi(2)).sum();
+    (mean, (ss / (n * (n - 1.0))).sqrt())
 }
 
 /// `summary.csv`: a header, then one row per space and window, in the spaces' order.

@@ -11,7 +11,7 @@ use crate::learn::agent::{self, Agent};
 use crate::learn::features::FEATURE_NAMES;
 use crate::learn::pca::Pca;
 use crate::learn::qlambda::QLambdaParams;
-use crate::learn::setup::{DemoSet, SpaceChoice};
+use crate::learn::setup::DemoSet;
 use crate::learn::train::Trainer;
 
 /// The demonstrations and basis of the last `[pca]` section asked for: every trial of a
@@ -50,9 +50,9 @@ pub fn params(l: &LearnerConfig) -> QLambdaParams {
 pub fn new_agent(config: &ExperimentConfig, job: &Job) -> Result<Agent> {
     let space = match job.space {
         Space::Full => agent::Space::Full,
-        Space::Pca(k) => {
+        Space::Pca(_) => {
             let f = fitted(&config.pca)?;
-            SpaceChoice::Components(k).build(&f.1, &f.0, config.learner.discretization)
+            job.space.build(&f.1, &f.0, config.learner.discretization)
         }
     };
     Ok(Agent::new(

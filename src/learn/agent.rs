@@ -9,7 +9,7 @@ use rand_chacha::ChaCha8Rng;
 use rustc_hash::FxHashMap;
 
 use super::actions::N_ACTIONS;
-use super::discretize::{Discretization, Encoder, Linear};
+use super::discretize::{Discretization, Encoder};
 use super::env::{EpisodeConfig, Step};
 use super::features::{Features, N_FEATURES};
 use super::pca::Pca;
@@ -43,15 +43,7 @@ impl Space {
     /// A PCA space of `k` components, binned over the range `samples` span in it.
     pub fn pca(pca: Pca, k: usize, samples: &[[f64; N_FEATURES]], disc: Discretization) -> Space {
         let k = k.clamp(1, N_FEATURES);
-        let linear = linear_map(&pca, k);
-        let mut ranges = vec![(f64::INFINITY, f64::NEG_INFINITY); k];
-        let mut y = [0.0; N_FEATURES];
-        for x in samples {
-            linear.apply_row(x, &mut y[..k]);
-            for (r, &v) in ranges.iter_mut().zip(&y) {
-                *r = (r.0.min(v), r.1.max(v));
-            }
-        }
+        let ranges = pca.ranges(samples, k);
         Space::Pca {
             k,
             pca: Box::new(pca),
@@ -76,22 +68,9 @@ impl Space {
                 pca,
                 ranges,
                 discretization,
-            } => Encoder::projected(&linear_map(pca, *k), ranges, *discretization),
+            } => Encoder::projected(&pca.linear(*k), ranges, *discretization),
         }
     }
-}
-
-/// The first `k` components of `pca` as one affine map of the raw features.
-fn linear_map(pca: &Pca, k: usize) -> Linear {
-    let rows: Vec<[f64; N_FEATURES]> = pca.components[..k]
-        .iter()
-        .map(|w| std::array::from_fn(|j| w[j] / pca.scale[j]))
-        .collect();
-    let offsets = rows
-        .iter()
-        .map(|r| -r.iter().zip(&pca.mean).map(|(w, m)| w * m).sum::<f64>())
-        .collect();
-    Linear { rows, offsets }
 }
 
 /// How one episode went.
@@ -269,7 +248,7 @@ impl Agent {
             Space::Full => Vec::new(),
             Space::Pca { k, pca, .. } => {
                 let mut y = vec![0.0; *k];
-                linear_map(pca, *k).apply(f, &mut y);
+                pca.linear(*k).apply(f, &mut y);
                 y
             }
         };

@@ -20,6 +20,7 @@ use crate::engine::{
     Buttons, DeathCause, Level, Mode, Status, Theme, TickEvents, World, WorldConfig,
 };
 use crate::engine::{LevelTextError, level_text};
+use crate::files::content_hash;
 use crate::learn::actions::buttons;
 use crate::learn::features::{FeatureTracker, Features};
 use crate::learn::reward::RewardWeights;
@@ -74,12 +75,7 @@ pub enum LevelSource {
 impl LevelSource {
     /// Read a level file and remember its contents' hash.
     pub fn file(path: &Path) -> Result<(LevelSource, Level), LevelTextError> {
-        let bytes = std::fs::read(path).map_err(|e| LevelTextError {
-            origin: path.display().to_string(),
-            line: 0,
-            column: 0,
-            message: format!("cannot read the file: {e}"),
-        })?;
+        let bytes = level_text::read_file(path)?;
         let level = level_text::parse(&bytes, &path.display().to_string())?;
         let source = LevelSource::File {
             path: path.to_path_buf(),
@@ -119,13 +115,6 @@ impl LevelSource {
             LevelSource::File { path, .. } => path.display().to_string(),
         }
     }
-}
-
-/// 64-bit FNV-1a of a file's bytes.
-pub fn content_hash(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
-        (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
-    })
 }
 
 /// One episode's level and starting mode.

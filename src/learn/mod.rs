@@ -13,4 +13,5 @@ pub mod qlambda;
 pub mod qtable;
 pub mod reward;
 pub mod setup;
+pub mod space_choice;
 pub mod train;

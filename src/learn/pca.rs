@@ -9,7 +9,8 @@ use std::path::Path;
 use nalgebra::{DMatrix, SymmetricEigen};
 
 use crate::files::{self, FileError, Kind};
-use crate::learn::features::{Features, N_FEATURES};
+use crate::learn::discretize::Linear;
+use crate::learn::features::N_FEATURES;
 
 const N: usize = N_FEATURES;
 
@@ -122,43 +123,29 @@ impl Pca {
         }
     }
 
-    /// A sample centred and scaled as the basis was fitted.
-    pub fn scale_sample(&self, x: &[f64; N]) -> [f64; N] {
-        std::array::from_fn(|j| (x[j] - self.mean[j]) / self.scale[j])
-    }
-
-    /// The first `out.len()` (at most 9) coordinates of `x` in the basis. The training
-    /// loop uses [`Projection`], which does the same with the scale folded in.
-    pub fn project(&self, x: &[f64; N], out: &mut [f64]) {
-        let z = self.scale_sample(x);
-        let k = out.len();
-        for (o, w) in out.iter_mut().zip(&self.components[..k]) {
-            *o = dot(w, &z);
-        }
-    }
-
-    /// The projection onto the first `k` components, ready to apply every tick.
-    pub fn projection(&self, k: usize) -> Projection {
-        assert!(k <= N, "a projection has at most {N} components, not {k}");
-        let mut rows = [[0.0; N]; N];
-        for (row, w) in rows.iter_mut().zip(&self.components[..k]) {
-            *row = std::array::from_fn(|j| w[j] / self.scale[j]);
-        }
-        Projection {
-            k,
-            mean: self.mean,
-            rows,
-        }
+    /// The first `k` (at most 9) components as one affine map of the raw features, the
+    /// centring and scaling folded in. The one projection: training (folded once more
+    /// with the bins, `discretize.rs`), the agent's view and the numpy test all run it.
+    pub fn linear(&self, k: usize) -> Linear {
+        let rows: Vec<[f64; N]> = self.components[..k.min(N)]
+            .iter()
+            .map(|w| std::array::from_fn(|j| w[j] / self.scale[j]))
+            .collect();
+        let offsets = rows
+            .iter()
+            .map(|r| -r.iter().zip(&self.mean).map(|(w, m)| w * m).sum::<f64>())
+            .collect();
+        Linear { rows, offsets }
     }
 
     /// The smallest and largest value of each of the first `k` coordinates over
     /// `samples` (`(+∞, −∞)` each if there are none).
-    pub fn range_of(&self, samples: &[[f64; N]], k: usize) -> Vec<(f64, f64)> {
-        let p = self.projection(k);
-        let mut range = vec![(f64::INFINITY, f64::NEG_INFINITY); k];
+    pub fn ranges(&self, samples: &[[f64; N]], k: usize) -> Vec<(f64, f64)> {
+        let linear = self.linear(k);
+        let mut range = vec![(f64::INFINITY, f64::NEG_INFINITY); linear.k()];
         let mut out = [0.0; N];
         for x in samples {
-            p.apply_row(x, &mut out);
+            linear.apply_row(x, &mut out[..linear.k()]);
             for (r, &v) in range.iter_mut().zip(&out) {
                 *r = (r.0.min(v), r.1.max(v));
             }
@@ -262,39 +249,4 @@ fn principal_axes(
         (0.0, v)
     }));
     axes
-}
-
-/// Projection onto the first `k` components, the scale folded into the rows.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Projection {
-    k: usize,
-    mean: [f64; N],
-    /// Component i divided by the scale, feature by feature; rows past `k` are unused.
-    rows: [[f64; N]; N],
-}
-
-impl Projection {
-    pub fn k(&self) -> usize {
-        self.k
-    }
-
-    /// Write the `k` coordinates of `features` to the front of `out`.
-    #[inline]
-    pub fn apply(&self, features: &Features, out: &mut [f64; N]) {
-        self.apply_row(&features.as_f64(), out);
-    }
-
-    /// [`Projection::apply`] for a row of numbers.
-    #[inline]
-    pub fn apply_row(&self, x: &[f64; N], out: &mut [f64; N]) {
-        let c: [f64; N] = std::array::from_fn(|j| x[j] - self.mean[j]);
-        for (o, w) in out.iter_mut().zip(&self.rows[..self.k]) {
-            *o = dot(w, &c);
-        }
-    }
-}
-
-#[inline]
-fn dot(a: &[f64; N], b: &[f64; N]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }

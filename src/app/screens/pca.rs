@@ -19,7 +19,7 @@ use super::Action;
 use crate::app::background::Background;
 use crate::app::choice::files_in;
 use crate::app::demo_file::utc_stamp;
-use crate::app::demo_sources::{DemoSource, LoadedDemos, combine};
+use crate::app::demo_sources::{DemoSource, LoadedDemos};
 use crate::app::theme::THEME;
 use crate::app::widgets::key_hints::Hint;
 use crate::app::widgets::loadings::{CELL_WIDTH, LoadingsHeatmap, NAMES_WIDTH};
@@ -27,6 +27,7 @@ use crate::app::widgets::variance::VarianceChart;
 use crate::experiment::PcaConfig;
 use crate::learn::features::N_FEATURES;
 use crate::learn::pca::{Pca, Scaling};
+use crate::learn::setup::DemoSet;
 
 /// The default folder for saved bases, relative to where the app runs.
 pub const PCA_DIR: &str = "saves/pca";
@@ -238,7 +239,7 @@ impl PcaState {
         }
         let result = match sets.as_slice() {
             [one] => one.fit(self.choices.scaling),
-            many => combine(many).fit(self.choices.scaling),
+            many => DemoSet::join(many).fit(self.choices.scaling),
         };
         self.fit = match result {
             Ok(pca) => Fit::Fitted(Box::new(pca)),
