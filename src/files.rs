@@ -1,7 +1,7 @@
 //! Save files: a small header (magic, format version, what made it, a checksum of the
 //! body), then a postcard body; written atomically (temporary file in the same folder,
-//! fsync, rename), read back with clear errors for foreign, truncated, corrupted or
-//! newer files.
+//! fsync, rename), read back with clear errors for foreign, truncated, corrupted,
+//! older or newer files.
 
 use std::fs;
 use std::io::Write;
@@ -34,13 +34,15 @@ pub enum FileError {
         supported: u16,
     },
     #[error(
-        "{path}: {what} format version {found} is older than this program reads (from {oldest}); make the file again"
+        "{path}: {what} format version {found} is older than this program reads ({supported}); \
+         it was written by {made_by}: make it again with this one"
     )]
     Older {
         path: PathBuf,
         what: &'static str,
         found: u16,
-        oldest: u16,
+        supported: u16,
+        made_by: String,
     },
     #[error("{path}: the file is truncated ({detail})")]
     Truncated { path: PathBuf, detail: String },
@@ -55,12 +57,11 @@ pub enum FileError {
 }
 
 /// A kind of save file: its four-byte tag, the newest version this program writes and
-/// reads, the oldest it still reads, and a name for messages.
+/// reads, and a name for messages.
 #[derive(Copy, Clone, Debug)]
 pub struct Kind {
     pub tag: [u8; 4],
     pub version: u16,
-    pub oldest: u16,
     pub name: &'static str,
 }
 
@@ -69,8 +70,9 @@ fn made_by() -> String {
     format!("mario-pca {}", env!("CARGO_PKG_VERSION"))
 }
 
-/// 64-bit FNV-1a over the body, to tell a damaged file from a good one.
-fn checksum(bytes: &[u8]) -> u64 {
+/// 64-bit FNV-1a: a save file's checksum, to tell a damaged file from a good one, and
+/// the hash of every file's contents and of configurations elsewhere.
+pub fn content_hash(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
         (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
     })
@@ -170,7 +172,7 @@ pub fn encode<T: Serialize>(kind: Kind, body: &T, path: &Path) -> Result<Vec<u8>
     out.extend_from_slice(&(made_by.len() as u16).to_le_bytes());
     out.extend_from_slice(made_by.as_bytes());
     out.extend_from_slice(&(body.len() as u64).to_le_bytes());
-    out.extend_from_slice(&checksum(&body).to_le_bytes());
+    out.extend_from_slice(&content_hash(&body).to_le_bytes());
     out.extend_from_slice(&body);
     Ok(out)
 }
@@ -222,16 +224,18 @@ pub fn decode<T: DeserializeOwned>(
             supported: kind.version,
         });
     }
-    if version < kind.oldest {
+    let made_by_len = u16::from_le_bytes(take(2, "writer")?.try_into().unwrap()) as usize;
+    let made_by = String::from_utf8_lossy(take(made_by_len, "writer")?).into_owned();
+    // Each format is read in its newest version only: an older body would not decode.
+    if version < kind.version {
         return Err(FileError::Older {
             path: path_buf(),
             what: kind.name,
             found: version,
-            oldest: kind.oldest,
+            supported: kind.version,
+            made_by,
         });
     }
-    let made_by_len = u16::from_le_bytes(take(2, "writer")?.try_into().unwrap()) as usize;
-    let made_by = String::from_utf8_lossy(take(made_by_len, "writer")?).into_owned();
     let body_len = u64::from_le_bytes(take(8, "length")?.try_into().unwrap());
     let sum = u64::from_le_bytes(take(8, "checksum")?.try_into().unwrap());
     let body = &bytes[at..];
@@ -241,7 +245,7 @@ pub fn decode<T: DeserializeOwned>(
             body.len()
         )));
     }
-    if body.len() as u64 > body_len || checksum(body) != sum {
+    if body.len() as u64 > body_len || content_hash(body) != sum {
         return Err(FileError::Corrupted {
             path: path_buf(),
             detail: "its checksum does not match".into(),
@@ -270,7 +274,6 @@ mod tests {
     const KIND: Kind = Kind {
         tag: *b"TEST",
         version: 2,
-        oldest: 2,
         name: "test",
     };
 
@@ -302,7 +305,7 @@ mod tests {
     }
 
     #[test]
-    fn damaged_foreign_and_newer_files_are_told_apart() {
+    fn damaged_foreign_older_and_newer_files_are_told_apart() {
         let p = Path::new("saves/x.bin");
         let good = encode(KIND, &body(), p).unwrap();
         let err = |bytes: &[u8]| decode::<Body>(KIND, bytes, p).unwrap_err().to_string();
@@ -336,7 +339,11 @@ mod tests {
         assert!(e.starts_with("saves/x.bin: "), "names the file: {e}");
         let older = Kind { version: 1, ..KIND };
         let e = err(&encode(older, &body(), p).unwrap());
-        assert!(e.contains("version 1 is older"), "{e}");
+        assert!(
+            e.contains("version 1 is older than this program reads (2)"),
+            "{e}"
+        );
+        assert!(e.contains("written by mario-pca "), "{e}");
     }
 
     #[test]

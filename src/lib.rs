@@ -11,3 +11,11 @@ pub mod engine;
 pub mod experiment;
 pub mod files;
 pub mod learn;
+
+/// The version of the rules that decide results: the engine's mechanics, the reward and
+/// the learner. Bump it whenever a change to them makes a run give other results; a
+/// results folder records it, and resuming or merging across a change is refused.
+/// 2: generated levels played as the benchmark's (creatures inside tiles, passable inside
+/// corners, the original wave goomba and bump generator), the reward paid per stomp, and
+/// the learner in f64.
+pub const RULES_VERSION: u32 = 2;

@@ -100,14 +100,15 @@ fn watch_an_agent_step_and_rewind_it_and_see_its_episode_summary() {
     // Paused, time passes and nothing moves.
     let later = play_for(&mut app, now, 24);
     assert_eq!(tick_and_x(&app), (tick, x));
-    // Ten ticks back, then forward again to the same place.
-    for _ in 0..10 {
+    // Back to the start a tick at a time (the agent may stand still for a while, so
+    // all the way: it has moved since), then forward again to the same place.
+    for _ in 0..tick {
         press(&mut app, KeyCode::Left, later);
     }
     let (back, x_back) = tick_and_x(&app);
-    assert_eq!(back, tick - 10);
-    assert_ne!(x_back, x, "ten ticks ago Mario stood elsewhere");
-    for _ in 0..10 {
+    assert_eq!(back, 0);
+    assert_ne!(x_back, x, "at the start Mario stood elsewhere");
+    for _ in 0..tick {
         press(&mut app, KeyCode::Right, later);
     }
     assert_eq!(tick_and_x(&app), (tick, x));

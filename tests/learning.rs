@@ -40,7 +40,7 @@ fn learns(choice: SpaceChoice, episodes: usize) {
     assert!(
         last > first + 50.0,
         "k={}: first 100 episodes {first:.1}, last 100 {last:.1}",
-        choice.label()
+        choice
     );
 }
 
@@ -48,7 +48,7 @@ fn learns(choice: SpaceChoice, episodes: usize) {
 fn an_agent_in_four_components_learns() {
     // Under the benchmark's reward and levels, at seed 11: −481 over the first 100
     // episodes, −205 over the last 100 of 1000 (300 episodes were too few to tell).
-    learns(SpaceChoice::Components(4), 1000);
+    learns(SpaceChoice::Pca(4), 1000);
 }
 
 #[test]
@@ -61,7 +61,7 @@ fn an_agent_in_the_full_state_learns() {
 fn a_saved_agent_loads_back_and_trains_on_exactly_as_before() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("agents").join("k3.agent");
-    let mut a = Trainer::new(agent(SpaceChoice::Components(3), 5)).unwrap();
+    let mut a = Trainer::new(agent(SpaceChoice::Pca(3), 5)).unwrap();
     for _ in 0..10 {
         a.train_episode();
     }
@@ -108,4 +108,53 @@ fn damaged_or_foreign_agent_files_are_errors_that_name_the_file() {
         let e = Agent::load(&path).unwrap_err().to_string();
         assert!(e.contains(what) && e.starts_with(&name), "{what}: {e}");
     }
+}
+
+#[test]
+fn an_agent_file_whose_learner_parameters_are_out_of_range_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("a.agent");
+    let name = path.display().to_string();
+    let default = QLambdaParams::default();
+    for (what, params) in [
+        (
+            "epsilon is 1.5",
+            QLambdaParams {
+                epsilon: 1.5,
+                ..default
+            },
+        ),
+        (
+            "alpha is NaN",
+            QLambdaParams {
+                alpha: f64::NAN,
+                ..default
+            },
+        ),
+        (
+            "trace_cutoff is 0",
+            QLambdaParams {
+                cutoff: 0.0,
+                ..default
+            },
+        ),
+    ] {
+        Agent::new(Space::Full, params, EpisodeConfig::default(), 1)
+            .save(&path)
+            .unwrap();
+        let e = Agent::load(&path).unwrap_err().to_string();
+        assert!(e.contains(what) && e.starts_with(&name), "{what}: {e}");
+    }
+}
+
+#[test]
+fn an_agent_whose_episodes_have_no_time_limit_neither_trains_nor_plays() {
+    let episode = EpisodeConfig {
+        time_limit: 0,
+        ..EpisodeConfig::default()
+    };
+    let a = Agent::new(Space::Full, QLambdaParams::default(), episode, 1);
+    let e = Trainer::new(a.clone()).unwrap_err().to_string();
+    assert!(e.contains("no time limit"), "{e}");
+    assert!(evaluate(&a, 1, 1).is_err());
 }

@@ -74,20 +74,17 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
 }
 
 fn report(dir: &Path, against: Option<Space>) -> Result<()> {
-    print!(
-        "{}",
-        experiment::report::table(&experiment::report::read(dir)?)
-    );
+    super::put(&experiment::report::table(&experiment::report::read(dir)?))?;
     let config = ExperimentConfig::load(&dir.join(experiment::outputs::CONFIG))?;
     let base = against.unwrap_or(Space::Full);
     if against.is_none() && !config.experiment.spaces.contains(&base) {
-        println!("\nno paired comparison: the run has no full state (choose one with --against K)");
+        say!("\nno paired comparison: the run has no full state (choose one with --against K)")?;
         return Ok(());
     }
     let p = paired::compare(dir, base, paired::SPAN, config.experiment.window)?;
-    print!("{}", paired::table(&p));
+    super::put(&paired::table(&p))?;
     paired::write(dir, &p)?;
-    println!("written to {}", dir.join(paired::PAIRED).display());
+    say!("written to {}", dir.join(paired::PAIRED).display())?;
     Ok(())
 }
 

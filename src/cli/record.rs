@@ -25,7 +25,7 @@ pub struct RecordArgs {
     /// Generator difficulty of the levels.
     #[arg(long, default_value_t = 0)]
     pub difficulty: u32,
-    /// Ticks before a time-out; 0 for none.
+    /// Ticks before a time-out (at least 1).
     #[arg(long, default_value_t = 3000)]
     pub time_limit: u32,
     /// Play this level file in every episode instead of generated levels.
@@ -50,12 +50,12 @@ pub fn run(args: &RecordArgs) -> Result<()> {
     };
     let demo = record_agent(args.agent, args.episodes as usize, args.seed, &config)?;
     demo.save(&args.out).context("writing the demonstration")?;
-    println!(
+    say!(
         "recorded {} episodes of the {} ({} states) to {}",
         demo.episodes.len(),
         demo.source,
         demo.states(),
         args.out.display()
-    );
+    )?;
     Ok(())
 }

@@ -9,7 +9,7 @@ use rand_chacha::ChaCha8Rng;
 use rustc_hash::FxHashMap;
 
 use super::actions::N_ACTIONS;
-use super::discretize::{Discretization, Encoder, Linear};
+use super::discretize::{Discretization, Encoder};
 use super::env::{EpisodeConfig, Step};
 use super::features::{Features, N_FEATURES};
 use super::pca::Pca;
@@ -17,12 +17,11 @@ use super::qlambda::{Choice, MAX_TILINGS, QLambda, QLambdaParams, Tiles, choose}
 use super::qtable::{QTable, QTableData, Row};
 use crate::files::{self, FileError, Kind};
 
-/// Version 2: the episode's reward has a reading and pays `stomp` (version 1's `kill`
-/// weight paid per kill and cannot be read as it).
 const KIND: Kind = Kind {
     tag: *b"AGNT",
-    version: 2,
-    oldest: 2,
+    // 2: the reward's reading; 3: the episode stream; 4: action values in f64 (and all
+    // three: two lines of work numbered 2 and 3 differently).
+    version: 4,
     name: "saved agent",
 };
 
@@ -45,15 +44,7 @@ impl Space {
     /// A PCA space of `k` components, binned over the range `samples` span in it.
     pub fn pca(pca: Pca, k: usize, samples: &[[f64; N_FEATURES]], disc: Discretization) -> Space {
         let k = k.clamp(1, N_FEATURES);
-        let linear = linear_map(&pca, k);
-        let mut ranges = vec![(f64::INFINITY, f64::NEG_INFINITY); k];
-        let mut y = [0.0; N_FEATURES];
-        for x in samples {
-            linear.apply_row(x, &mut y[..k]);
-            for (r, &v) in ranges.iter_mut().zip(&y) {
-                *r = (r.0.min(v), r.1.max(v));
-            }
-        }
+        let ranges = pca.ranges(samples, k);
         Space::Pca {
             k,
             pca: Box::new(pca),
@@ -78,22 +69,9 @@ impl Space {
                 pca,
                 ranges,
                 discretization,
-            } => Encoder::projected(&linear_map(pca, *k), ranges, *discretization),
+            } => Encoder::projected(&pca.linear(*k), ranges, *discretization),
         }
     }
-}
-
-/// The first `k` components of `pca` as one affine map of the raw features.
-fn linear_map(pca: &Pca, k: usize) -> Linear {
-    let rows: Vec<[f64; N_FEATURES]> = pca.components[..k]
-        .iter()
-        .map(|w| std::array::from_fn(|j| w[j] / pca.scale[j]))
-        .collect();
-    let offsets = rows
-        .iter()
-        .map(|r| -r.iter().zip(&pca.mean).map(|(w, m)| w * m).sum::<f64>())
-        .collect();
-    Linear { rows, offsets }
 }
 
 /// How one episode went.
@@ -135,6 +113,9 @@ pub struct Agent {
     /// Reward of every episode trained, in order.
     pub curve: Vec<f32>,
     pub wins: u32,
+    /// The stream its training episodes (levels, starting modes) are drawn from, where
+    /// the next episode starts; saved, so that training resumed goes on exactly.
+    pub(crate) episode_stream: ChaCha8Rng,
     encoder: Encoder,
     rng: ChaCha8Rng,
     /// The last state looked up: features often stay the same from one tick to the next.
@@ -156,6 +137,7 @@ struct AgentFile {
     curve: Vec<f32>,
     wins: u32,
     rng: ChaCha8Rng,
+    episode_stream: ChaCha8Rng,
 }
 
 impl Agent {
@@ -168,6 +150,7 @@ impl Agent {
             seed,
             curve: Vec::new(),
             wins: 0,
+            episode_stream: ChaCha8Rng::seed_from_u64(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15)),
             rng: ChaCha8Rng::seed_from_u64(seed ^ 0x5eed_a9e7),
             last: None,
             projected: FxHashMap::default(),
@@ -236,7 +219,7 @@ impl Agent {
     pub fn values(&self, f: &Features) -> (Row, bool) {
         let mut keys = [0u64; MAX_TILINGS];
         let n = self.encoder.keys(f, &mut keys);
-        let mut q = [0.0f32; N_ACTIONS];
+        let mut q = [0.0f64; N_ACTIONS];
         let mut visited = true;
         for k in &keys[..n] {
             match self.learner.table.find(*k) {
@@ -260,13 +243,13 @@ impl Agent {
     /// Everything the agent makes of `f`, for display.
     pub fn think(&self, f: &Features) -> Thought {
         let (values, visited) = self.values(f);
-        let best = values.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+        let best = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let greedy = values.iter().position(|&v| v == best).unwrap_or(0);
         let projected = match &self.space {
             Space::Full => Vec::new(),
             Space::Pca { k, pca, .. } => {
                 let mut y = vec![0.0; *k];
-                linear_map(pca, *k).apply(f, &mut y);
+                pca.linear(*k).apply(f, &mut y);
                 y
             }
         };
@@ -342,6 +325,7 @@ impl Agent {
             curve: self.curve.clone(),
             wins: self.wins,
             rng: self.rng.clone(),
+            episode_stream: self.episode_stream.clone(),
         };
         files::save(path, KIND, &file)
     }
@@ -354,6 +338,9 @@ impl Agent {
         };
         let table =
             QTable::from_data(file.table).ok_or_else(|| corrupted("its table is inconsistent"))?;
+        if let Some((name, message)) = file.params.problems().into_iter().next() {
+            return Err(corrupted(&format!("its learner's {name} {message}")));
+        }
         if let Space::Pca {
             k,
             ranges,
@@ -375,6 +362,7 @@ impl Agent {
             curve: file.curve,
             wins: file.wins,
             rng: file.rng,
+            episode_stream: file.episode_stream,
             last: None,
             projected: FxHashMap::default(),
         })

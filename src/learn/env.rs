@@ -20,6 +20,7 @@ use crate::engine::{
     Buttons, DeathCause, Level, Mode, Status, Theme, TickEvents, World, WorldConfig,
 };
 use crate::engine::{LevelTextError, level_text};
+use crate::files::content_hash;
 use crate::learn::actions::buttons;
 use crate::learn::features::{FeatureTracker, Features};
 use crate::learn::reward::RewardWeights;
@@ -40,7 +41,7 @@ pub struct EpisodeConfig {
     pub level_file: Option<PathBuf>,
     /// Starting modes, one drawn uniformly per episode.
     pub modes: Vec<Mode>,
-    /// Ticks before a time-out; 0 for none.
+    /// Ticks before a time-out, at least 1: every episode ends.
     pub time_limit: u32,
     pub reward: RewardWeights,
 }
@@ -74,12 +75,7 @@ pub enum LevelSource {
 impl LevelSource {
     /// Read a level file and remember its contents' hash.
     pub fn file(path: &Path) -> Result<(LevelSource, Level), LevelTextError> {
-        let bytes = std::fs::read(path).map_err(|e| LevelTextError {
-            origin: path.display().to_string(),
-            line: 0,
-            column: 0,
-            message: format!("cannot read the file: {e}"),
-        })?;
+        let bytes = level_text::read_file(path)?;
         let level = level_text::parse(&bytes, &path.display().to_string())?;
         let source = LevelSource::File {
             path: path.to_path_buf(),
@@ -119,13 +115,6 @@ impl LevelSource {
             LevelSource::File { path, .. } => path.display().to_string(),
         }
     }
-}
-
-/// 64-bit FNV-1a of a file's bytes.
-pub fn content_hash(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
-        (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
-    })
 }
 
 /// One episode's level and starting mode.
@@ -178,6 +167,11 @@ pub enum EnvError {
     Level(#[from] LevelTextError),
     #[error("the episode configuration lists no starting modes")]
     NoModes,
+    #[error(
+        "the episode configuration sets no time limit: an agent that stands still would never \
+         finish; give a number of ticks (24 a second)"
+    )]
+    NoTimeLimit,
 }
 
 /// The environment.
@@ -197,6 +191,9 @@ impl Env {
     pub fn new(config: EpisodeConfig) -> Result<Env, EnvError> {
         if config.modes.is_empty() {
             return Err(EnvError::NoModes);
+        }
+        if config.time_limit == 0 {
+            return Err(EnvError::NoTimeLimit);
         }
         let file_level = match &config.level_file {
             Some(path) => {
@@ -235,6 +232,16 @@ impl Env {
     /// draws the stream's first episode.
     pub fn reseed(&mut self, seed: u64) {
         self.rng = ChaCha8Rng::seed_from_u64(seed);
+    }
+
+    /// The episode stream where it stands: the next `reset(None)` draws from here.
+    pub fn stream(&self) -> &ChaCha8Rng {
+        &self.rng
+    }
+
+    /// Go on with `stream` (one taken from [`Env::stream`]) as the episode stream.
+    pub fn set_stream(&mut self, stream: ChaCha8Rng) {
+        self.rng = stream;
     }
 
     /// Start a given episode.
