@@ -7,7 +7,8 @@ mod app_support;
 use std::time::Instant;
 
 use app_support::{Folders, app, buffer, draw, press, settle, text, write_junk};
-use mario_pca::app::Screen;
+use mario_pca::app::screens::Screen;
+use mario_pca::app::screens::pca::PcaState;
 use mario_pca::app::widgets::loadings::{CELL_WIDTH, NAMES_WIDTH, loading_color};
 use mario_pca::experiment::{ExperimentConfig, Space};
 use mario_pca::learn::demo::{AgentKind, record_agent};
@@ -19,13 +20,11 @@ use ratatui::crossterm::event::KeyCode;
 use ratatui::style::Color;
 
 fn pca_ready(app: &mario_pca::app::App) -> bool {
-    matches!(&app.screen, Screen::Pca(p) if !p.busy())
+    app.shown::<PcaState>().is_some_and(|p| !p.busy())
 }
 
 fn basis(app: &mario_pca::app::App) -> Pca {
-    let Screen::Pca(p) = &app.screen else {
-        panic!("on the PCA screen")
-    };
+    let p = app.shown::<PcaState>().expect("on the PCA screen");
     p.basis().expect("a basis is fitted").clone()
 }
 
@@ -100,14 +99,19 @@ fn pca_fits_the_chosen_demonstrations_shows_a_bad_file_and_saves_the_basis() {
 
     // Leaving remembers the choice, which training then fits on.
     press(&mut app, KeyCode::Esc, t0);
-    assert_eq!(app.pca.demos, [right]);
-    assert_eq!(app.pca.k, 2);
+    assert_eq!(app.ctx.pca.demos, [right]);
+    assert_eq!(app.ctx.pca.k, 2);
     press(&mut app, KeyCode::Char('t'), t0);
-    assert_eq!(app.train.config.pca, app.pca.config());
+    assert_eq!(app.ctx.training.config.pca, app.ctx.pca.config());
     assert!(
-        app.train.config.experiment.spaces.contains(&Space::Pca(2)),
+        app.ctx
+            .training
+            .config
+            .experiment
+            .spaces
+            .contains(&Space::Pca(2)),
         "the k picked joins the spaces to train: {:?}",
-        app.train.config.experiment.spaces
+        app.ctx.training.config.experiment.spaces
     );
 }
 

@@ -10,9 +10,12 @@ use std::time::Instant;
 use app_support::play_for;
 use mario_pca::app::choice::{LevelChoice, PlayChoices};
 use mario_pca::app::input::InputMode;
+use mario_pca::app::screens::menu::MenuState;
+use mario_pca::app::screens::play::PlayState;
+use mario_pca::app::screens::setup::SetupState;
 use mario_pca::app::theme::{colors, palette};
 use mario_pca::app::widgets::world_view::WorldView;
-use mario_pca::app::{App, AppOptions, Screen};
+use mario_pca::app::{App, AppOptions};
 use mario_pca::engine::{Buttons, Mode, Theme, World, WorldConfig, level_text};
 use mario_pca::learn::demo::{self, Demo};
 use ratatui::Terminal;
@@ -86,7 +89,7 @@ fn play_set_up_for_a_generated_level_and_for_a_bad_file() {
     let t0 = Instant::now();
     let mut app = app(None, t0);
     press(&mut app, KeyCode::Enter, t0);
-    assert!(matches!(app.screen, Screen::Setup(_)));
+    assert!(app.screen.is::<SetupState>());
     insta::assert_snapshot!("setup_generated", draw(&app).backend());
     // Up to the level source, switch it to a file and type a path that is not there.
     for _ in 0..5 {
@@ -99,7 +102,7 @@ fn play_set_up_for_a_generated_level_and_for_a_bad_file() {
     }
     press(&mut app, KeyCode::Enter, t0);
     assert!(
-        matches!(app.screen, Screen::Setup(_)),
+        app.screen.is::<SetupState>(),
         "a bad file stays on the screen"
     );
     insta::assert_snapshot!("setup_bad_file", draw(&app).backend());
@@ -113,9 +116,9 @@ fn levels_lists_files_and_presets_with_a_preview() {
     press(&mut app, KeyCode::Home, t0);
     insta::assert_snapshot!(draw(&app).backend());
     press(&mut app, KeyCode::Enter, t0);
-    assert!(matches!(app.screen, Screen::Play(_)));
+    assert!(app.screen.is::<PlayState>());
     assert_eq!(
-        app.choices.level,
+        app.ctx.choices.level,
         LevelChoice::File(PathBuf::from("levels/01-first-steps.txt"))
     );
 }
@@ -137,9 +140,7 @@ fn help_lists_the_play_keys_and_stops_the_clock() {
     assert!(app.help_shown());
     let now = play_for(&mut app, t0, 30);
     insta::assert_snapshot!(draw(&app).backend());
-    let Screen::Play(play) = &app.screen else {
-        panic!("still playing")
-    };
+    let play = app.shown::<PlayState>().expect("still playing");
     assert_eq!(
         play.world().ticks(),
         0,
@@ -158,9 +159,9 @@ fn summary_after_stopping_names_the_saved_demonstration() {
     let now = play_for(&mut app, t0, 24);
     release(&mut app, KeyCode::Right, now);
     press(&mut app, KeyCode::Char('q'), now);
-    let Screen::Play(play) = &app.screen else {
-        panic!("the summary is on the Play screen")
-    };
+    let play = app
+        .shown::<PlayState>()
+        .expect("the summary is on the Play screen");
     let path = play
         .summary()
         .unwrap()
@@ -200,7 +201,7 @@ fn summary_after_stopping_names_the_saved_demonstration() {
     press(&mut app, KeyCode::Char('q'), now);
     assert_eq!(Demo::load(&path).unwrap().episodes.len(), 2);
     press(&mut app, KeyCode::Char('q'), now);
-    assert!(matches!(app.screen, Screen::Menu(_)));
+    assert!(app.screen.is::<MenuState>());
 }
 
 #[test]
@@ -212,9 +213,7 @@ fn a_terminal_too_small_gets_a_message_and_the_game_waits() {
     let mut terminal = Terminal::new(TestBackend::new(30, 10)).unwrap();
     terminal.draw(|f| f.render_widget(&app, f.area())).unwrap();
     insta::assert_snapshot!(terminal.backend());
-    let Screen::Play(play) = &app.screen else {
-        panic!("still playing")
-    };
+    let play = app.shown::<PlayState>().expect("still playing");
     assert_eq!(play.world().ticks(), 0);
 }
 

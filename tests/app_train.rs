@@ -7,7 +7,8 @@ mod app_support;
 use std::time::{Duration, Instant};
 
 use app_support::{Folders, app, draw, press, settle, text, type_keys};
-use mario_pca::app::Screen;
+use mario_pca::app::screens::train::TrainScreen;
+use mario_pca::app::screens::watch::WatchState;
 use mario_pca::experiment::{ExperimentConfig, Space};
 use mario_pca::learn::agent::Agent;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
@@ -40,14 +41,14 @@ fn a_session_set_up_in_the_form_trains_to_its_end_and_saves_its_agents() {
     let t0 = Instant::now();
     let mut app = app(&folders.options(quick(1000)), t0);
     press(&mut app, KeyCode::Char('t'), t0);
-    assert!(matches!(app.screen, Screen::Train));
+    assert!(app.screen.is::<TrainScreen>());
     // To the spaces: add k = 3 and take it out again; episodes typed as 30.
     for _ in 0..4 {
         press(&mut app, KeyCode::Up, t0);
     }
     type_keys(&mut app, "3", t0);
     assert_eq!(
-        app.train.config.experiment.spaces,
+        app.ctx.training.config.experiment.spaces,
         [Space::Pca(2), Space::Pca(3), Space::Full]
     );
     insta::assert_snapshot!("train_form", draw(&app).backend());
@@ -59,10 +60,10 @@ fn a_session_set_up_in_the_form_trains_to_its_end_and_saves_its_agents() {
     }
     type_keys(&mut app, "30", t0);
     press(&mut app, KeyCode::Enter, t0);
-    assert!(app.train.active());
+    assert!(app.ctx.training.active());
     // Ten seconds of app time later, whenever the workers are done.
     let t1 = t0 + Duration::from_secs(10);
-    settle(&mut app, t1, |a| !a.train.active());
+    settle(&mut app, t1, |a| !a.ctx.training.active());
     assert_eq!(
         saved_names(&folders),
         [
@@ -82,7 +83,7 @@ fn a_session_set_up_in_the_form_trains_to_its_end_and_saves_its_agents() {
     insta::assert_snapshot!("train_finished", screen);
     // W: the saved agents, in the Watch screen.
     press(&mut app, KeyCode::Char('w'), t1);
-    assert!(matches!(app.screen, Screen::Watch(_)));
+    assert!(app.screen.is::<WatchState>());
 }
 
 #[test]
@@ -92,8 +93,8 @@ fn pause_resume_and_stop_from_the_keys_and_training_goes_on_behind_the_menu() {
     let mut options = folders.options(quick(1_000_000));
     options.start_training = true;
     let mut app = app(&options, t0);
-    assert!(matches!(app.screen, Screen::Train) && app.train.active());
-    let done = |a: &mario_pca::app::App| a.train.run.as_ref().unwrap().stats.done();
+    assert!(app.screen.is::<TrainScreen>() && app.ctx.training.active());
+    let done = |a: &mario_pca::app::App| a.ctx.training.run.as_ref().unwrap().stats.done();
     settle(&mut app, t0, |a| done(a) >= 4);
     press(&mut app, KeyCode::Char('p'), t0);
     assert!(text(&app).contains("PAUSED"), "{}", text(&app));
@@ -106,7 +107,7 @@ fn pause_resume_and_stop_from_the_keys_and_training_goes_on_behind_the_menu() {
     let before = done(&app);
     settle(&mut app, t0, |a| done(a) >= before + 4);
     press(&mut app, KeyCode::Char('s'), t0);
-    settle(&mut app, t0, |a| !a.train.active());
+    settle(&mut app, t0, |a| !a.ctx.training.active());
     let names = saved_names(&folders);
     assert_eq!(names.len(), 4, "{names:?}");
     let total: usize = names
@@ -133,11 +134,11 @@ fn quitting_mid_session_stops_the_workers_and_saves_their_agents() {
     options.start_training = true;
     let mut app = app(&options, t0);
     settle(&mut app, t0, |a| {
-        a.train.run.as_ref().unwrap().stats.done() >= 2
+        a.ctx.training.run.as_ref().unwrap().stats.done() >= 2
     });
     app.on_key(KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL), t0);
     assert!(app.quitting());
-    let run = app.train.run.as_ref().unwrap();
+    let run = app.ctx.training.run.as_ref().unwrap();
     assert!(run.session.ended(), "the workers have stopped");
     assert_eq!(app.farewell().len(), 4, "{:?}", app.farewell());
     assert!(app.farewell().iter().all(|l| l.starts_with("saved ")));
@@ -162,6 +163,6 @@ fn a_session_that_cannot_start_says_why_in_the_form() {
     press(&mut app, KeyCode::Down, t0);
     press(&mut app, KeyCode::Backspace, t0);
     press(&mut app, KeyCode::Enter, t0);
-    assert!(!app.train.active());
+    assert!(!app.ctx.training.active());
     assert!(text(&app).contains("experiment.trials"), "{}", text(&app));
 }

@@ -8,10 +8,13 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant, UNIX_EPOCH};
 
 use app_support::{Folders, app, buffer, draw, play_for, press, settle, text, write_junk};
+use mario_pca::app::App;
 use mario_pca::app::choice::PlayChoices;
+use mario_pca::app::screens::Screen;
+use mario_pca::app::screens::setup::SetupState;
+use mario_pca::app::screens::watch::WatchState;
 use mario_pca::app::widgets::agent_view;
 use mario_pca::app::widgets::q_values::{CHOSEN, OTHER};
-use mario_pca::app::{App, Screen};
 use mario_pca::experiment::live::{LiveSession, save_agents};
 use mario_pca::experiment::{ExperimentConfig, Space};
 use ratatui::crossterm::event::KeyCode;
@@ -42,7 +45,7 @@ fn touch(path: &PathBuf) {
 }
 
 fn watch_ready(app: &App) -> bool {
-    matches!(&app.screen, Screen::Watch(w) if !w.busy())
+    app.shown::<WatchState>().is_some_and(|w| !w.busy())
 }
 
 /// The tick and Mario's x, as the HUD shows them.
@@ -81,12 +84,10 @@ fn watch_an_agent_step_and_rewind_it_and_see_its_episode_summary() {
 
     // The broken file is first; it cannot be watched.
     press(&mut app, KeyCode::Enter, t0);
-    assert!(matches!(app.screen, Screen::Watch(_)));
+    assert!(app.screen.is::<WatchState>());
     press(&mut app, KeyCode::Down, t0);
     press(&mut app, KeyCode::Enter, t0);
-    let Screen::Setup(setup) = &app.screen else {
-        panic!("a level is chosen first")
-    };
+    let setup = app.shown::<SetupState>().expect("a level is chosen first");
     assert_eq!(setup.watch.as_ref(), Some(&agent));
     press(&mut app, KeyCode::Enter, t0);
     settle(&mut app, t0, watch_ready);

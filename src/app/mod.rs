@@ -1,13 +1,15 @@
-//! The terminal app: one `App` model holding the screen in view (one state struct per
-//! screen), a synchronous loop that reads keys, plays due ticks and draws.
+//! The terminal app: one `App` holding the screen in view (a [`screens::Screen`]) and
+//! the [`context::Context`] that outlives screens, and a synchronous loop that reads
+//! keys, plays due ticks and draws.
 //!
-//! Screens ask for changes through [`screens::Action`]; the app owns what outlives a
-//! screen: the remembered choices, the input mode, the terminal size, the key list.
+//! Screens ask for changes through [`screens::Request`]; the app owns the key list,
+//! the terminal size and quitting.
 
 pub mod agent_files;
 pub mod background;
 pub mod choice;
 pub mod clock;
+pub mod context;
 pub mod demo_file;
 pub mod demo_sources;
 pub mod greedy_run;
@@ -16,6 +18,7 @@ pub mod screens;
 pub mod terminal;
 pub mod theme;
 pub mod train_stats;
+pub mod training;
 pub mod widgets;
 
 use std::io;
@@ -32,19 +35,16 @@ use ratatui::text::Line;
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
 use choice::PlayChoices;
+use context::Context;
 use input::InputMode;
-use screens::Action;
 use screens::help::{self, Help};
-use screens::levels::{self, LevelsState};
-use screens::menu::{self, MenuState};
-use screens::pca::{self, PcaChoices, PcaState};
-use screens::play::{self, PlayState};
-use screens::setup::{self, SetupState};
-use screens::train::{self, TrainState};
-use screens::watch::{self, WatchState};
+use screens::menu::MenuState;
+use screens::pca::{self, PcaChoices};
+use screens::{Request, Screen};
 use terminal::{InputChoice, Session};
 use theme::THEME;
-use widgets::key_hints::{Hint, KeyHints};
+use training::Training;
+use widgets::key_hints::KeyHints;
 
 use crate::experiment::ExperimentConfig;
 use crate::experiment::live::cores;
@@ -80,8 +80,8 @@ impl Default for AppOptions {
             play: None,
             demos_dir: PathBuf::from(demo_file::DEMOS_DIR),
             pca_dir: PathBuf::from(pca::PCA_DIR),
-            agents_dir: PathBuf::from(train::AGENTS_DIR),
-            training: train::default_session(),
+            agents_dir: PathBuf::from(training::AGENTS_DIR),
+            training: training::default_session(),
             start_training: false,
             threads: cores(),
             watch: None,
@@ -89,71 +89,9 @@ impl Default for AppOptions {
     }
 }
 
-/// The screen in view, each with its own state.
-pub enum Screen {
-    Menu(MenuState),
-    Setup(SetupState),
-    Levels(LevelsState),
-    Play(Box<PlayState>),
-    Pca(Box<PcaState>),
-    /// The app keeps the Train screen's state, which trains on behind other screens.
-    Train,
-    Watch(Box<WatchState>),
-}
-
-impl Screen {
-    fn name(&self) -> &'static str {
-        match self {
-            Screen::Menu(_) => "menu",
-            Screen::Setup(_) => "play set-up",
-            Screen::Levels(_) => "levels",
-            Screen::Play(_) => "play",
-            Screen::Pca(_) => "PCA",
-            Screen::Train => "train",
-            Screen::Watch(_) => "watch",
-        }
-    }
-
-    fn keys(&self) -> &'static [Hint] {
-        match self {
-            Screen::Menu(_) => menu::KEYS,
-            Screen::Setup(_) => setup::KEYS,
-            Screen::Levels(_) => levels::KEYS,
-            Screen::Play(_) => play::KEYS,
-            Screen::Pca(_) => pca::KEYS,
-            Screen::Train => train::KEYS,
-            Screen::Watch(_) => watch::KEYS,
-        }
-    }
-
-    fn min_size(&self) -> (u16, u16) {
-        match self {
-            Screen::Menu(_) => menu::MIN_SIZE,
-            Screen::Setup(_) => setup::MIN_SIZE,
-            Screen::Levels(_) => levels::MIN_SIZE,
-            Screen::Play(_) => play::MIN_SIZE,
-            Screen::Pca(_) => pca::MIN_SIZE,
-            Screen::Train => train::MIN_SIZE,
-            Screen::Watch(_) => watch::MIN_SIZE,
-        }
-    }
-}
-
 pub struct App {
-    pub screen: Screen,
-    /// The last choices made, offered again by the next play.
-    pub choices: PlayChoices,
-    /// The demonstrations and scaling PCA is fitted on, and the k picked.
-    pub pca: PcaChoices,
-    /// The Train screen, kept while others are shown.
-    pub train: TrainState,
-    /// The level and mode agents were last watched on.
-    pub watch_choices: PlayChoices,
-    input: InputMode,
-    levels_dir: PathBuf,
-    demos_dir: PathBuf,
-    pca_dir: PathBuf,
-    agents_dir: PathBuf,
+    pub screen: Box<dyn Screen>,
+    pub ctx: Context,
     help: bool,
     quit: bool,
     size: (u16, u16),
@@ -170,45 +108,45 @@ const FRAME: Duration = Duration::from_millis(33);
 impl App {
     pub fn new(options: &AppOptions, input: InputMode, now: Instant) -> App {
         let choices = options.play.clone().unwrap_or_default();
-        let pca = PcaChoices::from_config(&options.training.pca);
         let mut app = App {
-            screen: Screen::Menu(MenuState::new(choices.clone())),
-            choices: choices.clone(),
-            pca,
-            train: TrainState::new(
-                options.training.clone(),
-                &options.agents_dir,
-                options.threads,
-            ),
-            watch_choices: options
-                .watch
-                .as_ref()
-                .map_or_else(PlayChoices::default, |(_, c)| c.clone()),
-            input,
-            levels_dir: options.levels_dir.clone(),
-            demos_dir: options.demos_dir.clone(),
-            pca_dir: options.pca_dir.clone(),
-            agents_dir: options.agents_dir.clone(),
+            screen: Box::new(MenuState::new()),
+            ctx: Context {
+                choices: choices.clone(),
+                pca: PcaChoices::from_config(&options.training.pca),
+                training: Training::new(
+                    options.training.clone(),
+                    &options.agents_dir,
+                    options.threads,
+                ),
+                watch_choices: options
+                    .watch
+                    .as_ref()
+                    .map_or_else(PlayChoices::default, |(_, c)| c.clone()),
+                input,
+                levels_dir: options.levels_dir.clone(),
+                demos_dir: options.demos_dir.clone(),
+                pca_dir: options.pca_dir.clone(),
+                agents_dir: options.agents_dir.clone(),
+            },
             help: false,
             quit: false,
             size: (80, 24),
             farewell: Vec::new(),
         };
         if options.play.is_some() {
-            app.apply(Action::Play(choices), now);
+            app.apply(screens::play::open(choices), now);
         } else if let Some((agent, choices)) = &options.watch {
-            app.apply(
-                Action::Watch {
-                    agent: agent.clone(),
-                    choices: choices.clone(),
-                },
-                now,
-            );
+            app.apply(screens::watch::open(agent.clone(), choices.clone()), now);
         } else if options.start_training {
-            app.apply(Action::OpenTrain, now);
-            app.train.start(now);
+            app.apply(screens::train::open(), now);
+            app.apply(Request::StartTraining, now);
         }
         app
+    }
+
+    /// The screen in view as its own type, if it is one.
+    pub fn shown<T: Screen>(&self) -> Option<&T> {
+        self.screen.downcast_ref()
     }
 
     /// What to print once the terminal is restored.
@@ -231,7 +169,7 @@ impl App {
 
     /// Whether the screen fits in `width`×`height`, with the key-hint bar.
     fn fits(&self, (width, height): (u16, u16)) -> bool {
-        let (w, h) = self.screen.min_size();
+        let (w, h) = self.screen.about().min_size;
         width >= w && height > h
     }
 
@@ -248,7 +186,7 @@ impl App {
         // In raw mode Ctrl-C is a key like any other.
         if press && key.modifiers.contains(KeyModifiers::CONTROL) && key.code == KeyCode::Char('c')
         {
-            self.apply(Action::Quit, now);
+            self.apply(Request::Quit, now);
             return;
         }
         if self.help {
@@ -262,149 +200,58 @@ impl App {
             }
             return;
         }
-        let typing = matches!(&self.screen, Screen::Setup(s) if s.typing());
-        if press && key.code == KeyCode::Char('?') && !typing {
+        if press && key.code == KeyCode::Char('?') && !self.screen.typing() {
             self.help = true;
             return;
         }
-        let action = match &mut self.screen {
-            // Play takes releases and repeats too: they drive the held-key tracker.
-            Screen::Play(p) => p.on_key(key, now),
-            _ if key.kind == KeyEventKind::Release => Action::None,
-            Screen::Menu(m) => m.on_key(key),
-            Screen::Setup(s) => s.on_key(key),
-            Screen::Levels(l) => l.on_key(key),
-            Screen::Pca(p) => p.on_key(key),
-            Screen::Train => self.train.on_key(key, now),
-            Screen::Watch(w) => w.on_key(key, now),
-        };
-        self.apply(action, now);
+        if !press && !self.screen.takes_releases() {
+            return;
+        }
+        let request = self.screen.on_key(key, &mut self.ctx, now);
+        self.apply(request, now);
     }
 
-    fn apply(&mut self, action: Action, now: Instant) {
-        if action != Action::None {
-            self.leave();
-        }
-        match action {
-            Action::None => {}
-            Action::Quit => {
-                self.farewell = self.train.shutdown();
+    fn apply(&mut self, request: Request, now: Instant) {
+        let next = match request {
+            Request::None => return,
+            Request::StartTraining => {
+                self.ctx.training.start(now);
+                return;
+            }
+            Request::Quit => {
+                self.screen.leave(&mut self.ctx);
+                self.farewell = self.ctx.training.shutdown();
                 self.quit = true;
+                return;
             }
-            Action::Back => self.screen = Screen::Menu(self.menu()),
-            Action::OpenLevels => {
-                self.screen =
-                    Screen::Levels(LevelsState::new(&self.levels_dir, self.choices.clone()))
+            Request::Back => {
+                Box::new(|_: &mut Context, _| -> Box<dyn Screen> { Box::new(MenuState::new()) })
             }
-            Action::OpenSetup(choices) => self.screen = Screen::Setup(SetupState::new(choices)),
-            Action::Play(choices) => {
-                self.choices = choices.clone();
-                match PlayState::new(choices.clone(), self.input, &self.demos_dir, now) {
-                    Ok(play) => self.screen = Screen::Play(Box::new(play)),
-                    Err(e) => {
-                        let mut setup = SetupState::new(choices);
-                        setup.error = Some(e);
-                        self.screen = Screen::Setup(setup);
-                    }
-                }
-            }
-            Action::OpenPca => {
-                self.screen = Screen::Pca(Box::new(PcaState::new(
-                    &self.demos_dir,
-                    &self.pca_dir,
-                    self.pca.clone(),
-                )))
-            }
-            Action::OpenTrain => {
-                if !self.train.active() {
-                    self.train.use_pca(&self.pca);
-                }
-                self.screen = Screen::Train;
-            }
-            Action::OpenWatch => {
-                self.screen = Screen::Watch(Box::new(WatchState::new(&self.agents_dir)))
-            }
-            Action::ChooseWatchLevel(agent) => {
-                self.screen =
-                    Screen::Setup(SetupState::for_watch(self.watch_choices.clone(), agent))
-            }
-            Action::Watch { agent, choices } => {
-                self.watch_choices = choices.clone();
-                self.screen = Screen::Watch(Box::new(WatchState::watching(
-                    &self.agents_dir,
-                    agent,
-                    choices,
-                    now,
-                )));
-            }
-        }
-    }
-
-    /// The menu, with how the training behind it is going.
-    fn menu(&self) -> MenuState {
-        MenuState {
-            training: self.train.status(),
-            ..MenuState::new(self.choices.clone())
-        }
-    }
-
-    /// Before another screen replaces this one: end the episode in play, if any, and
-    /// remember the choices this screen ends with.
-    fn leave(&mut self) {
-        match &mut self.screen {
-            Screen::Play(p) => {
-                p.stop();
-                self.choices = p.choices.clone();
-            }
-            Screen::Pca(p) => self.pca = p.choices.clone(),
-            _ => {}
-        }
+            Request::Open(opener) => opener,
+        };
+        self.screen.leave(&mut self.ctx);
+        self.screen = next(&mut self.ctx, now);
     }
 
     /// Take what the background has done (training, files) and play the ticks that are
     /// due, unless the game cannot be seen.
     pub fn update(&mut self, now: Instant) {
         let visible = !self.help && self.fits(self.size);
-        self.train.update(now);
-        match &mut self.screen {
-            Screen::Play(p) if visible => p.advance(now),
-            Screen::Play(p) => p.hold_clock(now),
-            Screen::Watch(w) if visible => w.update(now),
-            Screen::Watch(w) => w.hold_clock(now),
-            Screen::Pca(p) => p.update(),
-            Screen::Menu(m) => m.training = self.train.status(),
-            _ => {}
-        }
+        self.ctx.training.update(now);
+        self.screen.advance(&mut self.ctx, now, visible);
     }
 
     /// How long the loop may wait for a key: until the next tick in play, a frame
     /// while work goes on in the background, else a while.
     pub fn timeout(&self, now: Instant) -> Duration {
-        let ticking = match &self.screen {
-            Screen::Play(p) if !self.help => p.timeout(now),
-            Screen::Watch(w) if !self.help => w.timeout(now),
-            _ => None,
+        let ticking = if self.help {
+            None
+        } else {
+            self.screen.timeout(now)
         };
-        let background = self.train.active()
-            || match &self.screen {
-                Screen::Pca(p) => p.busy(),
-                Screen::Watch(w) => w.busy(),
-                _ => false,
-            };
+        let background = self.ctx.training.active() || self.screen.busy();
         let idle = if background { FRAME } else { IDLE };
         ticking.map_or(idle, |t| t.min(idle))
-    }
-
-    fn hints(&self) -> &'static [Hint] {
-        match &self.screen {
-            Screen::Menu(_) => menu::HINTS,
-            Screen::Setup(s) => s.hints(),
-            Screen::Levels(_) => levels::HINTS,
-            Screen::Play(p) => p.hints(),
-            Screen::Pca(_) => pca::HINTS,
-            Screen::Train => self.train.hints(),
-            Screen::Watch(w) => w.hints(),
-        }
     }
 
     /// Run until the player quits.
@@ -438,7 +285,7 @@ pub fn run(options: &AppOptions) -> anyhow::Result<()> {
     let result = app.run(&mut session.terminal);
     if result.is_err() {
         // The workers stop with the app; save what they trained first.
-        app.farewell = app.train.shutdown();
+        app.farewell = app.ctx.training.shutdown();
     }
     drop(session);
     for line in app.farewell() {
@@ -455,11 +302,12 @@ impl Widget for &App {
             Constraint::Length(1),
         ]));
         if !self.fits((area.width, area.height)) {
-            let (w, h) = self.screen.min_size();
+            let (w, h) = self.screen.about().min_size;
             // Play and Watch hold their clocks; training goes on.
-            let waits = match self.screen {
-                Screen::Play(_) | Screen::Watch(_) => " (the game waits)",
-                _ => "",
+            let waits = if self.screen.holds_game() {
+                " (the game waits)"
+            } else {
+                ""
             };
             Paragraph::new(vec![
                 Line::styled("The terminal is too small for this screen.", THEME.error),
@@ -478,24 +326,16 @@ impl Widget for &App {
             KeyHints(&[("Ctrl-C", "quit")]).render(bar, buf);
             return;
         }
-        match &self.screen {
-            Screen::Menu(s) => s.render(body, buf),
-            Screen::Setup(s) => s.render(body, buf),
-            Screen::Levels(s) => s.render(body, buf),
-            Screen::Play(s) => s.as_ref().render(body, buf),
-            Screen::Pca(s) => s.as_ref().render(body, buf),
-            Screen::Train => self.train.render(body, buf),
-            Screen::Watch(s) => s.as_ref().render(body, buf),
-        }
+        self.screen.draw(&self.ctx, body, buf);
         if self.help {
             Help {
-                screen: self.screen.name(),
-                keys: self.screen.keys(),
+                screen: self.screen.about().name,
+                keys: self.screen.about().keys,
             }
             .render(body, buf);
             KeyHints(help::HINTS).render(bar, buf);
         } else {
-            KeyHints(self.hints()).render(bar, buf);
+            KeyHints(self.screen.hints(&self.ctx)).render(bar, buf);
         }
     }
 }

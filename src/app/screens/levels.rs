@@ -2,6 +2,7 @@
 //! preview of the one selected, or why it does not load.
 
 use std::path::Path;
+use std::time::Instant;
 
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
@@ -9,8 +10,9 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, List, ListState, Paragraph, StatefulWidget, Widget, Wrap};
 
-use super::Action;
+use super::{About, Request, Screen, play, setup};
 use crate::app::choice::{LevelChoice, PlayChoices, level_files, presets};
+use crate::app::context::Context;
 use crate::app::theme::THEME;
 use crate::app::widgets::key_hints::Hint;
 use crate::app::widgets::minimap::Minimap;
@@ -40,7 +42,18 @@ pub const KEYS: &[Hint] = &[
     ("Esc Q", "back to the menu"),
 ];
 
+const ABOUT: About = About {
+    name: "levels",
+    min_size: MIN_SIZE,
+    keys: KEYS,
+};
+
 pub const MIN_SIZE: (u16, u16) = (60, 16);
+
+/// Open the list on the remembered level.
+pub fn open() -> Request {
+    Request::open(|ctx, _| Box::new(LevelsState::new(&ctx.levels_dir, ctx.choices.clone())))
+}
 
 impl LevelsState {
     /// List the files of `dir` (read now; it is small) and the presets.
@@ -75,7 +88,7 @@ impl LevelsState {
         }
     }
 
-    pub fn on_key(&mut self, key: KeyEvent) -> Action {
+    fn on_list_key(&mut self, key: KeyEvent) -> Request {
         let n = self.entries.len();
         let before = self.selected;
         match key.code {
@@ -83,15 +96,33 @@ impl LevelsState {
             KeyCode::Down | KeyCode::Char('j') => self.selected = (self.selected + 1) % n,
             KeyCode::Home => self.selected = 0,
             KeyCode::End => self.selected = n - 1,
-            KeyCode::Enter if self.preview.is_ok() => return Action::Play(self.picked()),
-            KeyCode::Char('e') => return Action::OpenSetup(self.picked()),
-            KeyCode::Esc | KeyCode::Char('q') => return Action::Back,
+            KeyCode::Enter if self.preview.is_ok() => return play::open(self.picked()),
+            KeyCode::Char('e') => return setup::open(self.picked()),
+            KeyCode::Esc | KeyCode::Char('q') => return Request::Back,
             _ => {}
         }
         if self.selected != before {
             self.load_preview();
         }
-        Action::None
+        Request::None
+    }
+}
+
+impl Screen for LevelsState {
+    fn about(&self) -> &'static About {
+        &ABOUT
+    }
+
+    fn hints(&self, _: &Context) -> &'static [Hint] {
+        HINTS
+    }
+
+    fn draw(&self, _: &Context, area: Rect, buf: &mut Buffer) {
+        self.render(area, buf);
+    }
+
+    fn on_key(&mut self, key: KeyEvent, _: &mut Context, _: Instant) -> Request {
+        self.on_list_key(key)
     }
 }
 

@@ -1,13 +1,15 @@
 //! The menu: where every screen is reached from.
 
+use std::time::Instant;
+
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget};
 
-use super::Action;
-use crate::app::choice::PlayChoices;
+use super::{About, Request, Screen, levels, pca, setup, train, watch};
+use crate::app::context::Context;
 use crate::app::theme::THEME;
 use crate::app::widgets::key_hints::Hint;
 
@@ -55,13 +57,9 @@ impl Entry {
     }
 }
 
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct MenuState {
     pub selected: usize,
-    /// The app's remembered choices, shown as what Play starts from.
-    pub choices: PlayChoices,
-    /// How the training behind the menu is going, if one is.
-    pub training: Option<String>,
 }
 
 pub const HINTS: &[Hint] = &[
@@ -78,48 +76,63 @@ pub const KEYS: &[Hint] = &[
     ("Q Esc", "quit"),
 ];
 
+const ABOUT: About = About {
+    name: "menu",
+    min_size: MIN_SIZE,
+    keys: KEYS,
+};
+
 pub const MIN_SIZE: (u16, u16) = (56, 20);
 
 impl MenuState {
-    pub fn new(choices: PlayChoices) -> MenuState {
-        MenuState {
-            selected: 0,
-            choices,
-            training: None,
-        }
+    pub fn new() -> MenuState {
+        MenuState { selected: 0 }
     }
 
-    pub fn on_key(&mut self, key: KeyEvent) -> Action {
+    fn on_menu_key(&mut self, key: KeyEvent, ctx: &Context) -> Request {
         let n = Entry::ALL.len();
         match key.code {
             KeyCode::Up | KeyCode::Char('k') => self.selected = (self.selected + n - 1) % n,
             KeyCode::Down | KeyCode::Char('j') => self.selected = (self.selected + 1) % n,
-            KeyCode::Enter => return self.open(Entry::ALL[self.selected]),
-            KeyCode::Char('p') => return self.open(Entry::Play),
-            KeyCode::Char('c') => return self.open(Entry::Pca),
-            KeyCode::Char('t') => return self.open(Entry::Train),
-            KeyCode::Char('w') => return self.open(Entry::Watch),
-            KeyCode::Char('l') => return self.open(Entry::Levels),
-            KeyCode::Char('q') | KeyCode::Esc => return Action::Quit,
+            KeyCode::Enter => return open(Entry::ALL[self.selected], ctx),
+            KeyCode::Char('p') => return open(Entry::Play, ctx),
+            KeyCode::Char('c') => return open(Entry::Pca, ctx),
+            KeyCode::Char('t') => return open(Entry::Train, ctx),
+            KeyCode::Char('w') => return open(Entry::Watch, ctx),
+            KeyCode::Char('l') => return open(Entry::Levels, ctx),
+            KeyCode::Char('q') | KeyCode::Esc => return Request::Quit,
             _ => {}
         }
-        Action::None
-    }
-
-    fn open(&self, entry: Entry) -> Action {
-        match entry {
-            Entry::Play => Action::OpenSetup(self.choices.clone()),
-            Entry::Pca => Action::OpenPca,
-            Entry::Train => Action::OpenTrain,
-            Entry::Watch => Action::OpenWatch,
-            Entry::Levels => Action::OpenLevels,
-            Entry::Quit => Action::Quit,
-        }
+        Request::None
     }
 }
 
-impl Widget for &MenuState {
-    fn render(self, area: Rect, buf: &mut Buffer) {
+/// The screen an entry opens.
+fn open(entry: Entry, ctx: &Context) -> Request {
+    match entry {
+        Entry::Play => setup::open(ctx.choices.clone()),
+        Entry::Pca => pca::open(),
+        Entry::Train => train::open(),
+        Entry::Watch => watch::open_list(),
+        Entry::Levels => levels::open(),
+        Entry::Quit => Request::Quit,
+    }
+}
+
+impl Screen for MenuState {
+    fn about(&self) -> &'static About {
+        &ABOUT
+    }
+
+    fn hints(&self, _: &Context) -> &'static [Hint] {
+        HINTS
+    }
+
+    fn on_key(&mut self, key: KeyEvent, ctx: &mut Context, _: Instant) -> Request {
+        self.on_menu_key(key, ctx)
+    }
+
+    fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
         let [_, title, _, entries, _, last] = area.layout(&Layout::vertical([
             Constraint::Fill(1),
             Constraint::Length(3),
@@ -150,11 +163,11 @@ impl Widget for &MenuState {
         Paragraph::new(lines).render(entries, buf);
         let mut lines = vec![Line::from(vec![
             Span::styled("next play: ", THEME.dim),
-            Span::styled(self.choices.level.label(), THEME.text),
-            Span::styled(format!(", {} Mario", self.choices.mode.name()), THEME.text),
+            Span::styled(ctx.choices.level.label(), THEME.text),
+            Span::styled(format!(", {} Mario", ctx.choices.mode.name()), THEME.text),
         ])];
-        if let Some(training) = &self.training {
-            lines.push(Line::styled(training.as_str(), THEME.good));
+        if let Some(training) = ctx.training.status() {
+            lines.push(Line::styled(training, THEME.good));
         }
         Paragraph::new(lines).centered().render(last, buf);
     }

@@ -7,7 +7,7 @@
 //! training uses: its `[pca]` section (the built-in set or files, and the scaling).
 
 use std::path::{Path, PathBuf};
-use std::time::SystemTime;
+use std::time::{Instant, SystemTime};
 
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
@@ -15,9 +15,10 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, List, ListItem, ListState, Paragraph, StatefulWidget, Widget, Wrap};
 
-use super::Action;
+use super::{About, Request, Screen, train};
 use crate::app::background::Background;
 use crate::app::choice::files_in;
+use crate::app::context::Context;
 use crate::app::demo_file::utc_stamp;
 use crate::app::demo_sources::{DemoSource, LoadedDemos, combine};
 use crate::app::theme::THEME;
@@ -143,7 +144,18 @@ pub const KEYS: &[Hint] = &[
     ("Esc Q", "back to the menu"),
 ];
 
+const ABOUT: About = About {
+    name: "PCA",
+    min_size: MIN_SIZE,
+    keys: KEYS,
+};
+
 pub const MIN_SIZE: (u16, u16) = (28 + 2 + NAMES_WIDTH + 9 * CELL_WIDTH, 28);
+
+/// Open the screen on the remembered choices.
+pub fn open() -> Request {
+    Request::open(|ctx, _| Box::new(PcaState::new(&ctx.demos_dir, &ctx.pca_dir, ctx.pca.clone())))
+}
 
 impl PcaState {
     /// List the built-in set and the files of `demos_dir` (and any chosen file outside
@@ -185,7 +197,7 @@ impl PcaState {
     }
 
     /// Take the sets loaded and the save finished since the last frame.
-    pub fn update(&mut self) {
+    fn take_arrived(&mut self) {
         let mut changed = false;
         for (i, loaded) in self.loading.arrived() {
             self.entries[i].loaded = Some(loaded);
@@ -201,7 +213,7 @@ impl PcaState {
     }
 
     /// Whether files are still being read or written.
-    pub fn busy(&self) -> bool {
+    fn loading(&self) -> bool {
         self.saving.is_some() || self.entries.iter().any(|e| e.loaded.is_none())
     }
 
@@ -272,7 +284,7 @@ impl PcaState {
         }));
     }
 
-    pub fn on_key(&mut self, key: KeyEvent) -> Action {
+    fn on_screen_key(&mut self, key: KeyEvent) -> Request {
         let n = self.entries.len();
         match key.code {
             KeyCode::Up | KeyCode::Char('k') => self.cursor = (self.cursor + n - 1) % n,
@@ -291,11 +303,41 @@ impl PcaState {
                 self.refit();
             }
             KeyCode::Char('w') => self.save(),
-            KeyCode::Enter => return Action::OpenTrain,
-            KeyCode::Esc | KeyCode::Char('q') => return Action::Back,
+            KeyCode::Enter => return train::open(),
+            KeyCode::Esc | KeyCode::Char('q') => return Request::Back,
             _ => {}
         }
-        Action::None
+        Request::None
+    }
+}
+
+impl Screen for PcaState {
+    fn about(&self) -> &'static About {
+        &ABOUT
+    }
+
+    fn hints(&self, _: &Context) -> &'static [Hint] {
+        HINTS
+    }
+
+    fn draw(&self, _: &Context, area: Rect, buf: &mut Buffer) {
+        self.render(area, buf);
+    }
+
+    fn on_key(&mut self, key: KeyEvent, _: &mut Context, _: Instant) -> Request {
+        self.on_screen_key(key)
+    }
+
+    fn advance(&mut self, _: &mut Context, _: Instant, _: bool) {
+        self.take_arrived();
+    }
+
+    fn busy(&self) -> bool {
+        self.loading()
+    }
+
+    fn leave(&mut self, ctx: &mut Context) {
+        ctx.pca = self.choices.clone();
     }
 }
 

@@ -9,9 +9,11 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Widget;
 
-use super::Action;
+use super::setup::SetupState;
+use super::{About, Request, Screen};
 use crate::app::choice::PlayChoices;
 use crate::app::clock::{SPEEDS, TickClock};
+use crate::app::context::Context;
 use crate::app::demo_file::demo_path;
 use crate::app::input::{HeldKeys, InputMode};
 use crate::app::theme::THEME;
@@ -106,7 +108,29 @@ pub const KEYS: &[Hint] = &[
 ];
 
 /// Smallest area the screen draws in.
+const ABOUT: About = About {
+    name: "play",
+    min_size: MIN_SIZE,
+    keys: KEYS,
+};
+
 pub const MIN_SIZE: (u16, u16) = (40, 12);
+
+/// Play the level of `choices` (remembered for the next play), or, if it does not
+/// load, set it up again with the reason.
+pub fn open(choices: PlayChoices) -> Request {
+    Request::open(move |ctx, now| {
+        ctx.choices = choices.clone();
+        match PlayState::new(choices.clone(), ctx.input, &ctx.demos_dir, now) {
+            Ok(play) => Box::new(play),
+            Err(e) => {
+                let mut setup = SetupState::new(choices);
+                setup.error = Some(e);
+                Box::new(setup)
+            }
+        }
+    })
+}
 
 impl PlayState {
     /// Load the chosen level and start; the error says why a level does not load.
@@ -156,7 +180,7 @@ impl PlayState {
         !self.paused && self.summary.is_none()
     }
 
-    pub fn hints(&self) -> &'static [Hint] {
+    fn bar_hints(&self) -> &'static [Hint] {
         if self.summary.is_some() {
             SUMMARY_HINTS
         } else {
@@ -165,12 +189,12 @@ impl PlayState {
     }
 
     /// How long the loop may sleep before this screen needs it again.
-    pub fn timeout(&self, now: Instant) -> Option<Duration> {
+    fn until_tick(&self, now: Instant) -> Option<Duration> {
         self.running().then(|| self.clock.until_next(now))
     }
 
     /// Play the ticks that are due.
-    pub fn advance(&mut self, now: Instant) {
+    fn play_due(&mut self, now: Instant) {
         if !self.running() {
             return;
         }
@@ -183,7 +207,7 @@ impl PlayState {
     }
 
     /// Time stood still (help shown, terminal too small): no ticks are owed for it.
-    pub fn hold_clock(&mut self, now: Instant) {
+    fn hold_clock(&mut self, now: Instant) {
         self.clock.restart(now);
         self.keys.release_all();
     }
@@ -262,22 +286,22 @@ impl PlayState {
         self.clock.set_speed(SPEEDS[self.choices.speed], now);
     }
 
-    pub fn on_key(&mut self, key: KeyEvent, now: Instant) -> Action {
+    fn on_play_key(&mut self, key: KeyEvent, now: Instant) -> Request {
         if self.summary.is_some() {
             if key.kind != KeyEventKind::Press {
-                return Action::None;
+                return Request::None;
             }
             return match key.code {
                 KeyCode::Enter | KeyCode::Char('r') | KeyCode::Char('R') => {
                     self.restart(now);
-                    Action::None
+                    Request::None
                 }
-                KeyCode::Char('q') | KeyCode::Char('Q') | KeyCode::Esc => Action::Back,
-                _ => Action::None,
+                KeyCode::Char('q') | KeyCode::Char('Q') | KeyCode::Esc => Request::Back,
+                _ => Request::None,
             };
         }
         if self.keys.key(key.code, key.kind, now) || key.kind != KeyEventKind::Press {
-            return Action::None;
+            return Request::None;
         }
         match key.code {
             KeyCode::Char('p') | KeyCode::Char('P') => {
@@ -298,7 +322,51 @@ impl PlayState {
             }
             _ => {}
         }
-        Action::None
+        Request::None
+    }
+}
+
+impl Screen for PlayState {
+    fn about(&self) -> &'static About {
+        &ABOUT
+    }
+
+    fn hints(&self, _: &Context) -> &'static [Hint] {
+        self.bar_hints()
+    }
+
+    fn draw(&self, _: &Context, area: Rect, buf: &mut Buffer) {
+        self.render(area, buf);
+    }
+
+    fn on_key(&mut self, key: KeyEvent, _: &mut Context, now: Instant) -> Request {
+        self.on_play_key(key, now)
+    }
+
+    fn advance(&mut self, _: &mut Context, now: Instant, visible: bool) {
+        if visible {
+            self.play_due(now);
+        } else {
+            self.hold_clock(now);
+        }
+    }
+
+    fn timeout(&self, now: Instant) -> Option<Duration> {
+        self.until_tick(now)
+    }
+
+    /// Releases and repeats drive the held-key tracker.
+    fn takes_releases(&self) -> bool {
+        true
+    }
+
+    fn holds_game(&self) -> bool {
+        true
+    }
+
+    fn leave(&mut self, ctx: &mut Context) {
+        self.stop();
+        ctx.choices = self.choices.clone();
     }
 }
 

@@ -2,6 +2,7 @@
 //! the mode Mario starts in, with a preview of the level.
 
 use std::path::PathBuf;
+use std::time::Instant;
 
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
@@ -9,8 +10,9 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
-use super::Action;
+use super::{About, Request, Screen, play, watch};
 use crate::app::choice::{LevelChoice, PlayChoices};
+use crate::app::context::Context;
 use crate::app::theme::THEME;
 use crate::app::widgets::key_hints::Hint;
 use crate::app::widgets::minimap::Minimap;
@@ -72,7 +74,18 @@ pub const KEYS: &[Hint] = &[
     ("Esc", "back to the menu"),
 ];
 
+const ABOUT: About = About {
+    name: "play set-up",
+    min_size: MIN_SIZE,
+    keys: KEYS,
+};
+
 pub const MIN_SIZE: (u16, u16) = (50, 16);
+
+/// Open the form to set up a play, starting from `choices`.
+pub fn open(choices: PlayChoices) -> Request {
+    Request::open(move |_, _| Box::new(SetupState::new(choices)))
+}
 
 impl SetupState {
     pub fn new(choices: PlayChoices) -> SetupState {
@@ -102,7 +115,7 @@ impl SetupState {
         }
     }
 
-    pub fn hints(&self) -> &'static [Hint] {
+    fn form_hints(&self) -> &'static [Hint] {
         if self.watch.is_some() {
             WATCH_HINTS
         } else {
@@ -144,19 +157,16 @@ impl SetupState {
         self.error = None;
     }
 
-    pub fn on_key(&mut self, key: KeyEvent) -> Action {
+    fn on_form_key(&mut self, key: KeyEvent) -> Request {
         let fields = self.fields();
         let at = fields.iter().position(|f| *f == self.focus).unwrap_or(0);
         match key.code {
-            KeyCode::Esc if self.watch.is_some() => return Action::OpenWatch,
-            KeyCode::Esc => return Action::Back,
+            KeyCode::Esc if self.watch.is_some() => return watch::open_list(),
+            KeyCode::Esc => return Request::Back,
             KeyCode::Enter => {
                 return match &self.watch {
-                    Some(agent) => Action::Watch {
-                        agent: agent.clone(),
-                        choices: self.choices.clone(),
-                    },
-                    None => Action::Play(self.choices.clone()),
+                    Some(agent) => watch::open(agent.clone(), self.choices.clone()),
+                    None => play::open(self.choices.clone()),
                 };
             }
             KeyCode::Up | KeyCode::BackTab => {
@@ -196,12 +206,7 @@ impl SetupState {
             },
             _ => {}
         }
-        Action::None
-    }
-
-    /// Whether keys are being typed into a text field (so `?` and `q` are text).
-    pub fn typing(&self) -> bool {
-        self.focus == Field::File
+        Request::None
     }
 
     fn change(&mut self, by: i64) {
@@ -341,5 +346,27 @@ impl Widget for &SetupState {
                 .wrap(Wrap { trim: false })
                 .render(message, buf);
         }
+    }
+}
+
+impl Screen for SetupState {
+    fn about(&self) -> &'static About {
+        &ABOUT
+    }
+
+    fn hints(&self, _: &Context) -> &'static [Hint] {
+        self.form_hints()
+    }
+
+    fn draw(&self, _: &Context, area: Rect, buf: &mut Buffer) {
+        self.render(area, buf);
+    }
+
+    fn on_key(&mut self, key: KeyEvent, _: &mut Context, _: Instant) -> Request {
+        self.on_form_key(key)
+    }
+
+    fn typing(&self) -> bool {
+        self.focus == Field::File
     }
 }

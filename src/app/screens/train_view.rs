@@ -8,9 +8,10 @@ use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Padding, Paragraph, Sparkline, Widget, Wrap};
 
-use super::train::{Field, Run, SPACES, Saving, TrainState};
+use super::train::{Field, TrainScreen};
 use crate::app::theme::THEME;
 use crate::app::train_stats::AgentStats;
+use crate::app::training::{Run, SPACES, Saving, Training};
 use crate::app::widgets::learning_chart::{LearningChart, space_color, space_name};
 use crate::experiment::ExperimentConfig;
 use crate::learn::discretize::Discretization;
@@ -20,10 +21,11 @@ const SPARK: u16 = 24;
 /// Columns of a progress bar in an agent's row.
 const BAR: u16 = 10;
 
-impl Widget for &TrainState {
-    fn render(self, area: Rect, buf: &mut Buffer) {
-        match &self.run {
-            None => self.render_form(area, buf),
+impl TrainScreen {
+    /// The set-up form, or the session under way.
+    pub(super) fn render(&self, training: &Training, area: Rect, buf: &mut Buffer) {
+        match &training.run {
+            None => self.render_form(training, area, buf),
             Some(run) => render_run(run, area, buf),
         }
     }
@@ -39,14 +41,14 @@ fn field_name(f: Field) -> &'static str {
     }
 }
 
-impl TrainState {
-    fn render_form(&self, area: Rect, buf: &mut Buffer) {
+impl TrainScreen {
+    fn render_form(&self, training: &Training, area: Rect, buf: &mut Buffer) {
         let block = Block::bordered()
             .border_style(THEME.border)
             .title(Span::styled(" Train: set up ", THEME.title));
         let inner = block.inner(area);
         block.render(area, buf);
-        let e = &self.config.experiment;
+        let e = &training.config.experiment;
         let mut lines = vec![Line::default()];
         for f in [
             Field::Spaces,
@@ -59,7 +61,7 @@ impl TrainState {
             let value_style = if focused { THEME.selected } else { THEME.text };
             let mut spans = vec![Span::styled(format!("{:>14}   ", field_name(f)), THEME.dim)];
             match f {
-                Field::Spaces => spans.extend(self.space_toggles(focused)),
+                Field::Spaces => spans.extend(self.space_toggles(&training.config, focused)),
                 Field::Trials => spans.push(Span::styled(format!(" {} ", e.trials), value_style)),
                 Field::Episodes => {
                     spans.push(Span::styled(format!(" {} ", e.episodes), value_style))
@@ -75,17 +77,17 @@ impl TrainState {
             format!(
                 "   {agents} agents · {} episodes in all, on {} worker threads (one per core)",
                 agents * u64::from(e.episodes),
-                self.threads
+                training.threads
             ),
             THEME.text,
         ));
-        for (what, value) in settings(&self.config) {
+        for (what, value) in settings(&training.config) {
             lines.push(Line::from(vec![
                 Span::styled(format!("   {what:<10}"), THEME.dim),
                 Span::styled(value, THEME.text),
             ]));
         }
-        if let Some(error) = &self.error {
+        if let Some(error) = &training.error {
             lines.push(Line::default());
             lines.push(Line::styled(format!("   {error}"), THEME.error));
         }
@@ -96,12 +98,12 @@ impl TrainState {
 
     /// `1 2 [3] … [full]`: chosen spaces bracketed in their colour, the cursor
     /// highlighted while the row has the focus.
-    fn space_toggles(&self, focused: bool) -> Vec<Span<'static>> {
+    fn space_toggles(&self, config: &ExperimentConfig, focused: bool) -> Vec<Span<'static>> {
         SPACES
             .iter()
             .enumerate()
             .map(|(i, &space)| {
-                let chosen = self.config.experiment.spaces.contains(&space);
+                let chosen = config.experiment.spaces.contains(&space);
                 let name = match space {
                     crate::experiment::Space::Full => "full".to_string(),
                     crate::experiment::Space::Pca(k) => k.to_string(),
@@ -209,7 +211,7 @@ fn render_run(run: &Run, area: Rect, buf: &mut Buffer) {
     let block = Block::bordered()
         .border_style(THEME.border)
         .title(Span::styled(
-            format!(" Train: {} ", TrainState::describe(&run.config)),
+            format!(" Train: {} ", Training::describe(&run.config)),
             THEME.title,
         ))
         .title_top(Line::styled(format!(" {state} "), state_style).right_aligned());

@@ -15,12 +15,14 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, List, ListItem, ListState, Paragraph, StatefulWidget, Widget, Wrap};
 
-use super::Action;
 use super::play::Ending;
+use super::setup::SetupState;
+use super::{About, Request, Screen};
 use crate::app::agent_files::{AgentFiles, date};
 use crate::app::background::Background;
 use crate::app::choice::PlayChoices;
 use crate::app::clock::TickClock;
+use crate::app::context::Context;
 use crate::app::greedy_run::{GreedyRun, Moment};
 use crate::app::theme::THEME;
 use crate::app::widgets::agent_view::{self, AgentView};
@@ -67,7 +69,32 @@ pub const KEYS: &[Hint] = &[
     ("Esc Q", "back to the list, then the menu"),
 ];
 
+const ABOUT: About = About {
+    name: "watch",
+    min_size: MIN_SIZE,
+    keys: KEYS,
+};
+
 pub const MIN_SIZE: (u16, u16) = (agent_view::WIDTH + 36, agent_view::HEIGHT + 2);
+
+/// Open the list of saved agents.
+pub fn open_list() -> Request {
+    Request::open(|ctx, _| Box::new(WatchState::new(&ctx.agents_dir)))
+}
+
+/// Watch the agent saved in `agent` play the level of `choices` (remembered for the
+/// next agent watched).
+pub fn open(agent: PathBuf, choices: PlayChoices) -> Request {
+    Request::open(move |ctx, now| {
+        ctx.watch_choices = choices.clone();
+        Box::new(WatchState::watching(&ctx.agents_dir, agent, choices, now))
+    })
+}
+
+/// Choose a level for the agent saved in `agent`, starting from the last one watched.
+fn choose_level(agent: PathBuf) -> Request {
+    Request::open(move |ctx, _| Box::new(SetupState::for_watch(ctx.watch_choices.clone(), agent)))
+}
 
 /// Where watching an agent stands.
 enum Watching {
@@ -122,7 +149,7 @@ impl WatchState {
         s
     }
 
-    pub fn hints(&self) -> &'static [Hint] {
+    fn bar_hints(&self) -> &'static [Hint] {
         if self.viewer.is_some() {
             VIEW_HINTS
         } else {
@@ -131,7 +158,7 @@ impl WatchState {
     }
 
     /// Whether files are still being read.
-    pub fn busy(&self) -> bool {
+    fn reading(&self) -> bool {
         self.agents.busy()
             || self
                 .viewer
@@ -140,7 +167,7 @@ impl WatchState {
     }
 
     /// Take what the background has read, and play the ticks that are due.
-    pub fn update(&mut self, now: Instant) {
+    fn take_and_play(&mut self, now: Instant) {
         self.agents.update();
         self.cursor = self.cursor.min(self.agents.files.len().saturating_sub(1));
         if let Some(v) = &mut self.viewer {
@@ -149,27 +176,27 @@ impl WatchState {
     }
 
     /// Time stood still (help shown, terminal too small): no ticks are owed for it.
-    pub fn hold_clock(&mut self, now: Instant) {
+    fn hold_clock(&mut self, now: Instant) {
         if let Some(v) = &mut self.viewer {
             v.clock.restart(now);
         }
     }
 
     /// How long the loop may sleep before this screen needs it again.
-    pub fn timeout(&self, now: Instant) -> Option<Duration> {
+    fn until_tick(&self, now: Instant) -> Option<Duration> {
         self.viewer
             .as_ref()
             .filter(|v| v.running())
             .map(|v| v.clock.until_next(now))
     }
 
-    pub fn on_key(&mut self, key: KeyEvent, now: Instant) -> Action {
+    fn on_watch_key(&mut self, key: KeyEvent, now: Instant) -> Request {
         if let Some(v) = &mut self.viewer {
             return match v.on_key(key, now) {
                 Some(action) => action,
                 None => {
                     self.viewer = None;
-                    Action::None
+                    Request::None
                 }
             };
         }
@@ -182,13 +209,51 @@ impl WatchState {
                 if let Some(f) = self.agents.files.get(self.cursor)
                     && matches!(f.summary, Some(Ok(_)))
                 {
-                    return Action::ChooseWatchLevel(f.path.clone());
+                    return choose_level(f.path.clone());
                 }
             }
-            KeyCode::Esc | KeyCode::Char('q') => return Action::Back,
+            KeyCode::Esc | KeyCode::Char('q') => return Request::Back,
             _ => {}
         }
-        Action::None
+        Request::None
+    }
+}
+
+impl Screen for WatchState {
+    fn about(&self) -> &'static About {
+        &ABOUT
+    }
+
+    fn hints(&self, _: &Context) -> &'static [Hint] {
+        self.bar_hints()
+    }
+
+    fn draw(&self, _: &Context, area: Rect, buf: &mut Buffer) {
+        self.render(area, buf);
+    }
+
+    fn on_key(&mut self, key: KeyEvent, _: &mut Context, now: Instant) -> Request {
+        self.on_watch_key(key, now)
+    }
+
+    fn advance(&mut self, _: &mut Context, now: Instant, visible: bool) {
+        if visible {
+            self.take_and_play(now);
+        } else {
+            self.hold_clock(now);
+        }
+    }
+
+    fn timeout(&self, now: Instant) -> Option<Duration> {
+        self.until_tick(now)
+    }
+
+    fn busy(&self) -> bool {
+        self.reading()
+    }
+
+    fn holds_game(&self) -> bool {
+        true
     }
 }
 
@@ -253,10 +318,10 @@ impl Viewer {
     }
 
     /// The viewer's keys; `None` to close it.
-    fn on_key(&mut self, key: KeyEvent, now: Instant) -> Option<Action> {
+    fn on_key(&mut self, key: KeyEvent, now: Instant) -> Option<Request> {
         match key.code {
             KeyCode::Esc | KeyCode::Char('q') => return None,
-            KeyCode::Char('l') => return Some(Action::ChooseWatchLevel(self.agent.clone())),
+            KeyCode::Char('l') => return Some(choose_level(self.agent.clone())),
             KeyCode::Char('+') | KeyCode::Char('=') => {
                 self.speed = (self.speed + 1).min(SPEEDS.len() - 1);
                 self.clock.set_speed(SPEEDS[self.speed], now);
@@ -268,7 +333,7 @@ impl Viewer {
             _ => {}
         }
         let Watching::Ready(r) = &mut self.watching else {
-            return Some(Action::None);
+            return Some(Request::None);
         };
         match key.code {
             KeyCode::Char('p') | KeyCode::Char(' ') => {
@@ -294,7 +359,7 @@ impl Viewer {
             }
             _ => {}
         }
-        Some(Action::None)
+        Some(Request::None)
     }
 }
 

@@ -1,0 +1,25 @@
+//! What outlives a screen: the remembered choices, the folders, the input mode and the
+//! training session, handed to the screen in view.
+
+use std::path::PathBuf;
+
+use crate::app::choice::PlayChoices;
+use crate::app::input::InputMode;
+use crate::app::screens::pca::PcaChoices;
+use crate::app::training::Training;
+
+pub struct Context {
+    /// The last choices made, offered again by the next play.
+    pub choices: PlayChoices,
+    /// The demonstrations and scaling PCA is fitted on, and the k picked.
+    pub pca: PcaChoices,
+    /// The level and mode agents were last watched on.
+    pub watch_choices: PlayChoices,
+    /// The training session, which goes on behind every screen.
+    pub training: Training,
+    pub input: InputMode,
+    pub levels_dir: PathBuf,
+    pub demos_dir: PathBuf,
+    pub pca_dir: PathBuf,
+    pub agents_dir: PathBuf,
+}
