@@ -14,7 +14,7 @@ use mario_pca::app::screens::menu::MenuState;
 use mario_pca::app::screens::play::PlayState;
 use mario_pca::app::screens::setup::SetupState;
 use mario_pca::app::theme::{colors, palette};
-use mario_pca::app::widgets::world_view::WorldView;
+use mario_pca::app::widgets::world_view::{Camera, WorldView, Zoom};
 use mario_pca::app::{App, AppOptions};
 use mario_pca::engine::{Buttons, Mode, Theme, World, WorldConfig, level_text};
 use mario_pca::learn::demo::{self, Demo};
@@ -131,6 +131,97 @@ fn play_with_hud_and_world() {
     play_for(&mut app, t0, 30);
     insta::assert_snapshot!(draw(&app).backend());
 }
+
+/// In a 120×40 terminal the level's 15 rows fit twice over: the world is drawn at 2×,
+/// a tile four columns by two rows, and it fills the height (no empty sky on top).
+#[test]
+fn play_at_2x_in_a_120x40_terminal() {
+    let t0 = Instant::now();
+    let mut app = app(Some(seed_one()), t0);
+    app.set_size(120, 40);
+    press(&mut app, KeyCode::Right, t0);
+    play_for(&mut app, t0, 30);
+    let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
+    terminal.draw(|f| f.render_widget(&app, f.area())).unwrap();
+    insta::assert_snapshot!(terminal.backend());
+    let buf = terminal.backend().buffer();
+    let pal = palette(Theme::Overground);
+    // HUD two rows, the world 37 rows, the key bar: 15 rows × 2 = 30 of world at the
+    // bottom, the 7 above it sky (the level's top row is open sky too).
+    assert_eq!(buf[(0, 2)].bg, pal.sky);
+    assert_eq!(buf[(0, 38)].bg, pal.ground, "ground at the bottom, left");
+    // Large Mario is 16×32 px: 4 columns by 4 rows, hat on top, overalls lower down.
+    let cells = |c: ratatui::style::Color| {
+        (0..buf.area.height)
+            .flat_map(|y| (0..buf.area.width).map(move |x| (x, y)))
+            .filter(|&(x, y)| buf[(x, y)].fg == c || buf[(x, y)].bg == c)
+            .collect::<Vec<_>>()
+    };
+    let suit = cells(colors::MARIO_BLUE);
+    let (xs, ys): (Vec<u16>, Vec<u16>) = suit.iter().copied().unzip();
+    let width = xs.iter().max().unwrap() - xs.iter().min().unwrap() + 1;
+    let height = ys.iter().max().unwrap() - ys.iter().min().unwrap() + 1;
+    assert!(
+        (3..=4).contains(&width) && (2..=3).contains(&height),
+        "overalls {width}×{height} cells: {suit:?}"
+    );
+    let hat = cells(colors::MARIO_RED);
+    assert!(
+        hat.iter().map(|c| c.1).min() < suit.iter().map(|c| c.1).min(),
+        "the hat is above the overalls"
+    );
+}
+
+/// At every scale the camera keeps Mario where the original's does: 160 px into its
+/// 320 px window, which the wider view is centred on.
+#[test]
+fn the_camera_follows_mario_at_every_scale() {
+    let level = Arc::new(level_text::parse(LONG.as_bytes(), "long").unwrap());
+    let mut world = World::new(level, &WorldConfig::default());
+    for _ in 0..120 {
+        world.step(Buttons::RIGHT);
+    }
+    let x = world.mario().x;
+    assert!(x > 400.0, "Mario ran into the level: {x}");
+    for scale in 1..=4u16 {
+        let (width, height) = (40 * scale, 15 * scale);
+        let cam = Camera::follow(&world, width, height, scale);
+        let column = |px: f32| (px * scale as f32 / 8.0) as i32 - cam.col0;
+        // The original's window centre (its camera, 160 px behind Mario at the start
+        // of the tick) is the view's centre column...
+        let centre = column(world.camera_x() + 160.0);
+        assert!(
+            (centre - width as i32 / 2).abs() <= 1,
+            "scale {scale}: the window's centre at column {centre} of {width}"
+        );
+        // ...and Mario is there, give or take this tick's step (under 8 px).
+        let mario = column(x);
+        assert!(
+            (mario - width as i32 / 2).abs() <= scale as i32 + 1,
+            "scale {scale}: Mario at column {mario} of {width}"
+        );
+        assert_eq!(cam.row0, 0, "the level fills the height");
+    }
+}
+
+/// A long flat level for the camera.
+const LONG: &str = "\
+----------------------------------------------------------------------------------
+----------------------------------------------------------------------------------
+----------------------------------------------------------------------------------
+--M-------------------------------------------------------------------------------
+----------------------------------------------------------------------------------
+----------------------------------------------------------------------------------
+----------------------------------------------------------------------------------
+----------------------------------------------------------------------------------
+----------------------------------------------------------------------------------
+----------------------------------------------------------------------------------
+----------------------------------------------------------------------------------
+----------------------------------------------------------------------------------
+----------------------------------------------------------------------------F-----
+XXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXX
+XXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXX
+";
 
 #[test]
 fn help_lists_the_play_keys_and_stops_the_clock() {
@@ -250,7 +341,11 @@ fn world_colours_ground_sky_and_mario() {
     }
     let area = Rect::new(0, 0, 20, 6);
     let mut buf = Buffer::empty(area);
-    WorldView { world: &world }.render(area, &mut buf);
+    WorldView {
+        world: &world,
+        zoom: Zoom::Fit,
+    }
+    .render(area, &mut buf);
     let pal = palette(Theme::Overground);
 
     // The level is 10 tiles (20 columns) and 6 rows: it fills the area exactly.

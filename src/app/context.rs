@@ -3,10 +3,13 @@
 
 use std::path::PathBuf;
 
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind};
+
 use crate::app::choice::PlayChoices;
 use crate::app::input::InputMode;
 use crate::app::screens::pca::PcaChoices;
 use crate::app::training::Training;
+use crate::app::widgets::world_view::Zoom;
 
 pub struct Context {
     /// The last choices made, offered again by the next play.
@@ -22,4 +25,20 @@ pub struct Context {
     pub demos_dir: PathBuf,
     pub pca_dir: PathBuf,
     pub agents_dir: PathBuf,
+    /// How large Play, Watch and Levels draw the world; kept for the session (the app
+    /// has no settings file).
+    pub zoom: Zoom,
+}
+
+impl Context {
+    /// The key that changes the world's scale, on every screen that draws the world:
+    /// `true` if `key` was it.
+    pub fn zoom_key(&mut self, key: &KeyEvent) -> bool {
+        let hit = key.kind == KeyEventKind::Press
+            && matches!(key.code, KeyCode::Char('v') | KeyCode::Char('V'));
+        if hit {
+            self.zoom = self.zoom.next();
+        }
+        hit
+    }
 }

@@ -15,6 +15,8 @@ pub mod demo_sources;
 pub mod greedy_run;
 pub mod input;
 pub mod screens;
+pub mod screenshot;
+pub mod svg_frame;
 pub mod terminal;
 pub mod theme;
 pub mod train_stats;
@@ -45,6 +47,7 @@ use terminal::{InputChoice, Session};
 use theme::THEME;
 use training::Training;
 use widgets::key_hints::KeyHints;
+use widgets::world_view::Zoom;
 
 use crate::experiment::ExperimentConfig;
 use crate::experiment::live::cores;
@@ -127,6 +130,7 @@ impl App {
                 demos_dir: options.demos_dir.clone(),
                 pca_dir: options.pca_dir.clone(),
                 agents_dir: options.agents_dir.clone(),
+                zoom: Zoom::default(),
             },
             help: false,
             quit: false,

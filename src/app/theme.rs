@@ -118,6 +118,9 @@ pub mod colors {
     pub const USED: Color = Color::Rgb(136, 88, 56);
     pub const USED_SHADE: Color = Color::Rgb(96, 56, 32);
     pub const COIN: Color = Color::Rgb(252, 200, 40);
+    pub const COIN_SHINE: Color = Color::Rgb(255, 248, 200);
+    /// Outlines and shade under blocks.
+    pub const SHADOW: Color = Color::Rgb(40, 24, 16);
     pub const PIPE: Color = Color::Rgb(24, 160, 24);
     pub const PIPE_LIGHT: Color = Color::Rgb(140, 220, 60);
     pub const PIPE_DARK: Color = Color::Rgb(0, 88, 0);

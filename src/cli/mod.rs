@@ -7,6 +7,7 @@ mod levels;
 mod pca;
 mod play;
 mod record;
+mod screenshot;
 mod trace;
 mod train;
 mod watch;
@@ -52,6 +53,8 @@ pub enum Command {
     Watch(watch::WatchArgs),
     /// Play a saved agent greedily and report wins, reward, distance, kills, coins.
     Evaluate(train::EvaluateArgs),
+    /// Write a frame of the Play, Watch or Levels screen as SVG, drawn as the app draws it.
+    Screenshot(screenshot::ScreenshotArgs),
 }
 
 /// Run the command line; errors go to stderr with a non-zero exit.
@@ -69,6 +72,7 @@ pub fn run() -> ExitCode {
         Some(Command::Train(args)) => train::run(&args),
         Some(Command::Watch(args)) => watch::run(&args),
         Some(Command::Evaluate(args)) => train::run_evaluate(&args),
+        Some(Command::Screenshot(args)) => screenshot::run(&args),
         None => play::menu(),
     };
     match result {

@@ -1,7 +1,9 @@
 //! The Levels screen: the level files in `levels/` and the generated presets, with a
-//! preview of the one selected, or why it does not load.
+//! preview of the one selected (its start in the world view, the whole of it as a
+//! minimap), or why it does not load.
 
 use std::path::Path;
+use std::sync::Arc;
 use std::time::Instant;
 
 use ratatui::buffer::Buffer;
@@ -16,12 +18,15 @@ use crate::app::context::Context;
 use crate::app::theme::THEME;
 use crate::app::widgets::key_hints::Hint;
 use crate::app::widgets::minimap::Minimap;
-use crate::engine::Level;
+use crate::app::widgets::world_view::{WorldView, Zoom};
+use crate::engine::{Buttons, Level, World, WorldConfig};
 
 pub struct LevelsState {
     entries: Vec<LevelChoice>,
     selected: usize,
     preview: Result<Level, String>,
+    /// The previewed level at its start, for the world view.
+    start: Option<World>,
     /// The app's remembered choices; a pick replaces the level.
     choices: PlayChoices,
 }
@@ -30,6 +35,7 @@ pub const HINTS: &[Hint] = &[
     ("↑↓", "choose"),
     ("Enter", "play"),
     ("E", "set up"),
+    ("V", "scale"),
     ("?", "keys"),
     ("Esc", "back"),
 ];
@@ -39,6 +45,7 @@ pub const KEYS: &[Hint] = &[
     ("Home End", "first / last"),
     ("Enter", "play it with the remembered mode"),
     ("E", "open it in the Play set-up (mode, seed)"),
+    ("V", "world scale: fit, 1×, 2×, 3×, 4×"),
     ("Esc Q", "back to the menu"),
 ];
 
@@ -71,6 +78,7 @@ impl LevelsState {
             entries,
             selected,
             preview: Err(String::new()),
+            start: None,
             choices,
         };
         s.load_preview();
@@ -79,6 +87,16 @@ impl LevelsState {
 
     fn load_preview(&mut self) {
         self.preview = self.entries[self.selected].level();
+        self.start = self.preview.as_ref().ok().map(|level| {
+            let config = WorldConfig {
+                mode: self.choices.mode,
+                ..WorldConfig::default()
+            };
+            let mut world = World::new(Arc::new(level.clone()), &config);
+            // One tick in, so that the creatures near the start have appeared.
+            world.step(Buttons::NONE);
+            world
+        });
     }
 
     fn picked(&self) -> PlayChoices {
@@ -117,17 +135,20 @@ impl Screen for LevelsState {
         HINTS
     }
 
-    fn draw(&self, _: &Context, area: Rect, buf: &mut Buffer) {
-        self.render(area, buf);
+    fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
+        self.render(ctx.zoom, area, buf);
     }
 
-    fn on_key(&mut self, key: KeyEvent, _: &mut Context, _: Instant) -> Request {
+    fn on_key(&mut self, key: KeyEvent, ctx: &mut Context, _: Instant) -> Request {
+        if ctx.zoom_key(&key) {
+            return Request::None;
+        }
         self.on_list_key(key)
     }
 }
 
-impl Widget for &LevelsState {
-    fn render(self, area: Rect, buf: &mut Buffer) {
+impl LevelsState {
+    fn render(&self, zoom: Zoom, area: Rect, buf: &mut Buffer) {
         let [list_area, preview_area] = area.layout(&Layout::horizontal([
             Constraint::Length(36),
             Constraint::Fill(1),
@@ -173,9 +194,11 @@ impl Widget for &LevelsState {
         block.render(preview_area, buf);
         match &self.preview {
             Ok(level) => {
-                let [info, map] = inner.layout(&Layout::vertical([
+                let [info, view, _, map] = inner.layout(&Layout::vertical([
                     Constraint::Length(3),
                     Constraint::Fill(1),
+                    Constraint::Length(1),
+                    Constraint::Length(Minimap::rows(level)),
                 ]));
                 Paragraph::new(vec![
                     Line::styled(
@@ -194,6 +217,9 @@ impl Widget for &LevelsState {
                     ),
                 ])
                 .render(info, buf);
+                if let Some(world) = &self.start {
+                    WorldView { world, zoom }.render(view, buf);
+                }
                 Minimap(level).render(map, buf);
             }
             Err(e) => Paragraph::new(vec![

@@ -20,7 +20,7 @@ use crate::app::theme::THEME;
 use crate::app::widgets::hud::Hud;
 use crate::app::widgets::key_hints::Hint;
 use crate::app::widgets::popup::Popup;
-use crate::app::widgets::world_view::WorldView;
+use crate::app::widgets::world_view::{WorldView, Zoom};
 use crate::engine::world::TICKS_PER_SECOND as GAME_TICKS_PER_SECOND;
 use crate::engine::{DeathCause, Status};
 use crate::learn::demo::{self, Demo, DemoEpisode, Recorder};
@@ -88,6 +88,7 @@ pub const HINTS: &[Hint] = &[
     ("P", "pause"),
     ("R", "restart"),
     ("+ -", "speed"),
+    ("V", "scale"),
     ("?", "keys"),
     ("Q", "stop"),
 ];
@@ -104,6 +105,7 @@ pub const KEYS: &[Hint] = &[
     (". N", "one tick while paused"),
     ("+ / -", "faster / slower (0.25× to 2×)"),
     ("R", "restart the level"),
+    ("V", "world scale: fit, 1×, 2×, 3×, 4×"),
     ("Q Esc", "stop: show the summary"),
 ];
 
@@ -335,11 +337,14 @@ impl Screen for PlayState {
         self.bar_hints()
     }
 
-    fn draw(&self, _: &Context, area: Rect, buf: &mut Buffer) {
-        self.render(area, buf);
+    fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
+        self.render(ctx.zoom, area, buf);
     }
 
-    fn on_key(&mut self, key: KeyEvent, _: &mut Context, now: Instant) -> Request {
+    fn on_key(&mut self, key: KeyEvent, ctx: &mut Context, now: Instant) -> Request {
+        if ctx.zoom_key(&key) {
+            return Request::None;
+        }
         self.on_play_key(key, now)
     }
 
@@ -370,8 +375,8 @@ impl Screen for PlayState {
     }
 }
 
-impl Widget for &PlayState {
-    fn render(self, area: Rect, buf: &mut Buffer) {
+impl PlayState {
+    fn render(&self, zoom: Zoom, area: Rect, buf: &mut Buffer) {
         let [hud, world] = area.layout(&Layout::vertical([
             Constraint::Length(2),
             Constraint::Fill(1),
@@ -394,7 +399,7 @@ impl Widget for &PlayState {
             paused: self.paused,
         }
         .render(hud, buf);
-        WorldView { world: w }.render(world, buf);
+        WorldView { world: w, zoom }.render(world, buf);
         if let Some(summary) = &self.summary {
             render_summary(summary, w.status(), world, buf);
         }

@@ -29,7 +29,7 @@ use crate::app::widgets::agent_view::{self, AgentView};
 use crate::app::widgets::hud::episode_spans;
 use crate::app::widgets::key_hints::Hint;
 use crate::app::widgets::popup::Popup;
-use crate::app::widgets::world_view::WorldView;
+use crate::app::widgets::world_view::{WorldView, Zoom};
 use crate::engine::world::TICKS_PER_SECOND as GAME_TICKS_PER_SECOND;
 use crate::learn::agent::Agent;
 
@@ -52,6 +52,7 @@ pub const VIEW_HINTS: &[Hint] = &[
     ("+ -", "speed"),
     ("R", "restart"),
     ("L", "level"),
+    ("V", "scale"),
     ("?", "keys"),
     ("Esc", "agents"),
 ];
@@ -66,6 +67,7 @@ pub const KEYS: &[Hint] = &[
     ("Home", "back as far as kept (20 s)"),
     ("+ / -", "faster / slower (0.25× to 4×)"),
     ("L", "watch it on another level"),
+    ("V", "world scale: fit, 1×, 2×, 3×, 4×"),
     ("Esc Q", "back to the list, then the menu"),
 ];
 
@@ -228,11 +230,17 @@ impl Screen for WatchState {
         self.bar_hints()
     }
 
-    fn draw(&self, _: &Context, area: Rect, buf: &mut Buffer) {
-        self.render(area, buf);
+    fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
+        match &self.viewer {
+            Some(v) => v.render(ctx.zoom, area, buf),
+            None => self.render_list(area, buf),
+        }
     }
 
-    fn on_key(&mut self, key: KeyEvent, _: &mut Context, now: Instant) -> Request {
+    fn on_key(&mut self, key: KeyEvent, ctx: &mut Context, now: Instant) -> Request {
+        if self.viewer.is_some() && ctx.zoom_key(&key) {
+            return Request::None;
+        }
         self.on_watch_key(key, now)
     }
 
@@ -363,15 +371,6 @@ impl Viewer {
     }
 }
 
-impl Widget for &WatchState {
-    fn render(self, area: Rect, buf: &mut Buffer) {
-        match &self.viewer {
-            Some(v) => v.render(area, buf),
-            None => self.render_list(area, buf),
-        }
-    }
-}
-
 impl WatchState {
     fn render_list(&self, area: Rect, buf: &mut Buffer) {
         let block = Block::bordered()
@@ -460,7 +459,7 @@ impl WatchState {
 }
 
 impl Viewer {
-    fn render(&self, area: Rect, buf: &mut Buffer) {
+    fn render(&self, zoom: Zoom, area: Rect, buf: &mut Buffer) {
         let name = self
             .agent
             .file_name()
@@ -495,6 +494,7 @@ impl Viewer {
         self.render_hud(&name, run, hud, buf);
         WorldView {
             world: m.env.world(),
+            zoom,
         }
         .render(world_area, buf);
         AgentView {

@@ -1,53 +1,112 @@
-//! The world drawn in character cells: a 16 px tile is two columns wide and one row
-//! tall, so it looks square; every cell is split into two 8 px "pixels" with `▀`
-//! (upper pixel in the foreground colour, lower in the background) wherever a sprite
-//! covers it, so that sprites move in 8 px steps across and down.
+//! The world drawn in character cells, at the largest whole scale at which the level's
+//! height fits (or one the player fixes). Every cell is split into two "pixels" with
+//! `▀` (upper pixel in the foreground colour, lower in the background).
+//!
+//! At 1× a 16 px tile is two columns wide and one row tall, a pixel is 8 px, and tiles
+//! are drawn with block characters (this file). At scale s a tile is 2s columns by s
+//! rows and a pixel 8/s px, and everything is drawn as pixel art (`world_pixels.rs`).
 
 use ratatui::buffer::{Buffer, Cell};
 use ratatui::layout::Rect;
 use ratatui::style::Color;
 use ratatui::widgets::Widget;
 
+use super::world_pixels;
 use crate::app::theme::{Palette, colors, palette};
 use crate::engine::{CELL, EnemyKind, Sprite, SpriteKind, Status, Tile, World};
 
-/// Pixels of the world per terminal column, and per half a terminal row.
+/// Pixels of the world per terminal column, and per half a terminal row, at 1×.
 pub const PIXEL: i32 = 8;
+/// The largest scale the player can fix; the one that fits may be larger.
+pub const MAX_FIXED_SCALE: u16 = 4;
+/// The largest scale chosen to fit.
+pub const MAX_SCALE: u16 = 8;
+/// Tiles that stay in view across at any chosen scale (the original shows 20), so that
+/// what lies ahead of Mario is seen.
+pub const MIN_TILES_ACROSS: u16 = 16;
+
+/// How large the world is drawn: the largest scale that fits, or a fixed one.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub enum Zoom {
+    #[default]
+    Fit,
+    Fixed(u16),
+}
+
+impl Zoom {
+    /// The next choice: fit, 1×, 2× … up to [`MAX_FIXED_SCALE`], then fit again.
+    pub fn next(self) -> Zoom {
+        match self {
+            Zoom::Fit => Zoom::Fixed(1),
+            Zoom::Fixed(s) if s < MAX_FIXED_SCALE => Zoom::Fixed(s + 1),
+            Zoom::Fixed(_) => Zoom::Fit,
+        }
+    }
+
+    /// E.g. `fit` or `2×`.
+    pub fn label(self) -> String {
+        match self {
+            Zoom::Fit => "fit".into(),
+            Zoom::Fixed(s) => format!("{s}×"),
+        }
+    }
+
+    /// The scale for a level `level_rows` tiles tall in `width`×`height` cells.
+    pub fn scale(self, level_rows: usize, width: u16, height: u16) -> u16 {
+        match self {
+            Zoom::Fit => fitting_scale(level_rows, width, height),
+            Zoom::Fixed(s) => s,
+        }
+    }
+}
+
+/// The largest scale at which a level `level_rows` tiles tall fits in `height` rows
+/// with [`MIN_TILES_ACROSS`] tiles across `width` columns; 1× if none does.
+pub fn fitting_scale(level_rows: usize, width: u16, height: u16) -> u16 {
+    let by_height = height as usize / level_rows.max(1);
+    let by_width = width as usize / (2 * MIN_TILES_ACROSS as usize);
+    by_height.min(by_width).clamp(1, MAX_SCALE as usize) as u16
+}
 
 /// The world around Mario, fitted to the area it is drawn in.
 pub struct WorldView<'a> {
     pub world: &'a World,
+    pub zoom: Zoom,
 }
 
-/// Which part of the world is in view: the left edge in 8 px columns, the top in
-/// tile rows (negative above the map).
+/// Which part of the world is in view, at a scale: the left edge in columns (8/scale
+/// px each) and the top in rows (16/scale px each; negative above the map).
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub struct Camera {
     pub col0: i32,
     pub row0: i32,
+    pub scale: i32,
 }
 
 impl Camera {
     /// Follow Mario as the original does (its camera keeps him 160 px into a 320 px
     /// window), widened or narrowed to `width` columns around the same centre and held
-    /// inside the level. A level shorter than the view sits on the bottom; a taller one
-    /// scrolls to keep Mario in view.
-    pub fn follow(world: &World, width: u16, height: u16) -> Camera {
+    /// inside the level, at every scale. A level shorter than the view sits on the
+    /// bottom; a taller one scrolls to keep Mario in view.
+    pub fn follow(world: &World, width: u16, height: u16, scale: u16) -> Camera {
         let level = world.level();
-        let view_px = width as f32 * PIXEL as f32;
+        let scale = scale.max(1) as i32;
+        let column_px = PIXEL as f32 / scale as f32;
+        let view_px = width as f32 * column_px;
         let level_px = (level.width() as i32 * CELL) as f32;
         let centre = world.camera_x() + 160.0;
         let left = (centre - view_px / 2.0).min(level_px - view_px).max(0.0);
-        let (rows, level_rows) = (height as i32, level.height() as i32);
+        let (rows, level_rows) = (height as i32, level.height() as i32 * scale);
         let row0 = if rows >= level_rows {
             level_rows - rows
         } else {
-            let mario_row = (world.mario().y / CELL as f32) as i32;
+            let mario_row = (world.mario().y * scale as f32 / CELL as f32) as i32;
             (mario_row - rows * 2 / 3).clamp(0, level_rows - rows)
         };
         Camera {
-            col0: (left / PIXEL as f32).floor() as i32,
+            col0: (left / column_px).floor() as i32,
             row0,
+            scale,
         }
     }
 }
@@ -58,8 +117,15 @@ impl Widget for WorldView<'_> {
             return;
         }
         let world = self.world;
-        let cam = Camera::follow(world, area.width, area.height);
+        let scale = self
+            .zoom
+            .scale(world.level().height(), area.width, area.height);
+        let cam = Camera::follow(world, area.width, area.height, scale);
         let pal = palette(world.level().theme());
+        if scale > 1 {
+            world_pixels::render(world, cam, &pal, area, buf);
+            return;
+        }
         for r in 0..area.height {
             let ty = cam.row0 + r as i32;
             for c in 0..area.width {
@@ -426,5 +492,56 @@ impl Canvas<'_, '_> {
                 self.put(col, 2 * by + 1, pal.sky);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The usual level is 15 tiles tall: the scale is the largest at which its rows
+    /// fit and at least 16 tiles fit across.
+    #[test]
+    fn the_fitting_scale_is_the_largest_whole_one_the_area_holds() {
+        // Play's world area in an 80×24, 120×40, 200×60 and 160×45 terminal.
+        assert_eq!(fitting_scale(15, 80, 21), 1);
+        assert_eq!(fitting_scale(15, 120, 37), 2);
+        assert_eq!(fitting_scale(15, 200, 57), 3);
+        assert_eq!(fitting_scale(15, 160, 42), 2);
+        // Exactly the level's height at 2×; one row short of it.
+        assert_eq!(fitting_scale(15, 200, 30), 2);
+        assert_eq!(fitting_scale(15, 200, 29), 1);
+        // Narrow: 16 tiles across at 2× need 64 columns.
+        assert_eq!(fitting_scale(15, 64, 57), 2);
+        assert_eq!(fitting_scale(15, 63, 57), 1);
+        // A taller level, and an area too small for even 1×: 1×, scrolling.
+        assert_eq!(fitting_scale(30, 200, 57), 1);
+        assert_eq!(fitting_scale(15, 30, 8), 1);
+        // Huge terminals stop at the largest scale.
+        assert_eq!(fitting_scale(15, 2000, 600), MAX_SCALE);
+    }
+
+    #[test]
+    fn the_zoom_key_cycles_fit_and_the_fixed_scales() {
+        let mut zoom = Zoom::default();
+        let mut seen = vec![zoom];
+        for _ in 0..MAX_FIXED_SCALE + 1 {
+            zoom = zoom.next();
+            seen.push(zoom);
+        }
+        assert_eq!(
+            seen,
+            [
+                Zoom::Fit,
+                Zoom::Fixed(1),
+                Zoom::Fixed(2),
+                Zoom::Fixed(3),
+                Zoom::Fixed(4),
+                Zoom::Fit
+            ]
+        );
+        // A fixed scale holds whatever the area.
+        assert_eq!(Zoom::Fixed(3).scale(15, 80, 21), 3);
+        assert_eq!(Zoom::Fit.scale(15, 120, 37), 2);
     }
 }

@@ -1,0 +1,90 @@
+//! `mario-pca screenshot`, run as a user would: a frame of the app as SVG.
+
+use std::process::{Command, Output};
+
+use mario_pca::app::svg_frame::{CELL_HEIGHT, CELL_WIDTH, hex};
+use mario_pca::app::theme::{colors, palette};
+use mario_pca::engine::Theme;
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mario-pca"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn a_play_frame_is_an_svg_of_the_terminal_grid_with_the_world_in_colour() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("play.svg");
+    let run = run(&[
+        "screenshot",
+        "--screen",
+        "play",
+        "--seed",
+        "4",
+        "--ticks",
+        "70",
+        "--size",
+        "120x40",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let svg = std::fs::read_to_string(&out).unwrap();
+    let (w, h) = (120 * CELL_WIDTH, 40 * CELL_HEIGHT);
+    assert!(
+        svg.starts_with(&format!(
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\""
+        )),
+        "{}",
+        &svg[..200]
+    );
+    assert!(svg.trim_end().ends_with("</svg>"));
+    // The world in its colours: sky, grass, Mario's hat and overalls, a coin.
+    let pal = palette(Theme::Overground);
+    for (what, color) in [
+        ("sky", pal.sky),
+        ("grass", pal.grass),
+        ("hat", colors::MARIO_RED),
+        ("overalls", colors::MARIO_BLUE),
+        ("coin", colors::COIN),
+    ] {
+        assert!(
+            svg.contains(&format!("fill=\"{}\"", hex(color, ""))),
+            "no {what} in the frame"
+        );
+    }
+    // Half-blocks are drawn as rectangles, never as characters; the HUD is text.
+    assert!(!svg.contains('▀'));
+    assert!(svg.contains(">REC</text>"), "the HUD");
+    assert!(svg.contains(">large</text>"), "Mario's mode in the HUD");
+}
+
+#[test]
+fn watch_needs_an_agent_and_a_bad_size_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.svg");
+    let out = out.to_str().unwrap();
+    let refused = run(&["screenshot", "--screen", "watch", "--out", out]);
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("--agent"));
+    let refused = run(&["screenshot", "--size", "120by40", "--out", out]);
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("COLUMNSxROWS"));
+    let missing = run(&[
+        "screenshot",
+        "--screen",
+        "watch",
+        "--agent",
+        "no/such.agent",
+        "--out",
+        out,
+    ]);
+    assert!(!missing.status.success());
+    assert!(String::from_utf8_lossy(&missing.stderr).contains("no/such.agent: no such file"));
+}
