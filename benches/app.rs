@@ -1,4 +1,5 @@
-//! Criterion benchmark of the terminal app: one frame of the Play screen at 200×60 on a
+//! Criterion benchmark of the terminal app: one frame of the Play screen at 200×60 (at the
+//! scale that fits, 3×, and at 1×) on a
 //! `TestBackend` (layout, world view, HUD, key hints and the backend's diff), and one of
 //! the Train screen at 120×40 while its workers train on every core (taking their
 //! reports, the agents' rows and the curves): the UI's cost per frame under load.
@@ -9,6 +10,7 @@ use std::time::{Duration, Instant};
 use criterion::{Criterion, criterion_group, criterion_main};
 use mario_pca::app::choice::PlayChoices;
 use mario_pca::app::input::InputMode;
+use mario_pca::app::widgets::world_view::Zoom;
 use mario_pca::app::{App, AppOptions};
 use mario_pca::engine::Mode;
 use mario_pca::experiment::Space;
@@ -16,7 +18,17 @@ use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
+/// Play at 200×60: at the scale that fits (3×, drawn as pixels) and fixed at 1×.
 fn play_frame(c: &mut Criterion) {
+    for (name, zoom) in [
+        ("play_frame_200x60", Zoom::Fit),
+        ("play_frame_200x60_1x", Zoom::Fixed(1)),
+    ] {
+        play_frame_at(c, name, zoom);
+    }
+}
+
+fn play_frame_at(c: &mut Criterion, name: &str, zoom: Zoom) {
     let t0 = Instant::now();
     let options = AppOptions {
         play: Some(PlayChoices {
@@ -26,6 +38,7 @@ fn play_frame(c: &mut Criterion) {
         ..AppOptions::default()
     };
     let mut app = App::new(&options, InputMode::Exact, t0);
+    app.ctx.zoom = zoom;
     app.set_size(200, 60);
     // Run into the level so that creatures are in view.
     app.on_key(KeyEvent::new(KeyCode::Right, KeyModifiers::NONE), t0);
@@ -36,7 +49,7 @@ fn play_frame(c: &mut Criterion) {
         app.update(now);
     }
     let mut terminal = Terminal::new(TestBackend::new(200, 60)).unwrap();
-    c.bench_function("play_frame_200x60", |b| {
+    c.bench_function(name, |b| {
         b.iter(|| {
             // A tick between frames, so that each frame has changes to diff.
             now += tick;

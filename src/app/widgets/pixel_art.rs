@@ -2,7 +2,8 @@
 //! pixel art, in two sizes, one character a pixel. `coarse` has a pixel per 4 px of
 //! the world (a tile is 4×4; drawn as it is at 2×), `fine` a pixel per 2 px (a tile is
 //! 8×8; sampled at 3× and above). Pictures face right; `.` is see-through (sky, for a
-//! tile). The letters are colours, resolved by [`Paint`].
+//! tile). The letters are colours, resolved by [`Paint`]. Statics, so that a picture
+//! has one address (the world view caches tiles by it).
 
 use ratatui::style::Color;
 
@@ -100,7 +101,7 @@ impl<'a> Paint<'a> {
 
 // Tiles. Ground is drawn from its neighbours (`GROUND` is its inside).
 
-pub const GROUND: Picture = Picture {
+pub static GROUND: Picture = Picture {
     coarse: &[b"GGGG", b"GRGG", b"GGGG", b"GGGR"],
     fine: &[
         b"GGGGGGGG",
@@ -114,7 +115,7 @@ pub const GROUND: Picture = Picture {
     ],
 };
 
-pub const BLOCK: Picture = Picture {
+pub static BLOCK: Picture = Picture {
     coarse: &[b"kkkX", b"kKKX", b"kKKX", b"XXXX"],
     fine: &[
         b"kkkkkkkX",
@@ -128,7 +129,7 @@ pub const BLOCK: Picture = Picture {
     ],
 };
 
-pub const BRICK: Picture = Picture {
+pub static BRICK: Picture = Picture {
     coarse: &[b"BBbB", b"bbbb", b"bBBB", b"bbbb"],
     fine: &[
         b"BBBBbBBB",
@@ -142,7 +143,7 @@ pub const BRICK: Picture = Picture {
     ],
 };
 
-pub const QUESTION: Picture = Picture {
+pub static QUESTION: Picture = Picture {
     coarse: &[b"QqqQ", b"QQqw", b"QqQw", b"wwww"],
     fine: &[
         b"QQQQQQQw",
@@ -156,7 +157,7 @@ pub const QUESTION: Picture = Picture {
     ],
 };
 
-pub const USED: Picture = Picture {
+pub static USED: Picture = Picture {
     coarse: &[b"UUUu", b"UuUu", b"UUUu", b"uuuu"],
     fine: &[
         b"UUUUUUUu",
@@ -170,7 +171,7 @@ pub const USED: Picture = Picture {
     ],
 };
 
-pub const COIN: Picture = Picture {
+pub static COIN: Picture = Picture {
     coarse: &[b".CC.", b".cC.", b".cC.", b".CC."],
     fine: &[
         b"...CC...",
@@ -184,7 +185,7 @@ pub const COIN: Picture = Picture {
     ],
 };
 
-pub const PLATFORM: Picture = Picture {
+pub static PLATFORM: Picture = Picture {
     coarse: &[b"LLLL", b"llll", b"....", b"...."],
     fine: &[
         b"LLLLLLLL",
@@ -198,7 +199,7 @@ pub const PLATFORM: Picture = Picture {
     ],
 };
 
-pub const PLATFORM_BACK: Picture = Picture {
+pub static PLATFORM_BACK: Picture = Picture {
     coarse: &[b".ll.", b".ll.", b".ll.", b".ll."],
     fine: &[
         b"..llll..",
@@ -212,7 +213,7 @@ pub const PLATFORM_BACK: Picture = Picture {
     ],
 };
 
-pub const CANNON_HEAD: Picture = Picture {
+pub static CANNON_HEAD: Picture = Picture {
     coarse: &[b"NNNN", b"NnnN", b"NnnN", b"NNNN"],
     fine: &[
         b"NNNNNNNN",
@@ -226,7 +227,7 @@ pub const CANNON_HEAD: Picture = Picture {
     ],
 };
 
-pub const CANNON_NECK: Picture = Picture {
+pub static CANNON_NECK: Picture = Picture {
     coarse: &[b"eNNe", b"eNNe", b"eNNe", b"eNNe"],
     fine: &[
         b"eeNnNNee",
@@ -240,7 +241,7 @@ pub const CANNON_NECK: Picture = Picture {
     ],
 };
 
-pub const PIPE_TOP_LEFT: Picture = Picture {
+pub static PIPE_TOP_LEFT: Picture = Picture {
     coarse: &[b"dddd", b"dpPP", b"dpPP", b"dddd"],
     fine: &[
         b"dddddddd",
@@ -254,7 +255,7 @@ pub const PIPE_TOP_LEFT: Picture = Picture {
     ],
 };
 
-pub const PIPE_TOP_RIGHT: Picture = Picture {
+pub static PIPE_TOP_RIGHT: Picture = Picture {
     coarse: &[b"dddd", b"PPdd", b"PPdd", b"dddd"],
     fine: &[
         b"dddddddd",
@@ -268,7 +269,7 @@ pub const PIPE_TOP_RIGHT: Picture = Picture {
     ],
 };
 
-pub const PIPE_LEFT: Picture = Picture {
+pub static PIPE_LEFT: Picture = Picture {
     coarse: &[b"dpPP", b"dpPP", b"dpPP", b"dpPP"],
     fine: &[
         b".dppPPPP",
@@ -282,7 +283,7 @@ pub const PIPE_LEFT: Picture = Picture {
     ],
 };
 
-pub const PIPE_RIGHT: Picture = Picture {
+pub static PIPE_RIGHT: Picture = Picture {
     coarse: &[b"PPdd", b"PPdd", b"PPdd", b"PPdd"],
     fine: &[
         b"PPPdPdd.",
@@ -298,7 +299,7 @@ pub const PIPE_RIGHT: Picture = Picture {
 
 // Mario, facing right: `h` hat and shirt, `s` overalls (their colours change with fire).
 
-pub const MARIO_SMALL: Picture = Picture {
+pub static MARIO_SMALL: Picture = Picture {
     coarse: &[b".hhh", b"aff.", b"hssh", b"a..a"],
     fine: &[
         b"..hhhh..",
@@ -312,7 +313,7 @@ pub const MARIO_SMALL: Picture = Picture {
     ],
 };
 
-pub const MARIO_LARGE: Picture = Picture {
+pub static MARIO_LARGE: Picture = Picture {
     coarse: &[
         b".hhh", b"aff.", b".ff.", b"hshh", b"fssf", b".ss.", b"s..s", b"a..a",
     ],
@@ -337,7 +338,7 @@ pub const MARIO_LARGE: Picture = Picture {
 };
 
 /// Large Mario ducking: as tall as small Mario.
-pub const MARIO_DUCKING: Picture = Picture {
+pub static MARIO_DUCKING: Picture = Picture {
     coarse: &[b".hhh", b"aff.", b"fssf", b"aa.a"],
     fine: &[
         b"..hhhh..",
@@ -353,7 +354,7 @@ pub const MARIO_DUCKING: Picture = Picture {
 
 // Creatures and items, facing right.
 
-pub const GOOMBA: Picture = Picture {
+pub static GOOMBA: Picture = Picture {
     coarse: &[b".TT.", b"TWWT", b"TTTT", b"t..t"],
     fine: &[
         b"..TTTT..",
@@ -367,7 +368,7 @@ pub const GOOMBA: Picture = Picture {
     ],
 };
 
-pub const KOOPA: Picture = Picture {
+pub static KOOPA: Picture = Picture {
     coarse: &[b"..yy", b"..yy", b".VVy", b"VWV.", b"VVV.", b".y.y"],
     fine: &[
         b".....yy.",
@@ -385,7 +386,7 @@ pub const KOOPA: Picture = Picture {
     ],
 };
 
-pub const SPIKY: Picture = Picture {
+pub static SPIKY: Picture = Picture {
     coarse: &[b".zz.", b"zSSz", b"SSSy", b"y..y"],
     fine: &[
         b"z..z..z.",
@@ -399,7 +400,7 @@ pub const SPIKY: Picture = Picture {
     ],
 };
 
-pub const FLOWER: Picture = Picture {
+pub static FLOWER: Picture = Picture {
     coarse: &[b".FF.", b"FFiF", b"iiii", b".FF.", b"mmmm", b".mm."],
     fine: &[
         b"..FFFF..",
@@ -417,7 +418,7 @@ pub const FLOWER: Picture = Picture {
     ],
 };
 
-pub const SHELL: Picture = Picture {
+pub static SHELL: Picture = Picture {
     coarse: &[b".VV.", b"VWWV", b"WWWW", b".yy."],
     fine: &[
         b"..VVVV..",
@@ -431,7 +432,7 @@ pub const SHELL: Picture = Picture {
     ],
 };
 
-pub const BULLET_BILL: Picture = Picture {
+pub static BULLET_BILL: Picture = Picture {
     coarse: &[b".xx.", b"nxWx", b"nxxx", b".xx."],
     fine: &[
         b"...xxxx.",
@@ -445,12 +446,12 @@ pub const BULLET_BILL: Picture = Picture {
     ],
 };
 
-pub const FIREBALL: Picture = Picture {
+pub static FIREBALL: Picture = Picture {
     coarse: &[b"OO", b"OO"],
     fine: &[b".OO.", b"OCOO", b"OOCO", b".OO."],
 };
 
-pub const MUSHROOM: Picture = Picture {
+pub static MUSHROOM: Picture = Picture {
     coarse: &[b".MM.", b"MWWM", b".jj.", b".jj."],
     fine: &[
         b"..MMMM..",
@@ -464,7 +465,7 @@ pub const MUSHROOM: Picture = Picture {
     ],
 };
 
-pub const FIRE_FLOWER: Picture = Picture {
+pub static FIRE_FLOWER: Picture = Picture {
     coarse: &[b".EE.", b"ECCE", b".mm.", b"mmmm"],
     fine: &[
         b".EEEEEE.",
@@ -484,7 +485,7 @@ mod tests {
     use crate::app::theme::palette;
     use crate::engine::Theme;
 
-    const ALL: [&Picture; 27] = [
+    const ALL: [&Picture; 26] = [
         &GROUND,
         &BLOCK,
         &BRICK,
@@ -511,7 +512,6 @@ mod tests {
         &FIREBALL,
         &MUSHROOM,
         &FIRE_FLOWER,
-        &GROUND,
     ];
 
     /// Every picture is a rectangle, its fine size twice its coarse size, and every

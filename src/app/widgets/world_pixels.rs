@@ -23,6 +23,7 @@ pub fn render(world: &World, cam: Camera, pal: &Palette, area: Rect, buf: &mut B
         px: vec![pal.sky; area.width as usize * 2 * area.height as usize],
         world,
         pal,
+        cache: vec![Vec::new(); SLOTS],
     };
     grid.tiles();
     grid.exit_pole();
@@ -47,6 +48,46 @@ struct Grid<'a> {
     px: Vec<Color>,
     world: &'a World,
     pal: &'a Palette,
+    /// Each look's pixels once painted this frame, by [`Look::slot`].
+    cache: Vec<Vec<Color>>,
+}
+
+/// What a tile looks like: a picture, or ground with its open edges.
+#[derive(Copy, Clone)]
+enum Look {
+    Art(&'static Picture),
+    Ground { edges: usize, tuft: usize },
+}
+
+/// Pictures a tile can show, for the cache's slots.
+static TILE_ART: [&Picture; 13] = [
+    &art::BLOCK,
+    &art::PLATFORM,
+    &art::PLATFORM_BACK,
+    &art::CANNON_HEAD,
+    &art::CANNON_NECK,
+    &art::QUESTION,
+    &art::USED,
+    &art::BRICK,
+    &art::COIN,
+    &art::PIPE_TOP_LEFT,
+    &art::PIPE_TOP_RIGHT,
+    &art::PIPE_LEFT,
+    &art::PIPE_RIGHT,
+];
+/// Slots: the pictures, then ground by its 8 edge sets and 3 tuft phases.
+const SLOTS: usize = TILE_ART.len() + 8 * 3;
+
+impl Look {
+    fn slot(self) -> usize {
+        match self {
+            Look::Art(p) => TILE_ART
+                .iter()
+                .position(|q| std::ptr::eq(*q, p))
+                .expect("a tile picture"),
+            Look::Ground { edges, tuft } => TILE_ART.len() + edges * 3 + tuft,
+        }
+    }
 }
 
 /// How to place a picture: its size in pixels and which way it is turned.
@@ -102,40 +143,88 @@ impl Grid<'_> {
             self.fill(left, top, t, t, self.pal.void);
             return;
         }
-        let picture = match self.world.tile_at(tx, ty) {
-            Tile::Empty | Tile::HiddenCoin | Tile::HiddenOneUp => None,
-            Tile::Ground => return self.ground(tx, ty, left, top),
-            Tile::Block => Some(&art::BLOCK),
-            Tile::Platform => Some(&art::PLATFORM),
-            Tile::PlatformBack => Some(&art::PLATFORM_BACK),
-            Tile::CannonHead => Some(&art::CANNON_HEAD),
-            Tile::CannonNeck => Some(&art::CANNON_NECK),
+        let look = match self.world.tile_at(tx, ty) {
+            Tile::Empty | Tile::HiddenCoin | Tile::HiddenOneUp => {
+                self.fill(left, top, t, t, self.pal.sky);
+                return;
+            }
+            Tile::Ground => {
+                let is_ground = |x, y| self.world.tile_at(x, y) == Tile::Ground;
+                let edges = [
+                    !is_ground(tx, ty - 1),
+                    !is_ground(tx - 1, ty),
+                    !is_ground(tx + 1, ty),
+                ];
+                let bits = edges.iter().enumerate().map(|(i, &e)| (e as usize) << i);
+                Look::Ground {
+                    edges: bits.sum(),
+                    tuft: tx.rem_euclid(3) as usize,
+                }
+            }
+            Tile::Block => Look::Art(&art::BLOCK),
+            Tile::Platform => Look::Art(&art::PLATFORM),
+            Tile::PlatformBack => Look::Art(&art::PLATFORM_BACK),
+            Tile::CannonHead => Look::Art(&art::CANNON_HEAD),
+            Tile::CannonNeck => Look::Art(&art::CANNON_NECK),
             Tile::QuestionPowerUp | Tile::QuestionCoin | Tile::QuestionCoins => {
-                Some(&art::QUESTION)
+                Look::Art(&art::QUESTION)
             }
-            Tile::Used => Some(&art::USED),
+            Tile::Used => Look::Art(&art::USED),
             Tile::Brick | Tile::BrickCoin | Tile::BrickPowerUp | Tile::BrickOneUp => {
-                Some(&art::BRICK)
+                Look::Art(&art::BRICK)
             }
-            Tile::Coin => Some(&art::COIN),
-            Tile::PipeTopLeft => Some(&art::PIPE_TOP_LEFT),
-            Tile::PipeTopRight => Some(&art::PIPE_TOP_RIGHT),
-            Tile::PipeLeft => Some(&art::PIPE_LEFT),
-            Tile::PipeRight => Some(&art::PIPE_RIGHT),
+            Tile::Coin => Look::Art(&art::COIN),
+            Tile::PipeTopLeft => Look::Art(&art::PIPE_TOP_LEFT),
+            Tile::PipeTopRight => Look::Art(&art::PIPE_TOP_RIGHT),
+            Tile::PipeLeft => Look::Art(&art::PIPE_LEFT),
+            Tile::PipeRight => Look::Art(&art::PIPE_RIGHT),
         };
-        let Some(picture) = picture else {
-            self.fill(left, top, t, t, self.pal.sky);
-            return;
-        };
-        let rows = picture.rows(self.scale);
+        let slot = look.slot();
+        if self.cache[slot].is_empty() {
+            self.cache[slot] = self.paint_tile(look);
+        }
+        let block = std::mem::take(&mut self.cache[slot]);
+        self.blit(&block, left, top);
+        self.cache[slot] = block;
+    }
+
+    /// The pixels of one tile, row by row.
+    fn paint_tile(&self, look: Look) -> Vec<Color> {
+        let t = self.tile;
         let paint = Paint::new(self.pal);
+        let mut block = Vec::with_capacity((t * t) as usize);
         for j in 0..t {
             for i in 0..t {
-                let color = paint
-                    .color(sample(rows, t, t, i, j))
-                    .unwrap_or(self.pal.sky);
-                self.put(left + i, top + j, color);
+                block.push(match look {
+                    Look::Art(picture) => paint
+                        .color(sample(picture.rows(self.scale), t, t, i, j))
+                        .unwrap_or(self.pal.sky),
+                    Look::Ground { edges, tuft } => self.ground(edges, tuft, i, j),
+                });
             }
+        }
+        block
+    }
+
+    /// Copy a tile's pixels to (left, top), as much of it as is in view.
+    fn blit(&mut self, block: &[Color], left: i32, top: i32) {
+        let t = self.tile;
+        let (x0, x1) = (
+            (left - self.x0).max(0),
+            (left + t - self.x0).min(self.width),
+        );
+        if x0 >= x1 {
+            return;
+        }
+        for j in 0..t {
+            let y = top + j - self.y0;
+            if y < 0 || y >= self.height {
+                continue;
+            }
+            let from = (j * t + x0 - (left - self.x0)) as usize;
+            let to = (y * self.width + x0) as usize;
+            let n = (x1 - x0) as usize;
+            self.px[to..to + n].copy_from_slice(&block[from..from + n]);
         }
     }
 
@@ -147,32 +236,22 @@ impl Grid<'_> {
         }
     }
 
-    /// Ground is one tile in the engine; its look comes from its neighbours: grass on
-    /// top where open sky is above it, a lit rim on sides that face open space.
-    fn ground(&mut self, tx: i32, ty: i32, left: i32, top: i32) {
-        let is_ground = |x, y| self.world.tile_at(x, y) == Tile::Ground;
-        let open_top = !is_ground(tx, ty - 1);
-        let (open_left, open_right) = (!is_ground(tx - 1, ty), !is_ground(tx + 1, ty));
+    /// Ground is one tile in the engine; its look comes from its neighbours (`edges`:
+    /// open above, left, right): grass on top where open sky is above it, a lit rim on
+    /// sides that face open space. Pixel (i, j) of it.
+    fn ground(&self, edges: usize, tuft: usize, i: i32, j: i32) -> Color {
         let t = self.tile;
+        let (open_top, open_left, open_right) = (edges & 1 != 0, edges & 2 != 0, edges & 4 != 0);
         let grass = (t / 4).max(1);
-        let rows = art::GROUND.rows(self.scale);
-        let paint = Paint::new(self.pal);
-        for j in 0..t {
-            for i in 0..t {
-                let color = if open_top && j < grass {
-                    self.pal.grass
-                } else if open_top && j == grass && (i + tx) % 3 == 0 {
-                    // Tufts hanging over the edge.
-                    self.pal.grass
-                } else if (open_left && i == 0) || (open_right && i == t - 1) {
-                    self.pal.ground_rim
-                } else {
-                    paint
-                        .color(sample(rows, t, t, i, j))
-                        .unwrap_or(self.pal.ground)
-                };
-                self.put(left + i, top + j, color);
-            }
+        if open_top && (j < grass || (j == grass && (i as usize + tuft) % 3 == 0)) {
+            // With tufts hanging over the edge.
+            self.pal.grass
+        } else if (open_left && i == 0) || (open_right && i == t - 1) {
+            self.pal.ground_rim
+        } else {
+            Paint::new(self.pal)
+                .color(sample(art::GROUND.rows(self.scale), t, t, i, j))
+                .unwrap_or(self.pal.ground)
         }
     }
 
