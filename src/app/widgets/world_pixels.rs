@@ -243,7 +243,7 @@ impl Grid<'_> {
         let t = self.tile;
         let (open_top, open_left, open_right) = (edges & 1 != 0, edges & 2 != 0, edges & 4 != 0);
         let grass = (t / 4).max(1);
-        if open_top && (j < grass || (j == grass && (i as usize + tuft) % 3 == 0)) {
+        if open_top && (j < grass || (j == grass && (i as usize + tuft).is_multiple_of(3))) {
             // With tufts hanging over the edge.
             self.pal.grass
         } else if (open_left && i == 0) || (open_right && i == t - 1) {
