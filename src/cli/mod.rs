@@ -17,6 +17,7 @@ mod levels;
 mod pca;
 mod play;
 mod record;
+mod screenshot;
 mod trace;
 mod train;
 mod watch;
@@ -63,6 +64,8 @@ pub enum Command {
     Watch(watch::WatchArgs),
     /// Play a saved agent greedily and report wins, reward, distance, kills, coins.
     Evaluate(train::EvaluateArgs),
+    /// Write a frame of the Play, Watch or Levels screen as SVG, drawn as the app draws it.
+    Screenshot(screenshot::ScreenshotArgs),
 }
 
 /// Write `text` to standard output as it is; a failure to write is an error.
@@ -87,6 +90,7 @@ pub fn run() -> ExitCode {
         Some(Command::Train(args)) => train::run(&args),
         Some(Command::Watch(args)) => watch::run(&args),
         Some(Command::Evaluate(args)) => train::run_evaluate(&args),
+        Some(Command::Screenshot(args)) => screenshot::run(&args),
         None => play::menu(),
     };
     match result {

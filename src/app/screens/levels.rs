@@ -1,7 +1,10 @@
 //! The Levels screen: the level files in `levels/` and the generated presets, with a
-//! preview of the one selected, or why it does not load.
+//! preview of the one selected (its start in the world view, the whole of it as a
+//! minimap), or why it does not load.
 
 use std::path::Path;
+use std::sync::Arc;
+use std::time::Instant;
 
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
@@ -9,17 +12,21 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, List, ListState, Paragraph, StatefulWidget, Widget, Wrap};
 
-use super::Action;
+use super::{About, Request, Screen, play, setup};
 use crate::app::choice::{LevelChoice, PlayChoices, level_files, presets};
+use crate::app::context::Context;
 use crate::app::theme::THEME;
 use crate::app::widgets::key_hints::Hint;
 use crate::app::widgets::minimap::Minimap;
-use crate::engine::Level;
+use crate::app::widgets::world_view::{WorldView, Zoom};
+use crate::engine::{Buttons, Level, World, WorldConfig};
 
 pub struct LevelsState {
     entries: Vec<LevelChoice>,
     selected: usize,
     preview: Result<Level, String>,
+    /// The previewed level at its start, for the world view.
+    start: Option<World>,
     /// The app's remembered choices; a pick replaces the level.
     choices: PlayChoices,
 }
@@ -28,6 +35,7 @@ pub const HINTS: &[Hint] = &[
     ("↑↓", "choose"),
     ("Enter", "play"),
     ("E", "set up"),
+    ("V", "scale"),
     ("?", "keys"),
     ("Esc", "back"),
 ];
@@ -37,10 +45,22 @@ pub const KEYS: &[Hint] = &[
     ("Home End", "first / last"),
     ("Enter", "play it with the remembered mode"),
     ("E", "open it in the Play set-up (mode, seed)"),
+    ("V", "world scale: fit, 1×, 2×, 3×, 4×"),
     ("Esc Q", "back to the menu"),
 ];
 
+const ABOUT: About = About {
+    name: "levels",
+    min_size: MIN_SIZE,
+    keys: KEYS,
+};
+
 pub const MIN_SIZE: (u16, u16) = (60, 16);
+
+/// Open the list on the remembered level.
+pub fn open() -> Request {
+    Request::open(|ctx, _| Box::new(LevelsState::new(&ctx.levels_dir, ctx.choices.clone())))
+}
 
 impl LevelsState {
     /// List the files of `dir` (read now; it is small) and the presets.
@@ -58,6 +78,7 @@ impl LevelsState {
             entries,
             selected,
             preview: Err(String::new()),
+            start: None,
             choices,
         };
         s.load_preview();
@@ -66,6 +87,16 @@ impl LevelsState {
 
     fn load_preview(&mut self) {
         self.preview = self.entries[self.selected].level();
+        self.start = self.preview.as_ref().ok().map(|level| {
+            let config = WorldConfig {
+                mode: self.choices.mode,
+                ..WorldConfig::default()
+            };
+            let mut world = World::new(Arc::new(level.clone()), &config);
+            // One tick in, so that the creatures near the start have appeared.
+            world.step(Buttons::NONE);
+            world
+        });
     }
 
     fn picked(&self) -> PlayChoices {
@@ -75,7 +106,7 @@ impl LevelsState {
         }
     }
 
-    pub fn on_key(&mut self, key: KeyEvent) -> Action {
+    fn on_list_key(&mut self, key: KeyEvent) -> Request {
         let n = self.entries.len();
         let before = self.selected;
         match key.code {
@@ -83,20 +114,41 @@ impl LevelsState {
             KeyCode::Down | KeyCode::Char('j') => self.selected = (self.selected + 1) % n,
             KeyCode::Home => self.selected = 0,
             KeyCode::End => self.selected = n - 1,
-            KeyCode::Enter if self.preview.is_ok() => return Action::Play(self.picked()),
-            KeyCode::Char('e') => return Action::OpenSetup(self.picked()),
-            KeyCode::Esc | KeyCode::Char('q') => return Action::Back,
+            KeyCode::Enter if self.preview.is_ok() => return play::open(self.picked()),
+            KeyCode::Char('e') => return setup::open(self.picked()),
+            KeyCode::Esc | KeyCode::Char('q') => return Request::Back,
             _ => {}
         }
         if self.selected != before {
             self.load_preview();
         }
-        Action::None
+        Request::None
     }
 }
 
-impl Widget for &LevelsState {
-    fn render(self, area: Rect, buf: &mut Buffer) {
+impl Screen for LevelsState {
+    fn about(&self) -> &'static About {
+        &ABOUT
+    }
+
+    fn hints(&self, _: &Context) -> &'static [Hint] {
+        HINTS
+    }
+
+    fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
+        self.render(ctx.zoom, area, buf);
+    }
+
+    fn on_key(&mut self, key: KeyEvent, ctx: &mut Context, _: Instant) -> Request {
+        if ctx.zoom_key(&key) {
+            return Request::None;
+        }
+        self.on_list_key(key)
+    }
+}
+
+impl LevelsState {
+    fn render(&self, zoom: Zoom, area: Rect, buf: &mut Buffer) {
         let [list_area, preview_area] = area.layout(&Layout::horizontal([
             Constraint::Length(36),
             Constraint::Fill(1),
@@ -142,9 +194,11 @@ impl Widget for &LevelsState {
         block.render(preview_area, buf);
         match &self.preview {
             Ok(level) => {
-                let [info, map] = inner.layout(&Layout::vertical([
+                let [info, view, _, map] = inner.layout(&Layout::vertical([
                     Constraint::Length(3),
                     Constraint::Fill(1),
+                    Constraint::Length(1),
+                    Constraint::Length(Minimap::rows(level)),
                 ]));
                 Paragraph::new(vec![
                     Line::styled(
@@ -163,6 +217,9 @@ impl Widget for &LevelsState {
                     ),
                 ])
                 .render(info, buf);
+                if let Some(world) = &self.start {
+                    WorldView { world, zoom }.render(view, buf);
+                }
                 Minimap(level).render(map, buf);
             }
             Err(e) => Paragraph::new(vec![
