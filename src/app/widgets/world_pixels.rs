@@ -148,8 +148,8 @@ impl Grid<'_> {
                 self.fill(left, top, t, t, self.pal.sky);
                 return;
             }
-            Tile::Ground => {
-                let is_ground = |x, y| self.world.tile_at(x, y) == Tile::Ground;
+            Tile::Ground | Tile::GroundCorner => {
+                let is_ground = |x, y| self.world.tile_at(x, y).is_ground();
                 let edges = [
                     !is_ground(tx, ty - 1),
                     !is_ground(tx - 1, ty),
