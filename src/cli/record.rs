@@ -10,8 +10,9 @@ use crate::learn::env::EpisodeConfig;
 
 #[derive(Args, Debug)]
 pub struct RecordArgs {
-    /// Who plays: `random` (random buttons) or `right` (runs right, jumping).
-    #[arg(long, value_parser = parse_agent)]
+    /// Who plays: `astar` (the A* expert), `random` (random buttons) or `right` (runs
+    /// right, jumping).
+    #[arg(long, value_parser = AgentKind::parse)]
     pub agent: AgentKind,
     /// Episodes to record.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
@@ -31,14 +32,6 @@ pub struct RecordArgs {
     /// Play this level file in every episode instead of generated levels.
     #[arg(long)]
     pub level: Option<PathBuf>,
-}
-
-fn parse_agent(s: &str) -> Result<AgentKind, String> {
-    match s {
-        "random" => Ok(AgentKind::Random),
-        "right" => Ok(AgentKind::Right),
-        _ => Err(format!("`{s}` is not an agent: use random or right")),
-    }
 }
 
 pub fn run(args: &RecordArgs) -> Result<()> {

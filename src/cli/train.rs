@@ -12,8 +12,9 @@ use crate::app::terminal::InputChoice;
 use crate::app::{self, AppOptions};
 use crate::experiment::{ExperimentConfig, LearnerConfig, PcaConfig, Space};
 use crate::learn::agent::Agent;
+use crate::learn::demo::{AgentKind, play_agent};
 use crate::learn::discretize::Discretization;
-use crate::learn::env::EpisodeConfig;
+use crate::learn::env::{EpisodeConfig, Info};
 use crate::learn::pca::Scaling;
 use crate::learn::qlambda::{QLambdaParams, TraceKind};
 use crate::learn::setup::{DemoSet, SpaceChoice};
@@ -244,7 +245,17 @@ fn new_agent(args: &TrainArgs) -> Result<Agent> {
 #[derive(Args, Debug)]
 pub struct EvaluateArgs {
     /// A saved agent.
-    pub file: PathBuf,
+    #[arg(required_unless_present = "agent", conflicts_with = "agent")]
+    pub file: Option<PathBuf>,
+    /// Evaluate a built-in player instead: `astar` (the A* expert), `right` or `random`.
+    #[arg(long, value_parser = AgentKind::parse)]
+    pub agent: Option<AgentKind>,
+    /// Generator difficulty of the levels (built-in players; a saved agent plays its own).
+    #[arg(long, requires = "agent", default_value_t = 0)]
+    pub difficulty: u32,
+    /// Play this level file in every episode (built-in players).
+    #[arg(long, requires = "agent")]
+    pub level: Option<PathBuf>,
     /// Greedy episodes to play.
     #[arg(long, default_value_t = 100)]
     pub episodes: u32,
@@ -273,7 +284,13 @@ pub struct Evaluation {
 }
 
 pub fn run_evaluate(args: &EvaluateArgs) -> Result<()> {
-    let agent = Agent::load(&args.file)?;
+    if let Some(kind) = args.agent {
+        return evaluate_builtin(kind, args);
+    }
+    let Some(file) = &args.file else {
+        bail!("name a saved agent, or a built-in player with --agent");
+    };
+    let agent = Agent::load(file)?;
     let outcomes = evaluate(&agent, args.episodes as usize, args.seed)?;
     let n = outcomes.len().max(1) as f64;
     let mean = |f: &dyn Fn(&crate::learn::agent::EpisodeOutcome) -> f64| {
@@ -281,7 +298,7 @@ pub fn run_evaluate(args: &EvaluateArgs) -> Result<()> {
     };
     let wins = outcomes.iter().filter(|o| o.win).count() as u32;
     let e = Evaluation {
-        agent: args.file.display().to_string(),
+        agent: file.display().to_string(),
         space: agent.space.label(),
         episodes_trained: agent.episodes(),
         episodes: args.episodes,
@@ -309,6 +326,81 @@ pub fn run_evaluate(args: &EvaluateArgs) -> Result<()> {
             e.mean_kills,
             e.mean_coins,
             e.mean_ticks
+        );
+    }
+    Ok(())
+}
+
+/// What `evaluate --agent` reports.
+#[derive(Debug, serde::Serialize)]
+pub struct BuiltinEvaluation {
+    pub agent: &'static str,
+    pub difficulty: u32,
+    pub level: Option<String>,
+    pub episodes: u32,
+    pub wins: u32,
+    pub win_rate: f64,
+    pub mean_reward: f64,
+    pub mean_distance: f64,
+    pub mean_kills: f64,
+    pub mean_coins: f64,
+    pub mean_ticks: f64,
+    /// Wall-clock time per tick played, the player's thinking and the engine's tick.
+    pub ms_per_tick: f64,
+}
+
+fn evaluate_builtin(kind: AgentKind, args: &EvaluateArgs) -> Result<()> {
+    let config = EpisodeConfig {
+        difficulty: args.difficulty,
+        level_file: args.level.clone(),
+        ..EpisodeConfig::default()
+    };
+    let start = Instant::now();
+    let infos = play_agent(
+        kind,
+        args.episodes as usize,
+        args.seed,
+        &config,
+        |_, _, _, _| {},
+    )?;
+    let elapsed = start.elapsed().as_secs_f64();
+    let n = infos.len().max(1) as f64;
+    let mean = |f: &dyn Fn(&Info) -> f64| infos.iter().map(f).sum::<f64>() / n;
+    let wins = infos.iter().filter(|i| i.won).count() as u32;
+    let ticks: u64 = infos.iter().map(|i| i.ticks as u64).sum();
+    let e = BuiltinEvaluation {
+        agent: kind.name(),
+        difficulty: args.difficulty,
+        level: args.level.as_ref().map(|p| p.display().to_string()),
+        episodes: args.episodes,
+        wins,
+        win_rate: wins as f64 / n,
+        mean_reward: mean(&|i| i.total_reward),
+        mean_distance: mean(&|i| i.distance as f64),
+        mean_kills: mean(&|i| i.kills as f64),
+        mean_coins: mean(&|i| i.coins as f64),
+        mean_ticks: mean(&|i| i.ticks as f64),
+        ms_per_tick: 1e3 * elapsed / ticks.max(1) as f64,
+    };
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&e)?);
+    } else {
+        let on = match &e.level {
+            Some(level) => level.clone(),
+            None => format!("difficulty-{} levels", e.difficulty),
+        };
+        println!(
+            "{}, {} episodes on {on}:\n  wins {} ({:.1}%)\n  mean reward {:.1}\n  mean distance {:.0} px\n  mean kills {:.2}\n  mean coins {:.2}\n  mean length {:.0} ticks\n  {:.3} ms per tick",
+            e.agent,
+            e.episodes,
+            e.wins,
+            100.0 * e.win_rate,
+            e.mean_reward,
+            e.mean_distance,
+            e.mean_kills,
+            e.mean_coins,
+            e.mean_ticks,
+            e.ms_per_tick
         );
     }
     Ok(())

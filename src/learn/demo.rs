@@ -6,8 +6,9 @@ use std::path::Path;
 
 use crate::engine::Buttons;
 use crate::files::{self, FileError, Kind};
-use crate::learn::demonstrators::{RandomButtons, RunRight};
-use crate::learn::env::{Env, EnvError, EpisodeConfig, EpisodeSpec};
+pub use crate::learn::demonstrators::AgentKind;
+use crate::learn::demonstrators::Player;
+use crate::learn::env::{Env, EnvError, EpisodeConfig, EpisodeSpec, Info, Step};
 use crate::learn::features::{Features, N_FEATURES};
 
 const KIND: Kind = Kind {
@@ -107,24 +108,6 @@ pub fn replay(ep: &DemoEpisode) -> Result<Vec<Features>, EnvError> {
         .collect())
 }
 
-/// A built-in player.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum AgentKind {
-    /// [`RandomButtons`].
-    Random,
-    /// [`RunRight`].
-    Right,
-}
-
-impl AgentKind {
-    pub fn name(self) -> &'static str {
-        match self {
-            AgentKind::Random => "random agent",
-            AgentKind::Right => "run-right agent",
-        }
-    }
-}
-
 /// Episodes stop here when the configuration sets no time limit (an hour of game
 /// time), so a player that never finishes still ends.
 const UNLIMITED_CAP: u32 = 24 * 60 * 60;
@@ -133,44 +116,59 @@ const UNLIMITED_CAP: u32 = 24 * 60 * 60;
 /// with the same number; the agents then play the same levels at the same seed.
 const PLAYER_SALT: u64 = 0x9e37_79b9_7f4a_7c15;
 
-/// Record `episodes` episodes of a built-in agent: the environment is seeded once with
-/// `seed`, so episode i is the i-th of that seed's stream.
+/// Play `episodes` episodes of a built-in agent: the environment is seeded once with
+/// `seed`, so episode i is the i-th of that seed's stream. `each` sees every tick: the
+/// episode's number and start, the buttons held and what they did. Returns each
+/// episode's final report.
+pub fn play_agent(
+    agent: AgentKind,
+    episodes: usize,
+    seed: u64,
+    config: &EpisodeConfig,
+    mut each: impl FnMut(usize, &EpisodeSpec, Buttons, &Step),
+) -> Result<Vec<Info>, EnvError> {
+    let mut env = Env::new(config.clone())?;
+    let mut player = Player::new(agent, seed ^ PLAYER_SALT);
+    let cap = if config.time_limit == 0 {
+        UNLIMITED_CAP
+    } else {
+        u32::MAX // the time limit ends it
+    };
+    Ok((0..episodes)
+        .map(|i| {
+            env.reset((i == 0).then_some(seed));
+            player.start_episode();
+            for _ in 0..cap {
+                let b = player.act(env.world());
+                let step = env.step_buttons(b);
+                each(i, env.spec(), b, &step);
+                if step.done() {
+                    break;
+                }
+            }
+            *env.info()
+        })
+        .collect())
+}
+
+/// Record `episodes` episodes of a built-in agent (see [`play_agent`]).
 pub fn record_agent(
     agent: AgentKind,
     episodes: usize,
     seed: u64,
     config: &EpisodeConfig,
 ) -> Result<Demo, EnvError> {
-    let mut env = Env::new(config.clone())?;
-    let mut random = RandomButtons::new(seed ^ PLAYER_SALT);
-    let cap = if config.time_limit == 0 {
-        UNLIMITED_CAP
-    } else {
-        u32::MAX // the time limit ends it
-    };
-    let episodes = (0..episodes)
-        .map(|i| {
-            env.reset((i == 0).then_some(seed));
-            let mut right = RunRight::new();
-            let mut recorder = Recorder::new(env.spec().clone());
-            for _ in 0..cap {
-                let b = match agent {
-                    AgentKind::Random => random.act(),
-                    AgentKind::Right => right.act(),
-                };
-                let step = env.step_buttons(b);
-                recorder.record(b, step.features);
-                if step.done() {
-                    break;
-                }
-            }
-            recorder.finish()
-        })
-        .collect();
+    let mut recorded: Vec<Recorder> = Vec::with_capacity(episodes);
+    play_agent(agent, episodes, seed, config, |i, spec, b, step| {
+        if recorded.len() == i {
+            recorded.push(Recorder::new(spec.clone()));
+        }
+        recorded[i].record(b, step.features);
+    })?;
     Ok(Demo {
         source: agent.name().into(),
         input: InputMode::Scripted,
-        episodes,
+        episodes: recorded.into_iter().map(Recorder::finish).collect(),
     })
 }
 

@@ -1,5 +1,5 @@
 //! The paper's agent: its state features, actions and reward, PCA, the tabular Q(λ)
-//! learner, and the built-in demonstrators. It knows the engine, never the terminal.
+//! learner, and the built-in players (the A* expert among them). It knows the engine, never the terminal.
 
 pub mod actions;
 pub mod agent;
@@ -7,6 +7,7 @@ pub mod demo;
 pub mod demonstrators;
 pub mod discretize;
 pub mod env;
+pub mod expert;
 pub mod features;
 pub mod pca;
 pub mod qlambda;
