@@ -8,8 +8,9 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use crate::engine::generator::{self, GenParams};
-use crate::engine::{Buttons, Observation, World, WorldConfig};
+use crate::engine::{Buttons, Mode, Observation, World, WorldConfig};
 use crate::learn::demonstrators::{RandomButtons, RunRight};
+use crate::learn::expert::Expert;
 
 /// Which scripted player drives the engine.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -42,6 +43,26 @@ pub fn engine_episode(player: Player, seed: u64, observe: bool, obs: &mut Observ
         ticks += 1;
     }
     ticks
+}
+
+/// The A* expert plays the generated difficulty-0 level of `seed` small. Returns the
+/// ticks played and the nodes it simulated.
+pub fn expert_episode(seed: u64) -> (u64, u64) {
+    let level = generator::generate(&GenParams {
+        seed,
+        ..GenParams::default()
+    });
+    let config = WorldConfig {
+        mode: Mode::Small,
+        ..WorldConfig::default()
+    };
+    let mut world = World::new(Arc::new(level), &config);
+    let mut expert = Expert::default();
+    while !world.is_over() {
+        let b = expert.act(&world);
+        world.step(b);
+    }
+    (world.ticks() as u64, expert.simulated())
 }
 
 /// Median of `reps` timings of `work`, each repeated until it has run for `at_least`;
@@ -77,6 +98,10 @@ pub struct EngineFigures {
     pub world_clone_ns: f64,
     /// Mean episode length of the run-right agent, ticks.
     pub run_right_ticks_per_episode: f64,
+    /// The A* expert's thinking and the engine's tick, per tick, milliseconds.
+    pub expert_ms_per_tick: f64,
+    /// Nodes the expert simulates per tick, on average.
+    pub expert_nodes_per_tick: f64,
 }
 
 pub fn engine_figures(reps: usize, each: Duration) -> EngineFigures {
@@ -108,6 +133,10 @@ pub fn engine_figures(reps: usize, each: Duration) -> EngineFigures {
     let ticks: u64 = (1..=episodes)
         .map(|s| engine_episode(Player::RunRight, s, false, &mut obs))
         .sum();
+    let expert_ticks_per_s = median_rate(reps, each, |i| expert_episode(1 + i).0);
+    let (expert_ticks, nodes) = (1..=10)
+        .map(expert_episode)
+        .fold((0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
     EngineFigures {
         engine_ticks_per_s,
         engine_obs_ticks_per_s,
@@ -116,6 +145,8 @@ pub fn engine_figures(reps: usize, each: Duration) -> EngineFigures {
         level_gen_us: 1e6 / levels_per_s,
         world_clone_ns: 1e9 / clones_per_s,
         run_right_ticks_per_episode: ticks as f64 / episodes as f64,
+        expert_ms_per_tick: 1e3 / expert_ticks_per_s,
+        expert_nodes_per_tick: nodes as f64 / expert_ticks as f64,
     }
 }
 

@@ -82,7 +82,10 @@ fn the_expert_takes_over_a_game_in_progress_and_shows_its_path() {
     let path = expert.planned_path();
     assert!(path.len() > 3, "{path:?}");
     let x = w.mario().x;
-    assert!((path[0].0 - x).abs() < 40.0, "starts near Mario: {path:?} vs {x}");
+    assert!(
+        (path[0].0 - x).abs() < 40.0,
+        "starts near Mario: {path:?} vs {x}"
+    );
     assert!(path.last().unwrap().0 > x + 50.0, "goes right: {path:?}");
     for _ in 0..20 {
         w.step(Buttons::LEFT);

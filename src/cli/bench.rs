@@ -76,6 +76,10 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         "  run-right episode length   {:>12.0} ticks",
         f.run_right_ticks_per_episode
     );
+    println!(
+        "  A* expert                  {:>12.3} ms/tick ({:.0} nodes/tick, small Mario)",
+        f.expert_ms_per_tick, f.expert_nodes_per_tick
+    );
     println!("training (an engine tick, features, projection, discretization, Q(λ) update)");
     println!(
         "  k = 4 agent                {:>12.0} steps/s",

@@ -14,7 +14,7 @@ use crate::experiment::{ExperimentConfig, LearnerConfig, PcaConfig, Space};
 use crate::learn::agent::Agent;
 use crate::learn::demo::{AgentKind, play_agent};
 use crate::learn::discretize::Discretization;
-use crate::learn::env::{EpisodeConfig, Info};
+use crate::learn::env::EpisodeConfig;
 use crate::learn::pca::Scaling;
 use crate::learn::qlambda::{QLambdaParams, TraceKind};
 use crate::learn::setup::{DemoSet, SpaceChoice};
@@ -267,12 +267,19 @@ pub struct EvaluateArgs {
     pub json: bool,
 }
 
-/// What `evaluate` reports.
+/// What `evaluate` reports of a saved agent.
 #[derive(Debug, serde::Serialize)]
 pub struct Evaluation {
     pub agent: String,
     pub space: String,
     pub episodes_trained: usize,
+    #[serde(flatten)]
+    pub scores: Scores,
+}
+
+/// How a player did over the evaluation's episodes.
+#[derive(Debug, serde::Serialize)]
+pub struct Scores {
     pub episodes: u32,
     pub wins: u32,
     pub win_rate: f64,
@@ -281,6 +288,40 @@ pub struct Evaluation {
     pub mean_kills: f64,
     pub mean_coins: f64,
     pub mean_ticks: f64,
+}
+
+/// One episode's won, reward, distance, kills, coins and ticks.
+type EpisodeRow = (bool, f64, f64, u32, u32, u32);
+
+impl Scores {
+    fn of(episodes: &[EpisodeRow]) -> Scores {
+        let n = episodes.len().max(1) as f64;
+        let mean = |f: &dyn Fn(&EpisodeRow) -> f64| episodes.iter().map(f).sum::<f64>() / n;
+        let wins = episodes.iter().filter(|e| e.0).count() as u32;
+        Scores {
+            episodes: episodes.len() as u32,
+            wins,
+            win_rate: wins as f64 / n,
+            mean_reward: mean(&|e| e.1),
+            mean_distance: mean(&|e| e.2),
+            mean_kills: mean(&|e| e.3 as f64),
+            mean_coins: mean(&|e| e.4 as f64),
+            mean_ticks: mean(&|e| e.5 as f64),
+        }
+    }
+
+    fn lines(&self) -> String {
+        format!(
+            "  wins {} ({:.1}%)\n  mean reward {:.1}\n  mean distance {:.0} px\n  mean kills {:.2}\n  mean coins {:.2}\n  mean length {:.0} ticks",
+            self.wins,
+            100.0 * self.win_rate,
+            self.mean_reward,
+            self.mean_distance,
+            self.mean_kills,
+            self.mean_coins,
+            self.mean_ticks
+        )
+    }
 }
 
 pub fn run_evaluate(args: &EvaluateArgs) -> Result<()> {
@@ -292,60 +333,49 @@ pub fn run_evaluate(args: &EvaluateArgs) -> Result<()> {
     };
     let agent = Agent::load(file)?;
     let outcomes = evaluate(&agent, args.episodes as usize, args.seed)?;
-    let n = outcomes.len().max(1) as f64;
-    let mean = |f: &dyn Fn(&crate::learn::agent::EpisodeOutcome) -> f64| {
-        outcomes.iter().map(f).sum::<f64>() / n
-    };
-    let wins = outcomes.iter().filter(|o| o.win).count() as u32;
+    let rows: Vec<_> = outcomes
+        .iter()
+        .map(|o| {
+            (
+                o.win,
+                o.reward,
+                o.distance as f64,
+                o.kills,
+                o.coins,
+                o.ticks,
+            )
+        })
+        .collect();
     let e = Evaluation {
         agent: file.display().to_string(),
         space: agent.space.label(),
         episodes_trained: agent.episodes(),
-        episodes: args.episodes,
-        wins,
-        win_rate: wins as f64 / n,
-        mean_reward: mean(&|o| o.reward),
-        mean_distance: mean(&|o| o.distance as f64),
-        mean_kills: mean(&|o| o.kills as f64),
-        mean_coins: mean(&|o| o.coins as f64),
-        mean_ticks: mean(&|o| o.ticks as f64),
+        scores: Scores::of(&rows),
     };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&e)?);
     } else {
         println!(
-            "{} (k={}, {} episodes trained), {} greedy episodes:\n  wins {} ({:.1}%)\n  mean reward {:.1}\n  mean distance {:.0} px\n  mean kills {:.2}\n  mean coins {:.2}\n  mean length {:.0} ticks",
+            "{} (k={}, {} episodes trained), {} greedy episodes:\n{}",
             e.agent,
             e.space,
             e.episodes_trained,
-            e.episodes,
-            e.wins,
-            100.0 * e.win_rate,
-            e.mean_reward,
-            e.mean_distance,
-            e.mean_kills,
-            e.mean_coins,
-            e.mean_ticks
+            e.scores.episodes,
+            e.scores.lines()
         );
     }
     Ok(())
 }
 
-/// What `evaluate --agent` reports.
+/// What `evaluate --agent` reports of a built-in player.
 #[derive(Debug, serde::Serialize)]
 pub struct BuiltinEvaluation {
     pub agent: &'static str,
     pub difficulty: u32,
     pub level: Option<String>,
-    pub episodes: u32,
-    pub wins: u32,
-    pub win_rate: f64,
-    pub mean_reward: f64,
-    pub mean_distance: f64,
-    pub mean_kills: f64,
-    pub mean_coins: f64,
-    pub mean_ticks: f64,
-    /// Wall-clock time per tick played, the player's thinking and the engine's tick.
+    #[serde(flatten)]
+    pub scores: Scores,
+    /// Wall-clock time per tick played: the player's thinking and the engine's tick.
     pub ms_per_tick: f64,
 }
 
@@ -364,22 +394,25 @@ fn evaluate_builtin(kind: AgentKind, args: &EvaluateArgs) -> Result<()> {
         |_, _, _, _| {},
     )?;
     let elapsed = start.elapsed().as_secs_f64();
-    let n = infos.len().max(1) as f64;
-    let mean = |f: &dyn Fn(&Info) -> f64| infos.iter().map(f).sum::<f64>() / n;
-    let wins = infos.iter().filter(|i| i.won).count() as u32;
     let ticks: u64 = infos.iter().map(|i| i.ticks as u64).sum();
+    let rows: Vec<_> = infos
+        .iter()
+        .map(|i| {
+            (
+                i.won,
+                i.total_reward,
+                i.distance as f64,
+                i.kills,
+                i.coins,
+                i.ticks,
+            )
+        })
+        .collect();
     let e = BuiltinEvaluation {
         agent: kind.name(),
         difficulty: args.difficulty,
         level: args.level.as_ref().map(|p| p.display().to_string()),
-        episodes: args.episodes,
-        wins,
-        win_rate: wins as f64 / n,
-        mean_reward: mean(&|i| i.total_reward),
-        mean_distance: mean(&|i| i.distance as f64),
-        mean_kills: mean(&|i| i.kills as f64),
-        mean_coins: mean(&|i| i.coins as f64),
-        mean_ticks: mean(&|i| i.ticks as f64),
+        scores: Scores::of(&rows),
         ms_per_tick: 1e3 * elapsed / ticks.max(1) as f64,
     };
     if args.json {
@@ -390,16 +423,10 @@ fn evaluate_builtin(kind: AgentKind, args: &EvaluateArgs) -> Result<()> {
             None => format!("difficulty-{} levels", e.difficulty),
         };
         println!(
-            "{}, {} episodes on {on}:\n  wins {} ({:.1}%)\n  mean reward {:.1}\n  mean distance {:.0} px\n  mean kills {:.2}\n  mean coins {:.2}\n  mean length {:.0} ticks\n  {:.3} ms per tick",
+            "{}, {} episodes on {on}:\n{}\n  {:.3} ms per tick",
             e.agent,
-            e.episodes,
-            e.wins,
-            100.0 * e.win_rate,
-            e.mean_reward,
-            e.mean_distance,
-            e.mean_kills,
-            e.mean_coins,
-            e.mean_ticks,
+            e.scores.episodes,
+            e.scores.lines(),
             e.ms_per_tick
         );
     }
