@@ -104,17 +104,12 @@ fn a_recorder_keeps_ticks_in_order() {
 }
 
 #[test]
-fn the_default_set_is_fixed_and_varied() {
-    let start = std::time::Instant::now();
+fn the_shipped_default_set_is_the_experts_over_every_mode() {
     let d = demo::default_demos();
-    eprintln!(
-        "default demonstrations: {} episodes, {} states, built in {:?}",
-        d.episodes.len(),
-        d.states(),
-        start.elapsed()
-    );
-    assert_eq!(d.source, DEFAULT_DEMOS_NAME);
-    assert_eq!(d.episodes.len(), 60);
+    assert_eq!(d.fallback, None, "saves/demos/expert.demo is used");
+    let d = d.demo;
+    assert_eq!(d.source, AgentKind::Expert.name());
+    assert_eq!(d.episodes.len(), demo::DEFAULT_EPISODES);
     let modes: std::collections::BTreeSet<_> =
         d.episodes.iter().map(|e| e.spec.mode.code()).collect();
     assert_eq!(modes.len(), Mode::ALL.len());
@@ -127,7 +122,8 @@ fn the_default_set_is_fixed_and_varied() {
             "feature {j} never changes"
         );
     }
-    assert_eq!(d, demo::default_demos());
+    let set = mario_pca::learn::setup::DemoSet::builtin();
+    assert_eq!((set.name.as_str(), set.rows), (DEFAULT_DEMOS_NAME, rows));
 }
 
 #[test]

@@ -5,6 +5,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use mario_pca::experiment::ExperimentConfig;
+use mario_pca::experiment::jobs::jobs;
+use mario_pca::learn::setup::{DemoSet, DemoSource};
 
 fn fixtures(kind: &str) -> Vec<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -108,4 +110,51 @@ fn command_line_overrides_apply_and_are_checked() {
     let out = mario_pca(&["config", "--config", bad.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("alpha_zero.toml:3: learner.alpha"), "{err}");
+}
+
+#[test]
+fn the_pca_section_chooses_the_demonstrations_and_the_trial_seeds_follow() {
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/configs/good/random_demos.toml");
+    let config = ExperimentConfig::load(&path).unwrap();
+    let p = &config.pca;
+    assert_eq!(
+        (p.source, p.episodes, p.states),
+        (DemoSource::Random, 10, 2000)
+    );
+    let set = DemoSet::choose(&p.demo_choice()).unwrap();
+    assert_eq!(set.rows.len(), 2000);
+    assert!(
+        set.name.contains("random agent, 10 episodes") && set.name.ends_with("first 2000 states"),
+        "{}",
+        set.name
+    );
+
+    // Every choice of source and amount is a different trial.
+    let default = ExperimentConfig::default();
+    assert_eq!(default.pca.source, DemoSource::Expert);
+    let mut seeds = vec![jobs(&default)[0].seed, jobs(&config)[0].seed];
+    for source in [DemoSource::Right, DemoSource::Random, DemoSource::Mix] {
+        let mut c = default.clone();
+        c.pca.source = source;
+        seeds.push(jobs(&c)[0].seed);
+    }
+    let mut c = default.clone();
+    c.pca.episodes = 12;
+    seeds.push(jobs(&c)[0].seed);
+    c.pca.states = 500;
+    seeds.push(jobs(&c)[0].seed);
+    let distinct: std::collections::BTreeSet<u64> = seeds.iter().copied().collect();
+    assert_eq!(distinct.len(), seeds.len(), "{seeds:?}");
+
+    // `mario-pca config` prints the keys with their comments.
+    let text = String::from_utf8(mario_pca(&["config"]).stdout).unwrap();
+    for line in [
+        "source = \"expert\"",
+        "episodes = 0",
+        "states = 0",
+        "# Demonstrations: ",
+    ] {
+        assert!(text.contains(line), "{line} in:\n{text}");
+    }
 }

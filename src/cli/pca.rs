@@ -6,9 +6,9 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 
-use crate::learn::demo::{DEFAULT_DEMOS_NAME, Demo, default_demos};
 use crate::learn::features::FEATURE_NAMES;
 use crate::learn::pca::{Pca, Scaling};
+use crate::learn::setup::DemoSet;
 
 #[derive(Subcommand, Debug)]
 pub enum PcaCommand {
@@ -50,23 +50,16 @@ pub fn run(cmd: &PcaCommand) -> Result<()> {
 }
 
 fn fit(args: &FitArgs) -> Result<()> {
-    let (rows, source): (Vec<[f64; 9]>, String) = if args.demos.is_empty() {
-        println!("no --demos given: fitting on the default set");
-        let demo = default_demos();
-        (demo.feature_rows().collect(), DEFAULT_DEMOS_NAME.into())
-    } else {
-        let mut rows = Vec::new();
-        let mut names = Vec::new();
-        for path in &args.demos {
-            let demo = Demo::load(path)?;
-            rows.extend(demo.feature_rows());
-            names.push(format!("{} ({})", path.display(), demo.source));
-        }
-        (rows, names.join(", "))
-    };
-    let mut pca =
-        Pca::fit(&rows, args.scaling).with_context(|| format!("fitting PCA on {source}"))?;
-    pca.source = source;
+    let demos = DemoSet::load(&args.demos)?;
+    if args.demos.is_empty() {
+        println!(
+            "no --demos given: fitting on the default set, {}",
+            demos.name
+        );
+    }
+    let pca = demos
+        .fit(args.scaling)
+        .with_context(|| format!("fitting PCA on {}", demos.name))?;
     pca.save(&args.out).context("writing the basis")?;
     print!("saved to {}\n{}", args.out.display(), report(&pca));
     Ok(())

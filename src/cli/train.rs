@@ -149,10 +149,7 @@ impl TrainArgs {
                 trace_cutoff: params.cutoff,
                 discretization: self.discretization(),
             },
-            pca: PcaConfig {
-                scaling: self.scaling,
-                demos: self.demos.clone(),
-            },
+            pca: PcaConfig::with_files(self.scaling, self.demos.clone()),
             ..ExperimentConfig::default()
         };
         let e = &mut config.experiment;

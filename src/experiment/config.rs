@@ -13,6 +13,7 @@ use crate::learn::discretize::Discretization;
 use crate::learn::env::{EpisodeConfig, content_hash};
 use crate::learn::pca::Scaling;
 use crate::learn::qlambda::TraceKind;
+use crate::learn::setup::{DemoChoice, DemoSource};
 
 /// The whole configuration.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -92,15 +93,48 @@ impl Default for LearnerConfig {
     }
 }
 
-/// `[pca]`: how the basis is fitted.
+/// `[pca]`: how the basis is fitted, and on which demonstrations.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PcaConfig {
     /// How each variable is scaled before the eigendecomposition.
     pub scaling: Scaling,
-    /// Demonstration files to fit on (paths from the working folder); empty for the
-    /// built-in default set.
+    /// Who played the demonstrations: a built-in player, or `files`.
+    pub source: DemoSource,
+    /// Episodes a built-in player plays, or the first this many of the files; 0 for
+    /// the default (30 played, all of the files).
+    pub episodes: u32,
+    /// Fit on the first this many states of those episodes only; 0 for all.
+    pub states: u32,
+    /// Demonstration files to fit on with `source = "files"` (paths from the working
+    /// folder).
     pub demos: Vec<PathBuf>,
+}
+
+impl PcaConfig {
+    /// Fit on these files, or on the default set when there are none.
+    pub fn with_files(scaling: Scaling, demos: Vec<PathBuf>) -> PcaConfig {
+        PcaConfig {
+            scaling,
+            source: if demos.is_empty() {
+                DemoSource::Expert
+            } else {
+                DemoSource::Files
+            },
+            demos,
+            ..PcaConfig::default()
+        }
+    }
+
+    /// The demonstrations this section chooses.
+    pub fn demo_choice(&self) -> DemoChoice<'_> {
+        DemoChoice {
+            source: self.source,
+            files: &self.demos,
+            episodes: self.episodes as usize,
+            states: self.states as usize,
+        }
+    }
 }
 
 /// A configuration that cannot be used; every message names where it came from.
@@ -280,9 +314,18 @@ const DOCS: &[(&str, &str)] = &[
         "Before fitting: \"standard\" (z-score), \"range\" (divide by range) or \"none\".",
     ),
     (
-        "pca.demos",
-        "Demonstration files to fit on; empty for the built-in set.",
+        "pca.source",
+        "Demonstrations: \"expert\" (A* player, shipped in saves/demos/), \"right\", \"random\", \"mix\" (right + random) or \"files\".",
     ),
+    (
+        "pca.episodes",
+        "Episodes a built-in player plays, or the first this many of the files; 0: 30 played, or all of the files.",
+    ),
+    (
+        "pca.states",
+        "Fit on the first this many states only; 0 for all.",
+    ),
+    ("pca.demos", "Demonstration files, with source = \"files\"."),
 ];
 
 /// Put the comment of `DOCS` above each section and key of `plain` (toml's output: one

@@ -26,7 +26,7 @@ fn fitted(pca: &PcaConfig) -> Result<Fitted> {
     {
         return Ok(Arc::clone(fitted));
     }
-    let demos = DemoSet::load(&pca.demos)?;
+    let demos = DemoSet::choose(&pca.demo_choice())?;
     let basis = demos
         .fit(pca.scaling)
         .with_context(|| format!("fitting PCA on {}", demos.name))?;

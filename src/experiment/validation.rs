@@ -3,6 +3,7 @@
 use toml::de::{DeTable, DeValue};
 
 use crate::experiment::ExperimentConfig;
+use crate::learn::setup::DemoSource;
 
 /// One value out of range.
 #[derive(Clone, Debug, PartialEq)]
@@ -92,6 +93,22 @@ pub fn problems(config: &ExperimentConfig) -> Vec<Problem> {
         discretization.unwrap_or_default(),
     );
 
+    let p = &config.pca;
+    let files = p.source == DemoSource::Files;
+    check(
+        !files || !p.demos.is_empty(),
+        "pca.source",
+        "is \"files\" but pca.demos lists none".into(),
+    );
+    check(
+        files || p.demos.is_empty(),
+        "pca.demos",
+        format!(
+            "lists files, but they are only read with source = \"files\" (source is \"{}\")",
+            source_word(p.source)
+        ),
+    );
+
     for (i, space) in e.spaces.iter().enumerate() {
         if e.spaces[..i].contains(space) {
             out.push(Problem {
@@ -103,6 +120,14 @@ pub fn problems(config: &ExperimentConfig) -> Vec<Problem> {
         }
     }
     out
+}
+
+/// A source as the file spells it.
+fn source_word(source: DemoSource) -> String {
+    serde_json::to_value(source)
+        .ok()
+        .and_then(|v| v.as_str().map(String::from))
+        .unwrap_or_default()
 }
 
 /// Fill in the line of each problem whose key is in `text`.

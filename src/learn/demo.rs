@@ -172,18 +172,92 @@ pub fn record_agent(
     })
 }
 
-/// What [`default_demos`] holds, for every report of a basis fitted on it.
-pub const DEFAULT_DEMOS_NAME: &str = "built-in: 30 run-right + 30 random episodes, seed 2015";
+/// The default demonstrations: the expert on the first [`DEFAULT_EPISODES`] episodes of
+/// the paper's setup from seed [`DEFAULT_SEED`], shipped in [`DEFAULT_DEMOS_PATH`]. The
+/// file is exactly what this writes:
+///
+/// ```text
+/// mario-pca record --agent astar --episodes 30 --seed 2015 --out saves/demos/expert.demo
+/// ```
+pub const DEFAULT_DEMOS_PATH: &str = "saves/demos/expert.demo";
+pub const DEFAULT_EPISODES: usize = 30;
+pub const DEFAULT_SEED: u64 = 2015;
 
-/// The demonstrations PCA, training and experiments use when given none (until an
-/// expert planner exists): both built-in agents on the same 30 episodes (levels and
-/// starting modes) of the paper's setup.
-pub fn default_demos() -> Demo {
+/// What the default set is called wherever a basis fitted on it is described.
+pub const DEFAULT_DEMOS_NAME: &str = "A* expert, 30 episodes from seed 2015";
+
+/// The old default, kept as a choice: both scripted players on the same 30 episodes.
+pub const MIX_NAME: &str = "run-right + random agents, 30 episodes each from seed 2015";
+
+/// The default demonstrations, and why the shipped file was not used if it was not.
+#[derive(Clone, Debug)]
+pub struct DefaultDemos {
+    pub demo: Demo,
+    pub fallback: Option<String>,
+}
+
+/// The expert on the first `episodes` episodes of the default stream, played now.
+pub fn expert_demos(episodes: usize) -> Demo {
+    record_agent(
+        AgentKind::Expert,
+        episodes,
+        DEFAULT_SEED,
+        &EpisodeConfig::default(),
+    )
+    .expect("the default setup is valid")
+}
+
+/// The default demonstrations: [`DEFAULT_DEMOS_PATH`] (from the working folder) if it holds
+/// the expert's play and replays on this engine, else the same set played now.
+pub fn default_demos() -> DefaultDemos {
+    default_demos_at(Path::new(DEFAULT_DEMOS_PATH))
+}
+
+/// [`default_demos`], with the shipped file looked for at `path`.
+pub fn default_demos_at(path: &Path) -> DefaultDemos {
+    let why = match Demo::load(path) {
+        Err(FileError::Io { error, .. }) if error.kind() == std::io::ErrorKind::NotFound => {
+            format!("{} not found", path.display())
+        }
+        Err(e) => e.to_string(),
+        Ok(demo) if !is_default_set(&demo) => {
+            format!("{} does not hold the default set", path.display())
+        }
+        Ok(demo) => {
+            return DefaultDemos {
+                demo,
+                fallback: None,
+            };
+        }
+    };
+    DefaultDemos {
+        demo: expert_demos(DEFAULT_EPISODES),
+        fallback: Some(format!("{why}: played the expert's episodes again")),
+    }
+}
+
+/// Whether a file holds the expert's default episodes as this engine plays them: the
+/// expert's, from the default stream, each replaying to its recorded features.
+fn is_default_set(demo: &Demo) -> bool {
+    let mut env = Env::new(EpisodeConfig::default()).expect("the default setup is valid");
+    env.reseed(DEFAULT_SEED);
+    demo.source == AgentKind::Expert.name()
+        && demo.episodes.len() == DEFAULT_EPISODES
+        && demo.episodes.iter().all(|ep| {
+            env.reset(None);
+            *env.spec() == ep.spec && replay(ep).is_ok_and(|f| f == ep.features)
+        })
+}
+
+/// The old default: the run-right and random players on the same 30 episodes.
+pub fn mix_demos() -> Demo {
     let config = EpisodeConfig::default();
-    let record =
-        |agent| record_agent(agent, 30, 2015, &config).expect("the default setup is valid");
+    let record = |agent| {
+        record_agent(agent, DEFAULT_EPISODES, DEFAULT_SEED, &config)
+            .expect("the default setup is valid")
+    };
     let mut demo = record(AgentKind::Right);
     demo.episodes.extend(record(AgentKind::Random).episodes);
-    demo.source = DEFAULT_DEMOS_NAME.into();
+    demo.source = MIX_NAME.into();
     demo
 }

@@ -61,10 +61,7 @@ impl PcaChoices {
     }
 
     pub fn config(&self) -> PcaConfig {
-        PcaConfig {
-            scaling: self.scaling,
-            demos: self.demos.clone(),
-        }
+        PcaConfig::with_files(self.scaling, self.demos.clone())
     }
 
     /// E.g. `built-in set, standard scaling` or `2 files, range scaling`.
