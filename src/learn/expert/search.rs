@@ -17,7 +17,7 @@ use std::collections::BinaryHeap;
 use rustc_hash::FxHashSet;
 
 use super::moves::{HOLD, can_jump, goal_x, guess, moves, remaining_ticks};
-use crate::engine::{Buttons, DeathCause, Mode, World};
+use crate::engine::{Buttons, CELL, DeathCause, Mode, Status, World};
 
 /// Weight of the time played in a node's rank (below 1: a slight lean towards progress).
 const PLAYED_WEIGHT: f64 = 0.9;
@@ -47,8 +47,9 @@ struct Node {
     remaining: f64,
     /// Damage penalties of this node and its ancestors.
     penalty: f64,
-    /// Whether it has children.
+    /// Whether its children have been made, and how many it has.
     expanded: bool,
+    children: u8,
     /// Whether it waits in the open list.
     open: bool,
     revisit: bool,
@@ -61,6 +62,12 @@ impl Node {
 
     fn mario_x(&self) -> f32 {
         self.world.as_ref().map_or(f32::MIN, |w| w.mario().x)
+    }
+
+    /// Whether Mario stands on something here: a path that ends in the air may still
+    /// end in a pit, so the search goes on past it.
+    fn landed(&self) -> bool {
+        self.world.as_ref().is_some_and(|w| w.mario().on_ground)
     }
 }
 
@@ -103,9 +110,8 @@ pub struct Tree {
     /// Expanded states, cut into cells of 2 px × 2 px × 4 ticks.
     seen: FxHashSet<(i32, i32, u32)>,
     goal: f64,
-    /// The simulated node with the least time still needed, and the one furthest right.
+    /// The simulated node with the least time still needed, for stopping early.
     best: u32,
-    furthest: u32,
     scratch: Vec<Buttons>,
 }
 
@@ -123,6 +129,7 @@ impl Tree {
                 remaining,
                 penalty: 0.0,
                 expanded: false,
+                children: 0,
                 open: false,
                 revisit: false,
             }],
@@ -130,7 +137,6 @@ impl Tree {
             seen: FxHashSet::default(),
             goal,
             best: 0,
-            furthest: 0,
             scratch: Vec::new(),
         };
         tree.expand(0);
@@ -147,7 +153,8 @@ impl Tree {
         let root_x = self.nodes[0].mario_x();
         let mut simulated = 0;
         while simulated < budget {
-            if self.nodes[self.best as usize].mario_x() - root_x >= horizon {
+            let best = &self.nodes[self.best as usize];
+            if best.mario_x() - root_x >= horizon && best.landed() {
                 break;
             }
             let Some(Open { node, .. }) = self.open.pop() else {
@@ -177,19 +184,62 @@ impl Tree {
         simulated
     }
 
-    /// The node to commit towards: the best, or the furthest when the best has not got
-    /// far and the furthest is well ahead of it.
+    /// The node to commit towards. Among the simulated nodes reached without harm and
+    /// with a way on that is not known to end in harm: the one with the least time still
+    /// needed, or the furthest right when that one has not got `horizon` far and the
+    /// furthest is well ahead of it. When harm cannot be avoided, the least bad.
     fn target(&self, horizon: f32) -> u32 {
-        let root_x = self.nodes[0].mario_x();
-        let (best, far) = (
-            &self.nodes[self.best as usize],
-            &self.nodes[self.furthest as usize],
-        );
-        if best.mario_x() - root_x < horizon && far.mario_x() > best.mario_x() + 20.0 {
-            self.furthest
-        } else {
-            self.best
+        let n = self.nodes.len();
+        let harmed = |i: usize| {
+            let p = self.nodes[i].parent;
+            p != NO_PARENT && self.nodes[i].penalty > self.nodes[p as usize].penalty
+        };
+        // Unharmed all the way from the root (parents come before their children).
+        let mut clean = vec![true; n];
+        for i in 1..n {
+            clean[i] = clean[self.nodes[i].parent as usize] && !harmed(i);
         }
+        // A node has a way on unless it is harmed or every child it has is a dead end;
+        // one not simulated yet may have.
+        let mut ways_on = vec![0u32; n];
+        let mut open_way = vec![false; n];
+        for i in (1..n).rev() {
+            let node = &self.nodes[i];
+            open_way[i] =
+                node.world.is_none() || (!harmed(i) && (node.children == 0 || ways_on[i] > 0));
+            if open_way[i] {
+                ways_on[node.parent as usize] += 1;
+            }
+        }
+        let root_x = self.nodes[0].mario_x();
+        let (mut best, mut furthest, mut least_bad) = (None::<usize>, None::<usize>, 0usize);
+        for i in (1..n).filter(|&i| self.nodes[i].world.is_some()) {
+            let node = &self.nodes[i];
+            if least_bad == 0 || node.remaining < self.nodes[least_bad].remaining {
+                least_bad = i;
+            }
+            if !(clean[i] && open_way[i]) {
+                continue;
+            }
+            if best.is_none_or(|b| node.remaining < self.nodes[b].remaining) {
+                best = Some(i);
+            }
+            if furthest.is_none_or(|f| node.mario_x() > self.nodes[f].mario_x()) {
+                furthest = Some(i);
+            }
+        }
+        let pick = match (best, furthest) {
+            (Some(b), Some(f)) => {
+                let (bx, fx) = (self.nodes[b].mario_x(), self.nodes[f].mario_x());
+                if bx - root_x < horizon && fx > bx + 20.0 {
+                    f
+                } else {
+                    b
+                }
+            }
+            _ => least_bad,
+        };
+        pick as u32
     }
 
     /// The moves from the root to the target node, and Mario's position after each.
@@ -256,7 +306,6 @@ impl Tree {
             self.nodes.push(n);
         }
         self.best = 0;
-        self.furthest = 0;
         for j in 0..self.nodes.len() {
             let n = &self.nodes[j];
             if n.open {
@@ -289,16 +338,13 @@ impl Tree {
         if n.remaining < self.nodes[self.best as usize].remaining {
             self.best = i as u32;
         }
-        if n.penalty == 0.0 && n.mario_x() > self.nodes[self.furthest as usize].mario_x() {
-            self.furthest = i as u32;
-        }
     }
 
     fn expand(&mut self, i: usize) {
         self.nodes[i].expanded = true;
         let n = &self.nodes[i];
         let world = n.world.as_ref().expect("an expanded node is simulated");
-        if world.is_over() {
+        if world.is_over() || doomed(world) {
             return;
         }
         let parent_jumps = n.parent != NO_PARENT
@@ -310,6 +356,7 @@ impl Tree {
             );
         moves(parent_jumps || can_jump(world), &mut self.scratch);
         let (x, xa, ticks, penalty) = (world.mario().x, world.mario().xa, n.ticks, n.penalty);
+        self.nodes[i].children = self.scratch.len() as u8;
         for k in 0..self.scratch.len() {
             let b = self.scratch[k];
             let (gx, gxa) = guess(x, xa, b, HOLD);
@@ -322,6 +369,7 @@ impl Tree {
                 remaining: remaining_ticks(self.goal, gx, gxa) + penalty,
                 penalty,
                 expanded: false,
+                children: 0,
                 open: false,
                 revisit: false,
             });
@@ -352,12 +400,12 @@ impl Tree {
         }
         let root_ticks = self.nodes[0].ticks;
         let n = &mut self.nodes[i];
-        let damage = damage(before, &world);
+        let damage = damage(before, &world) + if doomed(&world) { 5.0 } else { 0.0 };
         if damage > 0.0 {
             n.penalty += damage * (DAMAGE_PENALTY - LATER_CREDIT * (n.ticks - root_ticks) as f64);
         }
         let m = world.mario();
-        n.remaining = if world.status() == crate::engine::Status::Won {
+        n.remaining = if world.status() == Status::Won {
             -WIN_BONUS
         } else {
             remaining_ticks(self.goal, m.x, m.xa)
@@ -374,6 +422,13 @@ impl Tree {
             n.ticks / 4,
         )
     }
+}
+
+/// Whether Mario has fallen below the map, where nothing can catch him: he is as good as
+/// dead in the pit, a few ticks before the engine says so.
+fn doomed(world: &World) -> bool {
+    world.status() == Status::Running
+        && world.mario().y > (world.level().height() as i32 * CELL) as f32
 }
 
 /// The 2009 winner's damage units: a power lost 1, death by a creature 2, by a pit 5.
