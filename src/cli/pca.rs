@@ -12,7 +12,7 @@ use crate::learn::setup::DemoSet;
 
 #[derive(Subcommand, Debug)]
 pub enum PcaCommand {
-    /// Fit a basis on demonstrations (the built-in set if none are given) and save it.
+    /// Fit a basis on demonstrations (the default set, the expert's, if none are given) and save it.
     Fit(FitArgs),
     /// Print a basis: the variance each component explains and the loadings.
     Show {
@@ -23,7 +23,7 @@ pub enum PcaCommand {
 
 #[derive(Args, Debug)]
 pub struct FitArgs {
-    /// Demonstration files whose states to fit on; default: the built-in set.
+    /// Demonstration files whose states to fit on; default: saves/demos/expert.demo.
     #[arg(long, num_args = 1..)]
     pub demos: Vec<PathBuf>,
     /// How features are scaled after centring: standard (z-scores), range or none.

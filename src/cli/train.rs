@@ -44,7 +44,7 @@ pub struct TrainArgs {
     /// Go on training this saved agent instead of a new one.
     #[arg(long, requires = "headless")]
     pub resume: Option<PathBuf>,
-    /// Demonstrations to fit PCA on; default: the built-in set.
+    /// Demonstrations to fit PCA on; default: saves/demos/expert.demo.
     #[arg(long, num_args = 1..)]
     pub demos: Vec<PathBuf>,
     #[arg(long, default_value = "standard", value_parser = parse_scaling)]

@@ -315,11 +315,11 @@ const DOCS: &[(&str, &str)] = &[
     ),
     (
         "pca.source",
-        "Demonstrations: \"expert\" (A* player, shipped in saves/demos/), \"right\", \"random\", \"mix\" (right + random) or \"files\".",
+        "Demonstrations: \"expert\" (the A* player's), \"right\", \"random\", \"mix\" (both) or \"files\".",
     ),
     (
         "pca.episodes",
-        "Episodes a built-in player plays, or the first this many of the files; 0: 30 played, or all of the files.",
+        "Episodes a built-in player plays, or the first ones of the files; 0: 30, or all.",
     ),
     (
         "pca.states",

@@ -1,5 +1,5 @@
 //! Setting up what a run learns in: the demonstrations PCA is fitted on (named files or
-//! the built-in set) and the state space of a given k.
+//! a built-in player's, the A* expert's by default) and the state space of a given k.
 
 use std::path::PathBuf;
 
