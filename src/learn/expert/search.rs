@@ -107,7 +107,7 @@ impl Ord for Open {
 pub struct Tree {
     nodes: Vec<Node>,
     open: BinaryHeap<Open>,
-    /// Expanded states, cut into cells of 2 px × 2 px × 4 ticks.
+    /// Expanded states, cut into cells of 4 px × 4 px × 4 ticks.
     seen: FxHashSet<(i32, i32, u32)>,
     goal: f64,
     /// The simulated node with the least time still needed, for stopping early.
@@ -417,8 +417,8 @@ impl Tree {
         let n = &self.nodes[i];
         let m = n.world.as_ref().expect("simulated").mario();
         (
-            (m.x / 2.0).floor() as i32,
-            (m.y / 2.0).floor() as i32,
+            (m.x / 4.0).floor() as i32,
+            (m.y / 4.0).floor() as i32,
             n.ticks / 4,
         )
     }
