@@ -92,11 +92,7 @@ impl Expert {
         };
         let m = tree.root().mario();
         std::iter::once((m.x, m.y))
-            .chain(
-                tree.plan(self.config.horizon as f32)
-                    .into_iter()
-                    .map(|(_, x, y)| (x, y)),
-            )
+            .chain(tree.plan(self.config.horizon as f32))
             .collect()
     }
 

@@ -148,7 +148,7 @@ impl Tree {
     }
 
     /// Simulate up to `budget` nodes, stopping early once the best path reaches
-    /// `horizon` pixels past the root. Returns the number simulated.
+    /// `horizon` pixels past the root with Mario on his feet. Returns the number simulated.
     pub fn search(&mut self, budget: u32, horizon: f32) -> u32 {
         let root_x = self.nodes[0].mario_x();
         let mut simulated = 0;
@@ -242,8 +242,8 @@ impl Tree {
         pick as u32
     }
 
-    /// The moves from the root to the target node, and Mario's position after each.
-    pub fn plan(&self, horizon: f32) -> Vec<(Buttons, f32, f32)> {
+    /// Mario's position (x, feet y) after each move from the root to the target node.
+    pub fn plan(&self, horizon: f32) -> Vec<(f32, f32)> {
         let mut path = Vec::new();
         let mut i = self.target(horizon);
         while i != 0 {
@@ -253,7 +253,7 @@ impl Tree {
                 .as_ref()
                 .expect("nodes on a path are simulated")
                 .mario();
-            path.push((n.buttons, m.x, m.y));
+            path.push((m.x, m.y));
             i = n.parent;
         }
         path.reverse();
