@@ -186,9 +186,6 @@ pub const DEFAULT_SEED: u64 = 2015;
 /// What the default set is called wherever a basis fitted on it is described.
 pub const DEFAULT_DEMOS_NAME: &str = "A* expert, 30 episodes from seed 2015";
 
-/// The old default, kept as a choice: both scripted players on the same 30 episodes.
-pub const MIX_NAME: &str = "run-right + random agents, 30 episodes each from seed 2015";
-
 /// The default demonstrations, and why the shipped file was not used if it was not.
 #[derive(Clone, Debug)]
 pub struct DefaultDemos {
@@ -249,15 +246,15 @@ fn is_default_set(demo: &Demo) -> bool {
         })
 }
 
-/// The old default: the run-right and random players on the same 30 episodes.
-pub fn mix_demos() -> Demo {
+/// The old default: the run-right and random players, each on the first `episodes`
+/// episodes of the default stream.
+pub fn mix_demos(episodes: usize) -> Demo {
     let config = EpisodeConfig::default();
     let record = |agent| {
-        record_agent(agent, DEFAULT_EPISODES, DEFAULT_SEED, &config)
-            .expect("the default setup is valid")
+        record_agent(agent, episodes, DEFAULT_SEED, &config).expect("the default setup is valid")
     };
     let mut demo = record(AgentKind::Right);
     demo.episodes.extend(record(AgentKind::Random).episodes);
-    demo.source = MIX_NAME.into();
+    demo.source = "run-right + random agents".into();
     demo
 }

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use super::agent::Space;
 use super::demo::{
-    AgentKind, DEFAULT_DEMOS_NAME, DEFAULT_EPISODES, DEFAULT_SEED, Demo, DemoEpisode, MIX_NAME,
+    AgentKind, DEFAULT_DEMOS_NAME, DEFAULT_EPISODES, DEFAULT_SEED, Demo, DemoEpisode,
     default_demos, expert_demos, mix_demos, record_agent,
 };
 use super::discretize::Discretization;
@@ -90,10 +90,6 @@ impl DemoSet {
             (n, _) => n,
         };
         let from_seed = |what: &str| format!("{what}, {n} episodes from seed {DEFAULT_SEED}");
-        let builtin = |kind: AgentKind| {
-            record_agent(kind, n, DEFAULT_SEED, &EpisodeConfig::default())
-                .expect("the default setup is valid")
-        };
         let (mut name, episodes): (String, Vec<DemoEpisode>) = match choice.source {
             DemoSource::Expert if n <= DEFAULT_EPISODES => {
                 let default = default_demos();
@@ -115,14 +111,14 @@ impl DemoSet {
                     DemoSource::Right => AgentKind::Right,
                     _ => AgentKind::Random,
                 };
-                (from_seed(kind.name()), builtin(kind).episodes)
+                let demo = record_agent(kind, n, DEFAULT_SEED, &EpisodeConfig::default())
+                    .expect("the default setup is valid");
+                (from_seed(kind.name()), demo.episodes)
             }
-            DemoSource::Mix if n == DEFAULT_EPISODES => (MIX_NAME.into(), mix_demos().episodes),
-            DemoSource::Mix => {
-                let mut episodes = builtin(AgentKind::Right).episodes;
-                episodes.extend(builtin(AgentKind::Random).episodes);
-                (from_seed("run-right + random agents each"), episodes)
-            }
+            DemoSource::Mix => (
+                format!("run-right + random agents, {n} episodes each from seed {DEFAULT_SEED}"),
+                mix_demos(n).episodes,
+            ),
             DemoSource::Files => {
                 let mut episodes = Vec::new();
                 let mut names = Vec::new();
