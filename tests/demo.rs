@@ -144,3 +144,38 @@ fn a_damaged_or_foreign_demo_file_is_an_error_naming_it() {
     let e = Demo::load(&path).unwrap_err().to_string();
     assert!(e.contains("not a demonstration file"), "{e}");
 }
+
+#[test]
+fn files_are_cut_to_the_episodes_and_states_asked_for() {
+    use mario_pca::learn::setup::{DemoChoice, DemoSet, DemoSource};
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("r.demo");
+    let demo = record_agent(AgentKind::Right, 3, 4, &EpisodeConfig::default()).unwrap();
+    demo.save(&path).unwrap();
+    let files = [path];
+    let choose = |episodes, states| {
+        DemoSet::choose(&DemoChoice {
+            source: DemoSource::Files,
+            files: &files,
+            episodes,
+            states,
+        })
+        .unwrap()
+    };
+    assert_eq!(choose(0, 0).rows.len(), demo.states());
+    let two = choose(2, 0);
+    let first_two = demo.episodes[0].features.len() + demo.episodes[1].features.len();
+    assert_eq!(two.rows.len(), first_two);
+    assert!(
+        two.name.ends_with("(run-right agent), first 2 episodes"),
+        "{}",
+        two.name
+    );
+    let few = choose(2, 10);
+    assert_eq!(few.rows, two.rows[..10]);
+    assert!(
+        few.name.ends_with("first 2 episodes, first 10 states"),
+        "{}",
+        few.name
+    );
+}
