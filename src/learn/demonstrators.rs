@@ -84,7 +84,7 @@ impl AgentKind {
         AgentKind::ALL
             .into_iter()
             .find(|k| k.word() == s)
-            .ok_or_else(|| format!("`{s}` is not a built-in player: use astar, right or random"))
+            .ok_or_else(|| format!("`{s}` is not an agent: use astar, right or random"))
     }
 }
 
