@@ -93,3 +93,48 @@ fn the_expert_takes_over_a_game_in_progress_and_shows_its_path() {
     play(&mut expert, &mut w);
     assert_eq!(w.status(), Status::Won, "stopped at x = {}", w.mario().x);
 }
+
+#[test]
+fn evaluate_and_record_take_the_built_in_players() {
+    let run = |args: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_mario-pca"))
+            .args(args)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+        (
+            out.status.success(),
+            String::from_utf8(out.stdout).unwrap(),
+            stderr,
+        )
+    };
+    let (ok, json, err) = run(&["evaluate", "--agent", "astar", "--episodes", "2", "--json"]);
+    assert!(ok, "{err}");
+    let e: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(e["episodes"], 2);
+    assert_eq!(e["wins"], 2, "{json}");
+    assert_eq!(e["win_rate"], 1.0);
+    for key in ["mean_reward", "mean_distance", "ms_per_tick"] {
+        assert!(e[key].as_f64().is_some_and(|v| v > 0.0), "{key} in {json}");
+    }
+    let (ok, _, err) = run(&["evaluate", "--agent", "left"]);
+    assert!(!ok && err.contains("not an agent"), "{err}");
+    let (ok, _, err) = run(&["evaluate", "some.agent", "--difficulty", "2"]);
+    assert!(!ok && err.contains("cannot be used"), "{err}");
+
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("a.demo");
+    let (ok, said, err) = run(&[
+        "record",
+        "--agent",
+        "astar",
+        "--episodes",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    assert!(said.contains("A* expert"), "{said}");
+    let demo = mario_pca::learn::demo::Demo::load(&out).unwrap();
+    assert_eq!(demo.source, "A* expert");
+}

@@ -247,11 +247,12 @@ pub struct EvaluateArgs {
     /// Evaluate a built-in player instead: `astar` (the A* expert), `right` or `random`.
     #[arg(long, value_parser = AgentKind::parse)]
     pub agent: Option<AgentKind>,
-    /// Generator difficulty of the levels (built-in players; a saved agent plays its own).
-    #[arg(long, requires = "agent", default_value_t = 0)]
-    pub difficulty: u32,
+    /// Generator difficulty of the levels, 0 by default (built-in players; a saved agent
+    /// plays its own).
+    #[arg(long, conflicts_with = "file")]
+    pub difficulty: Option<u32>,
     /// Play this level file in every episode (built-in players).
-    #[arg(long, requires = "agent")]
+    #[arg(long, conflicts_with = "file")]
     pub level: Option<PathBuf>,
     /// Greedy episodes to play.
     #[arg(long, default_value_t = 100)]
@@ -378,7 +379,7 @@ pub struct BuiltinEvaluation {
 
 fn evaluate_builtin(kind: AgentKind, args: &EvaluateArgs) -> Result<()> {
     let config = EpisodeConfig {
-        difficulty: args.difficulty,
+        difficulty: args.difficulty.unwrap_or(0),
         level_file: args.level.clone(),
         ..EpisodeConfig::default()
     };
@@ -407,7 +408,7 @@ fn evaluate_builtin(kind: AgentKind, args: &EvaluateArgs) -> Result<()> {
         .collect();
     let e = BuiltinEvaluation {
         agent: kind.name(),
-        difficulty: args.difficulty,
+        difficulty: config.difficulty,
         level: args.level.as_ref().map(|p| p.display().to_string()),
         scores: Scores::of(&rows),
         ms_per_tick: 1e3 * elapsed / ticks.max(1) as f64,
