@@ -104,17 +104,12 @@ fn a_recorder_keeps_ticks_in_order() {
 }
 
 #[test]
-fn the_default_set_is_fixed_and_varied() {
-    let start = std::time::Instant::now();
+fn the_shipped_default_set_is_the_experts_over_every_mode() {
     let d = demo::default_demos();
-    eprintln!(
-        "default demonstrations: {} episodes, {} states, built in {:?}",
-        d.episodes.len(),
-        d.states(),
-        start.elapsed()
-    );
-    assert_eq!(d.source, DEFAULT_DEMOS_NAME);
-    assert_eq!(d.episodes.len(), 60);
+    assert_eq!(d.fallback, None, "saves/demos/expert.demo is used");
+    let d = d.demo;
+    assert_eq!(d.source, AgentKind::Expert.name());
+    assert_eq!(d.episodes.len(), demo::DEFAULT_EPISODES);
     let modes: std::collections::BTreeSet<_> =
         d.episodes.iter().map(|e| e.spec.mode.code()).collect();
     assert_eq!(modes.len(), Mode::ALL.len());
@@ -127,7 +122,8 @@ fn the_default_set_is_fixed_and_varied() {
             "feature {j} never changes"
         );
     }
-    assert_eq!(d, demo::default_demos());
+    let set = mario_pca::learn::setup::DemoSet::builtin();
+    assert_eq!((set.name.as_str(), set.rows), (DEFAULT_DEMOS_NAME, rows));
 }
 
 #[test]
@@ -147,4 +143,39 @@ fn a_damaged_or_foreign_demo_file_is_an_error_naming_it() {
         .unwrap();
     let e = Demo::load(&path).unwrap_err().to_string();
     assert!(e.contains("not a demonstration file"), "{e}");
+}
+
+#[test]
+fn files_are_cut_to_the_episodes_and_states_asked_for() {
+    use mario_pca::learn::setup::{DemoChoice, DemoSet, DemoSource};
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("r.demo");
+    let demo = record_agent(AgentKind::Right, 3, 4, &EpisodeConfig::default()).unwrap();
+    demo.save(&path).unwrap();
+    let files = [path];
+    let choose = |episodes, states| {
+        DemoSet::choose(&DemoChoice {
+            source: DemoSource::Files,
+            files: &files,
+            episodes,
+            states,
+        })
+        .unwrap()
+    };
+    assert_eq!(choose(0, 0).rows.len(), demo.states());
+    let two = choose(2, 0);
+    let first_two = demo.episodes[0].features.len() + demo.episodes[1].features.len();
+    assert_eq!(two.rows.len(), first_two);
+    assert!(
+        two.name.ends_with("(run-right agent), first 2 episodes"),
+        "{}",
+        two.name
+    );
+    let few = choose(2, 10);
+    assert_eq!(few.rows, two.rows[..10]);
+    assert!(
+        few.name.ends_with("first 2 episodes, first 10 states"),
+        "{}",
+        few.name
+    );
 }

@@ -1,4 +1,4 @@
-//! The demonstration sets PCA can be fitted on: the built-in set and the files in
+//! The demonstration sets PCA can be fitted on: the default set (the A* expert's play) and the files in
 //! `saves/demos/`, each loaded as the experiment loads it (`DemoSet`), so that a basis
 //! fitted here is the one training fits on the same choice.
 
@@ -27,7 +27,7 @@ impl DemoSource {
     /// How lists name it.
     pub fn label(&self) -> String {
         match self {
-            DemoSource::Builtin => "built-in set".into(),
+            DemoSource::Builtin => "default: A* expert".into(),
             DemoSource::File(path) => path.file_name().map_or_else(
                 || path.display().to_string(),
                 |n| n.to_string_lossy().into(),
@@ -42,7 +42,7 @@ impl DemoSource {
                 static BUILTIN: OnceLock<Arc<DemoSet>> = OnceLock::new();
                 let set = Arc::clone(BUILTIN.get_or_init(|| Arc::new(DemoSet::builtin())));
                 Ok(LoadedDemos {
-                    player: "run-right + random agents".into(),
+                    player: "expert play, 30 episodes".into(),
                     set,
                 })
             }

@@ -13,6 +13,7 @@ use crate::app::{self, AppOptions};
 use crate::cli::trace::parse_reading;
 use crate::experiment::{ExperimentConfig, LearnerConfig, PcaConfig};
 use crate::learn::agent::{Agent, Space as AgentSpace};
+use crate::learn::demo::{AgentKind, play_agent};
 use crate::learn::discretize::Discretization;
 use crate::learn::env::EpisodeConfig;
 use crate::learn::pca::Scaling;
@@ -46,7 +47,7 @@ pub struct TrainArgs {
     /// own state space, learner, levels and seed, so options that set those are refused.
     #[arg(long, requires = "headless")]
     pub resume: Option<PathBuf>,
-    /// Demonstrations to fit PCA on; default: the built-in set.
+    /// Demonstrations to fit PCA on; default: saves/demos/expert.demo.
     #[arg(long, num_args = 1..)]
     pub demos: Vec<PathBuf>,
     /// How features are scaled before PCA: standard, range or none [default: standard].
@@ -250,10 +251,7 @@ impl TrainArgs {
                 trace_cutoff: params.cutoff,
                 discretization: self.discretization(),
             },
-            pca: PcaConfig {
-                scaling: self.scaling.unwrap_or_default(),
-                demos: self.demos.clone(),
-            },
+            pca: PcaConfig::with_files(self.scaling.unwrap_or_default(), self.demos.clone()),
             ..ExperimentConfig::default()
         };
         let e = &mut config.experiment;
@@ -362,7 +360,18 @@ fn new_agent(args: &TrainArgs) -> Result<Agent> {
 #[derive(Args, Debug)]
 pub struct EvaluateArgs {
     /// A saved agent.
-    pub file: PathBuf,
+    #[arg(required_unless_present = "agent", conflicts_with = "agent")]
+    pub file: Option<PathBuf>,
+    /// Evaluate a built-in player instead: `astar` (the A* expert), `right` or `random`.
+    #[arg(long, value_parser = AgentKind::parse)]
+    pub agent: Option<AgentKind>,
+    /// Generator difficulty of the levels, 0 by default (built-in players; a saved agent
+    /// plays its own).
+    #[arg(long, conflicts_with = "file")]
+    pub difficulty: Option<u32>,
+    /// Play this level file in every episode (built-in players).
+    #[arg(long, conflicts_with = "file")]
+    pub level: Option<PathBuf>,
     /// Greedy episodes to play.
     #[arg(long, default_value_t = 100)]
     pub episodes: u32,
@@ -374,12 +383,19 @@ pub struct EvaluateArgs {
     pub json: bool,
 }
 
-/// What `evaluate` reports.
+/// What `evaluate` reports of a saved agent.
 #[derive(Debug, serde::Serialize)]
 pub struct Evaluation {
     pub agent: String,
     pub space: String,
     pub episodes_trained: usize,
+    #[serde(flatten)]
+    pub scores: Scores,
+}
+
+/// How a player did over the evaluation's episodes.
+#[derive(Debug, serde::Serialize)]
+pub struct Scores {
     pub episodes: u32,
     pub wins: u32,
     pub win_rate: f64,
@@ -390,43 +406,144 @@ pub struct Evaluation {
     pub mean_ticks: f64,
 }
 
+/// One episode's won, reward, distance, kills, coins and ticks.
+type EpisodeRow = (bool, f64, f64, u32, u32, u32);
+
+impl Scores {
+    fn of(episodes: &[EpisodeRow]) -> Scores {
+        let n = episodes.len().max(1) as f64;
+        let mean = |f: &dyn Fn(&EpisodeRow) -> f64| episodes.iter().map(f).sum::<f64>() / n;
+        let wins = episodes.iter().filter(|e| e.0).count() as u32;
+        Scores {
+            episodes: episodes.len() as u32,
+            wins,
+            win_rate: wins as f64 / n,
+            mean_reward: mean(&|e| e.1),
+            mean_distance: mean(&|e| e.2),
+            mean_kills: mean(&|e| e.3 as f64),
+            mean_coins: mean(&|e| e.4 as f64),
+            mean_ticks: mean(&|e| e.5 as f64),
+        }
+    }
+
+    fn lines(&self) -> String {
+        format!(
+            "  wins {} ({:.1}%)\n  mean reward {:.1}\n  mean distance {:.0} px\n  mean kills {:.2}\n  mean coins {:.2}\n  mean length {:.0} ticks",
+            self.wins,
+            100.0 * self.win_rate,
+            self.mean_reward,
+            self.mean_distance,
+            self.mean_kills,
+            self.mean_coins,
+            self.mean_ticks
+        )
+    }
+}
+
 pub fn run_evaluate(args: &EvaluateArgs) -> Result<()> {
-    let agent = Agent::load(&args.file)?;
-    let outcomes = evaluate(&agent, args.episodes as usize, args.seed)?;
-    let n = outcomes.len().max(1) as f64;
-    let mean = |f: &dyn Fn(&crate::learn::agent::EpisodeOutcome) -> f64| {
-        outcomes.iter().map(f).sum::<f64>() / n
+    if let Some(kind) = args.agent {
+        return evaluate_builtin(kind, args);
+    }
+    let Some(file) = &args.file else {
+        bail!("name a saved agent, or a built-in player with --agent");
     };
-    let wins = outcomes.iter().filter(|o| o.win).count() as u32;
+    let agent = Agent::load(file)?;
+    let outcomes = evaluate(&agent, args.episodes as usize, args.seed)?;
+    let rows: Vec<_> = outcomes
+        .iter()
+        .map(|o| {
+            (
+                o.win,
+                o.reward,
+                o.distance as f64,
+                o.kills,
+                o.coins,
+                o.ticks,
+            )
+        })
+        .collect();
     let e = Evaluation {
-        agent: args.file.display().to_string(),
+        agent: file.display().to_string(),
         space: agent.space.label(),
         episodes_trained: agent.episodes(),
-        episodes: args.episodes,
-        wins,
-        win_rate: wins as f64 / n,
-        mean_reward: mean(&|o| o.reward),
-        mean_distance: mean(&|o| o.distance as f64),
-        mean_kills: mean(&|o| o.kills as f64),
-        mean_coins: mean(&|o| o.coins as f64),
-        mean_ticks: mean(&|o| o.ticks as f64),
+        scores: Scores::of(&rows),
     };
     if args.json {
         say!("{}", serde_json::to_string_pretty(&e)?)?;
     } else {
         say!(
-            "{} (k={}, {} episodes trained), {} greedy episodes:\n  wins {} ({:.1}%)\n  mean reward {:.1}\n  mean distance {:.0} px\n  mean kills {:.2}\n  mean coins {:.2}\n  mean length {:.0} ticks",
+            "{} (k={}, {} episodes trained), {} greedy episodes:\n{}",
             e.agent,
             e.space,
             e.episodes_trained,
-            e.episodes,
-            e.wins,
-            100.0 * e.win_rate,
-            e.mean_reward,
-            e.mean_distance,
-            e.mean_kills,
-            e.mean_coins,
-            e.mean_ticks
+            e.scores.episodes,
+            e.scores.lines()
+        )?;
+    }
+    Ok(())
+}
+
+/// What `evaluate --agent` reports of a built-in player.
+#[derive(Debug, serde::Serialize)]
+pub struct BuiltinEvaluation {
+    pub agent: &'static str,
+    pub difficulty: u32,
+    pub level: Option<String>,
+    #[serde(flatten)]
+    pub scores: Scores,
+    /// Wall-clock time per tick played: the player's thinking and the engine's tick.
+    pub ms_per_tick: f64,
+}
+
+fn evaluate_builtin(kind: AgentKind, args: &EvaluateArgs) -> Result<()> {
+    let config = EpisodeConfig {
+        difficulty: args.difficulty.unwrap_or(0),
+        level_file: args.level.clone(),
+        ..EpisodeConfig::default()
+    };
+    let start = Instant::now();
+    let infos = play_agent(
+        kind,
+        args.episodes as usize,
+        args.seed,
+        &config,
+        |_, _, _, _| {},
+    )?;
+    let elapsed = start.elapsed().as_secs_f64();
+    let ticks: u64 = infos.iter().map(|i| i.ticks as u64).sum();
+    let rows: Vec<_> = infos
+        .iter()
+        .map(|i| {
+            (
+                i.won,
+                i.total_reward,
+                i.distance as f64,
+                i.kills,
+                i.coins,
+                i.ticks,
+            )
+        })
+        .collect();
+    let e = BuiltinEvaluation {
+        agent: kind.name(),
+        difficulty: config.difficulty,
+        level: args.level.as_ref().map(|p| p.display().to_string()),
+        scores: Scores::of(&rows),
+        ms_per_tick: 1e3 * elapsed / ticks.max(1) as f64,
+    };
+    if args.json {
+        say!("{}", serde_json::to_string_pretty(&e)?)?;
+    } else {
+        let on = match &e.level {
+            Some(level) => level.clone(),
+            None => format!("difficulty-{} levels", e.difficulty),
+        };
+        say!(
+            "{}, {} episodes on {on}:\n{}\n  {:.3} ms per tick",
+            e.agent,
+            e.scores.episodes,
+            e.scores.lines(),
+            e.ms_per_tick
         )?;
     }
     Ok(())

@@ -6,8 +6,9 @@ use std::path::Path;
 
 use crate::engine::Buttons;
 use crate::files::{self, FileError, Kind};
-use crate::learn::demonstrators::{RandomButtons, RunRight};
-use crate::learn::env::{Env, EnvError, EpisodeConfig, EpisodeSpec};
+pub use crate::learn::demonstrators::AgentKind;
+use crate::learn::demonstrators::Player;
+use crate::learn::env::{Env, EnvError, EpisodeConfig, EpisodeSpec, Info, Step};
 use crate::learn::features::{Features, N_FEATURES};
 
 const KIND: Kind = Kind {
@@ -107,24 +108,6 @@ pub fn replay(ep: &DemoEpisode) -> Result<Vec<Features>, EnvError> {
         .collect())
 }
 
-/// A built-in player.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum AgentKind {
-    /// [`RandomButtons`].
-    Random,
-    /// [`RunRight`].
-    Right,
-}
-
-impl AgentKind {
-    pub fn name(self) -> &'static str {
-        match self {
-            AgentKind::Random => "random agent",
-            AgentKind::Right => "run-right agent",
-        }
-    }
-}
-
 /// Episodes stop here when the configuration sets no time limit (an hour of game
 /// time), so a player that never finishes still ends.
 const UNLIMITED_CAP: u32 = 24 * 60 * 60;
@@ -133,59 +116,145 @@ const UNLIMITED_CAP: u32 = 24 * 60 * 60;
 /// with the same number; the agents then play the same levels at the same seed.
 const PLAYER_SALT: u64 = 0x9e37_79b9_7f4a_7c15;
 
-/// Record `episodes` episodes of a built-in agent: the environment is seeded once with
-/// `seed`, so episode i is the i-th of that seed's stream.
+/// Play `episodes` episodes of a built-in agent: the environment is seeded once with
+/// `seed`, so episode i is the i-th of that seed's stream. `each` sees every tick: the
+/// episode's number and start, the buttons held and what they did. Returns each
+/// episode's final report.
+pub fn play_agent(
+    agent: AgentKind,
+    episodes: usize,
+    seed: u64,
+    config: &EpisodeConfig,
+    mut each: impl FnMut(usize, &EpisodeSpec, Buttons, &Step),
+) -> Result<Vec<Info>, EnvError> {
+    let mut env = Env::new(config.clone())?;
+    let mut player = Player::new(agent, seed ^ PLAYER_SALT);
+    let cap = if config.time_limit == 0 {
+        UNLIMITED_CAP
+    } else {
+        u32::MAX // the time limit ends it
+    };
+    Ok((0..episodes)
+        .map(|i| {
+            env.reset((i == 0).then_some(seed));
+            player.start_episode();
+            for _ in 0..cap {
+                let b = player.act(env.world());
+                let step = env.step_buttons(b);
+                each(i, env.spec(), b, &step);
+                if step.done() {
+                    break;
+                }
+            }
+            *env.info()
+        })
+        .collect())
+}
+
+/// Record `episodes` episodes of a built-in agent (see [`play_agent`]).
 pub fn record_agent(
     agent: AgentKind,
     episodes: usize,
     seed: u64,
     config: &EpisodeConfig,
 ) -> Result<Demo, EnvError> {
-    let mut env = Env::new(config.clone())?;
-    let mut random = RandomButtons::new(seed ^ PLAYER_SALT);
-    let cap = if config.time_limit == 0 {
-        UNLIMITED_CAP
-    } else {
-        u32::MAX // the time limit ends it
-    };
-    let episodes = (0..episodes)
-        .map(|i| {
-            env.reset((i == 0).then_some(seed));
-            let mut right = RunRight::new();
-            let mut recorder = Recorder::new(env.spec().clone());
-            for _ in 0..cap {
-                let b = match agent {
-                    AgentKind::Random => random.act(),
-                    AgentKind::Right => right.act(),
-                };
-                let step = env.step_buttons(b);
-                recorder.record(b, step.features);
-                if step.done() {
-                    break;
-                }
-            }
-            recorder.finish()
-        })
-        .collect();
+    let mut recorded: Vec<Recorder> = Vec::with_capacity(episodes);
+    play_agent(agent, episodes, seed, config, |i, spec, b, step| {
+        if recorded.len() == i {
+            recorded.push(Recorder::new(spec.clone()));
+        }
+        recorded[i].record(b, step.features);
+    })?;
     Ok(Demo {
         source: agent.name().into(),
         input: InputMode::Scripted,
-        episodes,
+        episodes: recorded.into_iter().map(Recorder::finish).collect(),
     })
 }
 
-/// What [`default_demos`] holds, for every report of a basis fitted on it.
-pub const DEFAULT_DEMOS_NAME: &str = "built-in: 30 run-right + 30 random episodes, seed 2015";
+/// The default demonstrations: the expert on the first [`DEFAULT_EPISODES`] episodes of
+/// the paper's setup from seed [`DEFAULT_SEED`], shipped in [`DEFAULT_DEMOS_PATH`]. The
+/// file is exactly what this writes:
+///
+/// ```text
+/// mario-pca record --agent astar --episodes 30 --seed 2015 --out saves/demos/expert.demo
+/// ```
+pub const DEFAULT_DEMOS_PATH: &str = "saves/demos/expert.demo";
+pub const DEFAULT_EPISODES: usize = 30;
+pub const DEFAULT_SEED: u64 = 2015;
 
-/// The demonstrations PCA, training and experiments use when given none (until an
-/// expert planner exists): both built-in agents on the same 30 episodes (levels and
-/// starting modes) of the paper's setup.
-pub fn default_demos() -> Demo {
+/// What the default set is called wherever a basis fitted on it is described.
+pub const DEFAULT_DEMOS_NAME: &str = "A* expert, 30 episodes from seed 2015";
+
+/// The default demonstrations, and why the shipped file was not used if it was not.
+#[derive(Clone, Debug)]
+pub struct DefaultDemos {
+    pub demo: Demo,
+    pub fallback: Option<String>,
+}
+
+/// The expert on the first `episodes` episodes of the default stream, played now.
+pub fn expert_demos(episodes: usize) -> Demo {
+    record_agent(
+        AgentKind::Expert,
+        episodes,
+        DEFAULT_SEED,
+        &EpisodeConfig::default(),
+    )
+    .expect("the default setup is valid")
+}
+
+/// The default demonstrations: [`DEFAULT_DEMOS_PATH`] (from the working folder) if it holds
+/// the expert's play and replays on this engine, else the same set played now.
+pub fn default_demos() -> DefaultDemos {
+    default_demos_at(Path::new(DEFAULT_DEMOS_PATH))
+}
+
+/// [`default_demos`], with the shipped file looked for at `path`.
+pub fn default_demos_at(path: &Path) -> DefaultDemos {
+    let why = match Demo::load(path) {
+        Err(FileError::Io { error, .. }) if error.kind() == std::io::ErrorKind::NotFound => {
+            format!("{} not found", path.display())
+        }
+        Err(e) => e.to_string(),
+        Ok(demo) if !is_default_set(&demo) => {
+            format!("{} does not hold the default set", path.display())
+        }
+        Ok(demo) => {
+            return DefaultDemos {
+                demo,
+                fallback: None,
+            };
+        }
+    };
+    DefaultDemos {
+        demo: expert_demos(DEFAULT_EPISODES),
+        fallback: Some(format!("{why}: played the expert's episodes again")),
+    }
+}
+
+/// Whether a file holds the expert's default episodes as this engine plays them: the
+/// expert's, from the default stream, each replaying to its recorded features.
+fn is_default_set(demo: &Demo) -> bool {
+    let mut env = Env::new(EpisodeConfig::default()).expect("the default setup is valid");
+    env.reseed(DEFAULT_SEED);
+    demo.source == AgentKind::Expert.name()
+        && demo.episodes.len() == DEFAULT_EPISODES
+        && demo.episodes.iter().all(|ep| {
+            env.reset(None);
+            *env.spec() == ep.spec && replay(ep).is_ok_and(|f| f == ep.features)
+        })
+}
+
+/// The old default: the run-right and random players, each on the first `episodes`
+/// episodes of the default stream.
+pub fn mix_demos(episodes: usize) -> Demo {
     let config = EpisodeConfig::default();
-    let record =
-        |agent| record_agent(agent, 30, 2015, &config).expect("the default setup is valid");
+    let record = |agent| {
+        record_agent(agent, episodes, DEFAULT_SEED, &config).expect("the default setup is valid")
+    };
     let mut demo = record(AgentKind::Right);
     demo.episodes.extend(record(AgentKind::Random).episodes);
-    demo.source = DEFAULT_DEMOS_NAME.into();
+    demo.source = "run-right + random agents".into();
     demo
 }

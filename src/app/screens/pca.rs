@@ -1,4 +1,4 @@
-//! The PCA screen: choose the demonstrations (the built-in set, or any of the files in
+//! The PCA screen: choose the demonstrations (the default set, the A* expert's play, or any of the files in
 //! `saves/demos/`), see the basis fitted on them — the variance each component explains
 //! and the loadings — pick k, and save the basis to `saves/pca/`.
 //!
@@ -63,10 +63,7 @@ impl PcaChoices {
     }
 
     pub fn config(&self) -> PcaConfig {
-        PcaConfig {
-            scaling: self.scaling,
-            demos: self.demos.clone(),
-        }
+        PcaConfig::with_files(self.scaling, self.demos.clone())
     }
 
     /// E.g. `built-in set, standard scaling` or `2 files, range scaling`.
