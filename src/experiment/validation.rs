@@ -3,6 +3,7 @@
 use toml::de::{DeTable, DeValue};
 
 use crate::experiment::ExperimentConfig;
+use crate::learn::env::MAX_TIME_LIMIT;
 
 /// One value out of range.
 #[derive(Clone, Debug, PartialEq)]
@@ -58,6 +59,11 @@ pub fn problems(config: &ExperimentConfig) -> Vec<Problem> {
         ep.time_limit >= 1,
         "episode.time_limit",
         "must be at least 1 tick: every episode must end".into(),
+    );
+    check(
+        ep.time_limit <= MAX_TIME_LIMIT,
+        "episode.time_limit",
+        format!("must be at most {MAX_TIME_LIMIT} ticks (an hour of game time)"),
     );
     for (name, weight) in ep.reward.entries() {
         check(

@@ -125,6 +125,9 @@ pub struct Agent {
     projected: FxHashMap<u64, Tiles>,
 }
 
+/// Most feature vectors [`Agent`] keeps the tiles of (about 5 MB).
+const PROJECTED_CACHE: usize = 1 << 16;
+
 /// A saved agent, as it is written.
 #[derive(serde::Serialize, serde::Deserialize)]
 struct AgentFile {
@@ -183,6 +186,12 @@ impl Agent {
                 Some(&tiles) => self.revisit(tiles),
                 None => {
                     let tiles = self.visit_keys(f);
+                    // Bounded, so that a long run's memory stays flat: emptied when full
+                    // (its capacity kept). Only speed depends on it: a vector looked up
+                    // again visits the same rows.
+                    if self.projected.len() >= PROJECTED_CACHE {
+                        self.projected.clear();
+                    }
                     self.projected.insert(f.key(), tiles);
                     tiles
                 }

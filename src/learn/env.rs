@@ -61,6 +61,10 @@ impl Default for EpisodeConfig {
     }
 }
 
+/// The longest episode time limit, in ticks: an hour of game time (the benchmark's
+/// default is 200 seconds), so that no episode runs unbounded.
+pub const MAX_TIME_LIMIT: u32 = 24 * 60 * 60;
+
 /// Which level an episode plays.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum LevelSource {
@@ -172,6 +176,8 @@ pub enum EnvError {
          finish; give a number of ticks (24 a second)"
     )]
     NoTimeLimit,
+    #[error("the episode time limit is {0} ticks; at most {MAX_TIME_LIMIT} (an hour of game time)")]
+    TimeLimitTooLong(u32),
 }
 
 /// The environment.
@@ -194,6 +200,9 @@ impl Env {
         }
         if config.time_limit == 0 {
             return Err(EnvError::NoTimeLimit);
+        }
+        if config.time_limit > MAX_TIME_LIMIT {
+            return Err(EnvError::TimeLimitTooLong(config.time_limit));
         }
         let file_level = match &config.level_file {
             Some(path) => {
