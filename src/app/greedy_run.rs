@@ -134,3 +134,37 @@ fn moment(
         ended,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::Mode;
+    use crate::learn::agent::Space;
+    use crate::learn::env::EpisodeConfig;
+    use crate::learn::qlambda::QLambdaParams;
+
+    #[test]
+    fn the_rewind_buffer_holds_at_most_kept_moments() {
+        let episode = EpisodeConfig {
+            time_limit: 3 * KEPT as u32,
+            modes: vec![Mode::Fire],
+            ..EpisodeConfig::default()
+        };
+        let agent = Agent::new(Space::Full, QLambdaParams::default(), episode.clone(), 2);
+        let mut env = Env::new(episode).unwrap();
+        let (features, _) = env.reset(Some(4));
+        let mut run = GreedyRun::new(Arc::new(agent), env, features);
+        let mut ticks = 0;
+        while run.forward() {
+            ticks += 1;
+            assert!(run.moments.len() <= KEPT && run.behind() < KEPT);
+        }
+        assert!(
+            ticks > KEPT,
+            "the episode outlived the buffer: {ticks} ticks"
+        );
+        assert_eq!(run.behind(), KEPT - 1);
+        while run.back() {}
+        assert_eq!(run.behind(), 0);
+    }
+}

@@ -10,8 +10,11 @@ use crate::experiment::{Job, Space};
 #[derive(Clone, Debug)]
 pub struct AgentStats {
     pub job: Job,
-    /// Reward of every episode, in order.
-    pub rewards: Vec<f32>,
+    /// Episodes played.
+    pub played: usize,
+    /// Rewards of the latest episodes, in order: at least the last [`RECENT`], at most
+    /// twice as many, so that a long session's memory stays flat.
+    recent: Vec<f32>,
     pub wins: u32,
     /// Distinct states (or tiles) in its table.
     pub states: u32,
@@ -22,10 +25,18 @@ pub struct AgentStats {
     window_sum: f64,
 }
 
+/// How many of the latest rewards an agent's stats keep (the screen shows at most 100).
+pub const RECENT: usize = 256;
+
 impl AgentStats {
-    /// Mean reward of the last `n` episodes (0 before the first).
+    /// Rewards of the last `n` episodes (at most [`RECENT`]), in order.
+    pub fn recent(&self, n: usize) -> &[f32] {
+        &self.recent[self.recent.len().saturating_sub(n.min(RECENT))..]
+    }
+
+    /// Mean reward of the last `n` (at most [`RECENT`]) episodes (0 before the first).
     pub fn recent_mean(&self, n: usize) -> f64 {
-        let tail = &self.rewards[self.rewards.len().saturating_sub(n)..];
+        let tail = self.recent(n);
         if tail.is_empty() {
             return 0.0;
         }
@@ -59,7 +70,8 @@ impl RunStats {
                 .iter()
                 .map(|&job| AgentStats {
                     job,
-                    rewards: Vec::new(),
+                    played: 0,
+                    recent: Vec::new(),
                     wins: 0,
                     states: 0,
                     failed: None,
@@ -77,11 +89,15 @@ impl RunStats {
             Report::Episode(p) => {
                 let window = self.window as usize;
                 let a = &mut self.agents[p.job];
-                a.rewards.push(p.outcome.reward as f32);
+                if a.recent.len() == 2 * RECENT {
+                    a.recent.drain(..RECENT);
+                }
+                a.recent.push(p.outcome.reward as f32);
+                a.played += 1;
                 a.wins += u32::from(p.outcome.win);
                 a.states = p.outcome.states;
                 a.window_sum += p.outcome.reward;
-                if a.rewards.len().is_multiple_of(window) {
+                if a.played.is_multiple_of(window) {
                     a.windows.push(a.window_sum / window as f64);
                     a.window_sum = 0.0;
                 }
@@ -92,7 +108,7 @@ impl RunStats {
 
     /// Episodes played, over all agents.
     pub fn done(&self) -> u64 {
-        self.agents.iter().map(|a| a.rewards.len() as u64).sum()
+        self.agents.iter().map(|a| a.played as u64).sum()
     }
 
     /// Episodes still to play, over the agents that could start.
@@ -100,7 +116,7 @@ impl RunStats {
         self.agents
             .iter()
             .filter(|a| a.failed.is_none())
-            .map(|a| u64::from(self.episodes).saturating_sub(a.rewards.len() as u64))
+            .map(|a| u64::from(self.episodes).saturating_sub(a.played as u64))
             .sum()
     }
 
@@ -194,6 +210,28 @@ mod tests {
         assert_eq!((stats.done(), stats.remaining()), (50, 10));
         assert_eq!(stats.agents[2].wins, 20);
         assert_eq!(stats.agents[1].recent_mean(100), 30.0);
+    }
+
+    #[test]
+    fn a_long_session_keeps_only_the_latest_rewards() {
+        let job = Job {
+            space: Space::Full,
+            trial: 0,
+            seed: 0,
+        };
+        let mut stats = RunStats::new(&[job], 100_000);
+        for e in 0..10_000 {
+            stats.record(&episode(0, e, f64::from(e)));
+        }
+        let a = &stats.agents[0];
+        assert_eq!((a.played, stats.done()), (10_000, 10_000));
+        assert!(a.recent.len() <= 2 * RECENT);
+        assert_eq!(a.recent(3), [9997.0, 9998.0, 9999.0]);
+        assert_eq!(a.recent_mean(100), 9949.5);
+        assert_eq!(
+            stats.curve(Space::Full).len(),
+            10_000 / stats.window as usize
+        );
     }
 
     #[test]

@@ -342,7 +342,7 @@ fn agent_row(a: &AgentStats, run: &Run, seconds: f64, area: Rect, buf: &mut Buff
         );
         return;
     }
-    let recent = &a.rewards[a.rewards.len().saturating_sub(SPARK as usize)..];
+    let recent = a.recent(SPARK as usize);
     let (lo, hi) = recent
         .iter()
         .fold((f32::INFINITY, f32::NEG_INFINITY), |(l, h), &r| {
@@ -370,7 +370,7 @@ fn agent_row(a: &AgentStats, run: &Run, seconds: f64, area: Rect, buf: &mut Buff
             },
             buf,
         );
-    let episodes = a.rewards.len();
+    let episodes = a.played;
     let rate = if seconds > 0.0 {
         episodes as f64 / seconds
     } else {
