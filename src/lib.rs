@@ -12,8 +12,10 @@ pub mod experiment;
 pub mod files;
 pub mod learn;
 
-/// The version of the rules that decide results: the engine's mechanics, the reward and
-/// the learner. Bump it whenever a change to them makes a run give other results; a
+/// The version of the rules that decide results: the engine's mechanics, the reward, the
+/// learner, and the built-in players whose play makes the default demonstrations (the
+/// A* expert's `saves/demos/expert.demo` is that play, not an input of its own). Bump it
+/// whenever a change to them makes a run give other results; a
 /// results folder records it, and resuming or merging across a change is refused.
 /// 2: generated levels played as the benchmark's (creatures inside tiles, passable inside
 /// corners, the original wave goomba and bump generator), the reward paid per stomp, and
