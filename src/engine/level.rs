@@ -293,8 +293,8 @@ fn column_starts(width: usize, xs: impl Iterator<Item = i32>) -> Vec<u32> {
 /// its four corner points are.
 ///
 /// The original runs that pass before it puts the princess tile on the exit, and the
-/// generator's last zone often leaves ground there. So an exit cell in the last column
-/// counts as ground when the cell left of it is ground, as it then mostly was: on 2472
+/// generator's last zone often leaves ground there. So an empty exit cell in the last
+/// column counts as ground when the cell left of it is ground, as it then mostly was: on 2472
 /// levels recorded from the original this gives its passable cells on all but 24 (103
 /// without the rule), which differ by a cell under the surface beside the exit, out of
 /// reach: every one of their episodes ends as in the original.
@@ -303,36 +303,102 @@ fn mark_ground_corners(tiles: &mut [Tile], width: usize, height: usize, exit: (i
     let exit_ground = (ex as usize == width - 1
         && ex > 0
         && (0..height as i32).contains(&ey)
+        && tiles[ex as usize * height + ey as usize] == Tile::Empty
         && tiles[(ex as usize - 1) * height + ey as usize].is_ground())
     .then(|| ex as usize * height + ey as usize);
-    let ground = |x: usize, y: usize| {
+    if height < u64::BITS as usize {
+        ground_corners_by_columns(tiles, width, height, exit_ground);
+    } else {
+        ground_corners_by_cells(tiles, width, height, exit_ground);
+    }
+}
+
+/// The rule a column at a time, each column's cells as the bits of a number: a few
+/// operations a column instead of a few a cell. For maps less than 64 rows high.
+fn ground_corners_by_columns(
+    tiles: &mut [Tile],
+    width: usize,
+    height: usize,
+    exit_ground: Option<usize>,
+) {
+    // Start from plain ground everywhere (a loop the compiler turns into vector code).
+    for t in tiles.iter_mut() {
+        if *t == Tile::GroundCorner {
+            *t = Tile::Ground;
+        }
+    }
+    // Bit y: cell (x, y) is ground; then the same for the rule, with the bottom row
+    // repeated in bit `height` for the row below the map.
+    let column = |tiles: &[Tile], x: usize| {
+        let cells = &tiles[x * height..(x + 1) * height];
+        let ground = cells
+            .iter()
+            .rev()
+            .fold(0u64, |bits, &t| bits << 1 | (t == Tile::Ground) as u64);
+        let mut rule = ground;
+        if let Some(i) = exit_ground.filter(|i| i / height == x) {
+            rule |= 1 << (i % height);
+        }
+        (rule | (rule >> (height - 1) & 1) << height, ground)
+    };
+    // Bit y: corner point (x, y), between cell rows y − 1 and y (row −1 repeating row 0)
+    // and the cell columns on either side, is inside the ground.
+    let points = |left: u64, right: u64| {
+        let pair = left & right;
+        pair & (pair << 1 | pair & 1)
+    };
+    let (mut left, mut ground) = column(tiles, 0);
+    let mut here = points(left, left);
+    for x in 0..width {
+        let next = column(tiles, (x + 1).min(width - 1));
+        let there = points(left, next.0);
+        // Corners of cell y: points y and y + 1 on either side; exactly three inside.
+        let (a, b, c, d) = (here, there, here >> 1, there >> 1);
+        let three = (a & b & c & !d) | (a & b & !c & d) | (a & !b & c & d) | (!a & b & c & d);
+        let mut corners = three & ground;
+        while corners != 0 {
+            tiles[x * height + corners.trailing_zeros() as usize] = Tile::GroundCorner;
+            corners &= corners - 1;
+        }
+        (left, ground) = next;
+        here = there;
+    }
+}
+
+/// The rule cell by cell, as the original states it: for maps of any height.
+fn ground_corners_by_cells(
+    tiles: &mut [Tile],
+    width: usize,
+    height: usize,
+    exit_ground: Option<usize>,
+) {
+    let ground = |tiles: &[Tile], x: usize, y: usize| {
         let i = x.min(width - 1) * height + y.min(height - 1);
         (tiles[i].is_ground() || Some(i) == exit_ground) as u8
     };
-    // Point (x, y) is the top-left corner of cell (x, y); x in 0..=width, y in 0..=height.
-    let points = height + 1;
-    let mut inside = vec![0u8; (width + 1) * points];
-    for x in 0..=width {
-        for y in 0..=height {
-            let (l, t) = (x.saturating_sub(1), y.saturating_sub(1));
-            inside[x * points + y] = ground(l, t) & ground(x, t) & ground(l, y) & ground(x, y);
-        }
-    }
+    // Point (x, y), the top-left corner of cell (x, y), is inside the ground.
+    let inside = |tiles: &[Tile], x: usize, y: usize| {
+        let (l, t) = (x.saturating_sub(1), y.saturating_sub(1));
+        ground(tiles, l, t) & ground(tiles, x, t) & ground(tiles, l, y) & ground(tiles, x, y)
+    };
+    let mut corners = Vec::new();
     for x in 0..width {
         for y in 0..height {
-            let t = &mut tiles[x * height + y];
-            if t.is_ground() {
-                let corners = inside[x * points + y]
-                    + inside[(x + 1) * points + y]
-                    + inside[x * points + y + 1]
-                    + inside[(x + 1) * points + y + 1];
-                *t = if corners == 3 {
-                    Tile::GroundCorner
-                } else {
-                    Tile::Ground
-                };
+            if tiles[x * height + y].is_ground() {
+                let n = inside(tiles, x, y)
+                    + inside(tiles, x + 1, y)
+                    + inside(tiles, x, y + 1)
+                    + inside(tiles, x + 1, y + 1);
+                corners.push((x * height + y, n == 3));
             }
         }
+    }
+    for (i, corner) in corners {
+        tiles[i] = if corner {
+            Tile::GroundCorner
+        } else {
+            Tile::Ground
+        };
     }
 }
 
@@ -590,6 +656,59 @@ mod tests {
             level(EnemyKind::Flower),
             Err(LevelError::FlowerOffPipe { .. })
         ));
+    }
+
+    #[test]
+    fn both_ways_of_finding_ground_corners_agree() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..200 {
+            let (width, height) = (1 + (seed % 9) as usize, 1 + (seed / 9 % 7) as usize);
+            let tiles: Vec<Tile> = (0..width * height)
+                .map(|_| {
+                    seed ^= seed << 13;
+                    seed ^= seed >> 7;
+                    seed ^= seed << 17;
+                    [Tile::Ground, Tile::GroundCorner, Tile::Empty, Tile::Brick]
+                        [(seed % 4) as usize]
+                })
+                .collect();
+            let exit = Some((width - 1) * height + (seed as usize / 4 % height));
+            let (mut a, mut b) = (tiles.clone(), tiles);
+            ground_corners_by_columns(&mut a, width, height, exit);
+            ground_corners_by_cells(&mut b, width, height, exit);
+            assert_eq!(a, b, "{width}x{height}");
+        }
+    }
+
+    #[test]
+    fn an_inside_corner_of_the_ground_is_passable() {
+        // A step up: the ground cell at the foot of the wall, diagonal to the open cell
+        // in front of the wall, is an inside corner.
+        let (w, h) = (4, 4);
+        let mut tiles = vec![Tile::Empty; w * h];
+        for x in 0..w {
+            for y in 2..h {
+                tiles[x * h + y] = Tile::Ground;
+            }
+        }
+        for x in 2..w {
+            tiles[x * h + 1] = Tile::Ground;
+        }
+        let l = Level::new(
+            w,
+            h,
+            tiles,
+            vec![],
+            vec![],
+            (0, 0),
+            (0, 1),
+            Theme::Overground,
+        )
+        .unwrap();
+        assert_eq!(l.tile(2, 2), Tile::GroundCorner);
+        assert!(!l.tile(2, 2).blocks(1.0));
+        assert_eq!(l.tile(1, 2), Tile::Ground);
+        assert_eq!(l.tile(2, 1), Tile::Ground);
     }
 
     #[test]
