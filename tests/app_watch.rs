@@ -1,6 +1,7 @@
 //! The Watch screen: saved agents listed (a bad file with its error), one chosen and
 //! watched on a level, stepped, rewound and run to its summary; the action taken marked
-//! in the Q-value bars; and the app opened straight on an agent.
+//! in the Q-value bars; the app opened straight on an agent; and the built-in expert
+//! watched running right with its planned path drawn.
 
 mod app_support;
 
@@ -12,7 +13,8 @@ use mario_pca::app::App;
 use mario_pca::app::choice::PlayChoices;
 use mario_pca::app::screens::Screen;
 use mario_pca::app::screens::setup::SetupState;
-use mario_pca::app::screens::watch::WatchState;
+use mario_pca::app::screens::watch::{WatchState, Watched};
+use mario_pca::app::theme::colors::PLAN;
 use mario_pca::app::widgets::agent_view;
 use mario_pca::app::widgets::q_values::{CHOSEN, OTHER};
 use mario_pca::experiment::live::{LiveSession, save_agents};
@@ -82,13 +84,14 @@ fn watch_an_agent_step_and_rewind_it_and_see_its_episode_summary() {
         folders.mask(&draw(&app).backend().to_string())
     );
 
-    // The broken file is first; it cannot be watched.
+    // The expert is first, then the broken file, which cannot be watched.
+    press(&mut app, KeyCode::Down, t0);
     press(&mut app, KeyCode::Enter, t0);
     assert!(app.screen.is::<WatchState>());
     press(&mut app, KeyCode::Down, t0);
     press(&mut app, KeyCode::Enter, t0);
     let setup = app.shown::<SetupState>().expect("a level is chosen first");
-    assert_eq!(setup.watch.as_ref(), Some(&agent));
+    assert_eq!(setup.watch, Some(Watched::Saved(agent)));
     press(&mut app, KeyCode::Enter, t0);
     settle(&mut app, t0, watch_ready);
 
@@ -179,8 +182,49 @@ fn a_bad_agent_file_shows_its_error_in_the_screen() {
         "{screen}"
     );
     assert!(screen.contains("not a saved agent file"), "{screen}");
-    // Esc: the list, where it shows the same error.
+    // Esc: the list, where it shows the same error once the file is chosen.
     press(&mut app, KeyCode::Esc, t0);
     settle(&mut app, t0, watch_ready);
+    press(&mut app, KeyCode::Down, t0);
     assert!(text(&app).contains("not a saved agent file"));
+}
+
+#[test]
+fn the_expert_is_offered_first_and_runs_right_along_the_path_it_draws() {
+    let folders = Folders::new();
+    let t0 = Instant::now();
+    let mut app = app(&folders.options(ExperimentConfig::default()), t0);
+    press(&mut app, KeyCode::Char('w'), t0);
+    settle(&mut app, t0, watch_ready);
+    let list = text(&app);
+    assert!(list.contains("▶ A* expert (built-in)"), "{list}");
+    assert!(list.contains("No saved agents yet."), "{list}");
+
+    press(&mut app, KeyCode::Enter, t0);
+    let setup = app.shown::<SetupState>().expect("a level is chosen first");
+    assert_eq!(setup.watch, Some(Watched::Expert));
+    press(&mut app, KeyCode::Enter, t0);
+    settle(&mut app, t0, watch_ready);
+    let (_, x0) = tick_and_x(&app);
+    let now = play_for(&mut app, t0, 48);
+    press(&mut app, KeyCode::Char('p'), now);
+    let (tick, x) = tick_and_x(&app);
+    assert_eq!(tick, 48);
+    assert!(x > x0 + 100, "in 2 s Mario went from {x0} to {x}");
+    let buf = buffer(&app);
+    let dots = buf
+        .content()
+        .iter()
+        .filter(|c| c.symbol() == "•" && c.fg == PLAN)
+        .count();
+    assert!(dots >= 3, "the planned path is drawn: {dots} dots");
+    let screen = text(&app);
+    assert!(screen.contains("what the expert plans"), "{screen}");
+    insta::assert_snapshot!("watch_expert", draw(&app).backend());
+
+    // A tick back and on again: the same moment, planned the same.
+    press(&mut app, KeyCode::Left, now);
+    press(&mut app, KeyCode::Right, now);
+    assert_eq!(tick_and_x(&app), (tick, x));
+    assert_eq!(buffer(&app), buf);
 }

@@ -140,7 +140,13 @@ impl App {
         if options.play.is_some() {
             app.apply(screens::play::open(choices), now);
         } else if let Some((agent, choices)) = &options.watch {
-            app.apply(screens::watch::open(agent.clone(), choices.clone()), now);
+            app.apply(
+                screens::watch::open(
+                    screens::watch::Watched::Saved(agent.clone()),
+                    choices.clone(),
+                ),
+                now,
+            );
         } else if options.start_training {
             app.apply(screens::train::open(), now);
             app.apply(Request::StartTraining, now);

@@ -131,6 +131,8 @@ pub mod colors {
     pub const CANNON_NECK: Color = Color::Rgb(90, 70, 60);
     pub const POLE: Color = Color::Rgb(220, 220, 220);
     pub const FLAG: Color = Color::Rgb(40, 200, 60);
+    /// The expert's planned path: a colour no tile or sprite uses.
+    pub const PLAN: Color = Color::Rgb(255, 40, 220);
 
     pub const MARIO_RED: Color = Color::Rgb(220, 30, 30);
     pub const MARIO_BLUE: Color = Color::Rgb(40, 70, 220);

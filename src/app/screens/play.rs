@@ -1,4 +1,6 @@
 //! The Play screen: a level in real time, driven by the keyboard, recorded tick by tick.
+//! One key hands the controls to the A* expert and back, so that a person can see how
+//! a level is beaten and then take over; the demonstration says who played.
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant, SystemTime};
@@ -20,11 +22,13 @@ use crate::app::theme::THEME;
 use crate::app::widgets::hud::Hud;
 use crate::app::widgets::key_hints::Hint;
 use crate::app::widgets::popup::Popup;
-use crate::app::widgets::world_view::{WorldView, Zoom};
+use crate::app::widgets::world_view::{PathView, WorldView, Zoom};
 use crate::engine::world::TICKS_PER_SECOND as GAME_TICKS_PER_SECOND;
 use crate::engine::{DeathCause, Status};
 use crate::learn::demo::{self, Demo, DemoEpisode, Recorder};
+use crate::learn::demonstrators::AgentKind;
 use crate::learn::env::{Env, EpisodeConfig, Info};
+use crate::learn::expert::Expert;
 
 /// How an episode ended.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -78,6 +82,12 @@ pub struct PlayState {
     episodes: Vec<DemoEpisode>,
     demo_path: PathBuf,
     summary: Option<Summary>,
+    /// The expert, kept between hand-overs (it plans afresh from a world it did not
+    /// expect), and whether it has the controls.
+    expert: Expert,
+    expert_plays: bool,
+    /// Ticks the expert played, of those recorded this session.
+    expert_ticks: usize,
 }
 
 pub const HINTS: &[Hint] = &[
@@ -85,6 +95,7 @@ pub const HINTS: &[Hint] = &[
     ("↓ S", "duck"),
     ("Space Z K", "jump"),
     ("X J", "run/fire"),
+    ("E", "expert"),
     ("P", "pause"),
     ("R", "restart"),
     ("+ -", "speed"),
@@ -101,6 +112,7 @@ pub const KEYS: &[Hint] = &[
     ("↓ / S", "duck (large Mario)"),
     ("Space Z K ↑ W", "jump (hold for a higher jump)"),
     ("X J", "run; throw a fireball in fire mode"),
+    ("E", "hand the controls to the A* expert / take them back"),
     ("P", "pause / resume"),
     (". N", "one tick while paused"),
     ("+ / -", "faster / slower (0.25× to 2×)"),
@@ -162,6 +174,9 @@ impl PlayState {
             episodes: Vec::new(),
             demo_path,
             summary: None,
+            expert: Expert::default(),
+            expert_plays: false,
+            expert_ticks: 0,
         })
     }
 
@@ -175,6 +190,11 @@ impl PlayState {
 
     pub fn episodes(&self) -> &[DemoEpisode] {
         &self.episodes
+    }
+
+    /// Whether the expert has the controls.
+    pub fn expert_plays(&self) -> bool {
+        self.expert_plays
     }
 
     /// Whether ticks are being played.
@@ -215,7 +235,13 @@ impl PlayState {
     }
 
     fn tick(&mut self, now: Instant) {
-        let buttons = self.keys.sample(now);
+        let keys = self.keys.sample(now);
+        let buttons = if self.expert_plays {
+            self.expert_ticks += 1;
+            self.expert.act(self.env.world())
+        } else {
+            keys
+        };
         let step = self.env.step_buttons(buttons);
         self.recorder.record(buttons, step.features);
         if step.done() {
@@ -249,7 +275,7 @@ impl PlayState {
     /// Write every episode of this session to its file (small: a few bytes a tick).
     fn save(&self) -> Result<PathBuf, String> {
         let demo = Demo {
-            source: "human".into(),
+            source: self.source(),
             input: match self.keys.mode() {
                 InputMode::Exact => demo::InputMode::Exact,
                 InputMode::Heuristic => demo::InputMode::Heuristic,
@@ -259,6 +285,17 @@ impl PlayState {
         demo.save(&self.demo_path)
             .map(|()| self.demo_path.clone())
             .map_err(|e| e.to_string())
+    }
+
+    /// Who played the session's recorded ticks: the person, the expert, or both.
+    fn source(&self) -> String {
+        let expert = AgentKind::Expert.name();
+        let states: usize = self.episodes.iter().map(|e| e.buttons.len()).sum();
+        match self.expert_ticks {
+            0 => "human".into(),
+            n if n == states => expert.into(),
+            n => format!("human and {expert} ({expert} played {n} of {states} ticks)"),
+        }
     }
 
     /// The player leaves the app: the episode in play ends here.
@@ -309,6 +346,10 @@ impl PlayState {
             KeyCode::Char('p') | KeyCode::Char('P') => {
                 self.paused = !self.paused;
                 self.hold_clock(now);
+            }
+            KeyCode::Char('e') | KeyCode::Char('E') => {
+                self.expert_plays = !self.expert_plays;
+                self.keys.release_all();
             }
             KeyCode::Char('.') | KeyCode::Char('n') | KeyCode::Char('N') if self.paused => {
                 self.tick(now);
@@ -397,9 +438,19 @@ impl PlayState {
             input: self.keys.mode(),
             speed: SPEEDS[self.choices.speed],
             paused: self.paused,
+            expert: self.expert_plays,
         }
         .render(hud, buf);
         WorldView { world: w, zoom }.render(world, buf);
+        if self.expert_plays && self.summary.is_none() {
+            let path = self.expert.planned_path();
+            PathView {
+                world: w,
+                zoom,
+                path: &path,
+            }
+            .render(world, buf);
+        }
         if let Some(summary) = &self.summary {
             render_summary(summary, w.status(), world, buf);
         }

@@ -44,9 +44,9 @@ pub struct SetupState {
     preview: Result<Level, String>,
     /// Why the last start failed.
     pub error: Option<String>,
-    /// The saved agent to watch on the level, for the Watch screen's set-up; `None`
+    /// The expert or saved agent to watch on the level, for the Watch screen's set-up; `None`
     /// to play it.
-    pub watch: Option<PathBuf>,
+    pub watch: Option<watch::Watched>,
 }
 
 pub const HINTS: &[Hint] = &[
@@ -107,8 +107,8 @@ impl SetupState {
         s
     }
 
-    /// The same form, for watching the agent saved in `agent` play the level.
-    pub fn for_watch(choices: PlayChoices, agent: PathBuf) -> SetupState {
+    /// The same form, for watching `agent` play the level.
+    pub fn for_watch(choices: PlayChoices, agent: watch::Watched) -> SetupState {
         SetupState {
             watch: Some(agent),
             ..SetupState::new(choices)
@@ -271,10 +271,7 @@ fn field_name(field: Field) -> &'static str {
 impl Widget for &SetupState {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let title = match &self.watch {
-            Some(agent) => format!(
-                " Watch {}: choose a level ",
-                agent.file_name().unwrap_or_default().to_string_lossy()
-            ),
+            Some(agent) => format!(" Watch {}: choose a level ", agent.name()),
             None => " Play: set up ".to_string(),
         };
         let block = Block::bordered()

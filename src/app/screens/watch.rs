@@ -1,5 +1,6 @@
-//! The Watch screen: the saved agents of `saves/agents/`, and one of them playing a
-//! level greedily beside what it sees — at an adjustable speed, paused, stepped a tick
+//! The Watch screen: the built-in A* expert and the saved agents of `saves/agents/`, and
+//! one of them playing a level (an agent greedily, beside what it sees; the expert with
+//! the path it plans drawn over the world) — at an adjustable speed, paused, stepped a tick
 //! at a time or rewound — with a summary when the episode ends.
 //!
 //! Agents are read on a background thread, for the list and again to watch one (a
@@ -23,15 +24,17 @@ use crate::app::background::Background;
 use crate::app::choice::PlayChoices;
 use crate::app::clock::TickClock;
 use crate::app::context::Context;
-use crate::app::greedy_run::{GreedyRun, Moment};
+use crate::app::greedy_run::{Choice, GreedyRun, Moment, Player};
 use crate::app::theme::THEME;
 use crate::app::widgets::agent_view::{self, AgentView};
+use crate::app::widgets::expert_view::ExpertView;
 use crate::app::widgets::hud::episode_spans;
 use crate::app::widgets::key_hints::Hint;
 use crate::app::widgets::popup::Popup;
-use crate::app::widgets::world_view::{WorldView, Zoom};
+use crate::app::widgets::world_view::{PathView, WorldView, Zoom};
 use crate::engine::world::TICKS_PER_SECOND as GAME_TICKS_PER_SECOND;
 use crate::learn::agent::Agent;
+use crate::learn::env::EpisodeConfig;
 
 /// The speeds offered, slowest first.
 pub const SPEEDS: [f64; 5] = [0.25, 0.5, 1.0, 2.0, 4.0];
@@ -58,7 +61,7 @@ pub const VIEW_HINTS: &[Hint] = &[
 ];
 
 pub const KEYS: &[Hint] = &[
-    ("↑ ↓ / K J", "choose an agent (list)"),
+    ("↑ ↓ / K J", "choose the expert or an agent (list)"),
     ("Enter", "choose a level for it, then watch"),
     ("R", "read the folder again (list) / restart (watching)"),
     ("P Space", "pause / resume"),
@@ -79,22 +82,43 @@ const ABOUT: About = About {
 
 pub const MIN_SIZE: (u16, u16) = (agent_view::WIDTH + 36, agent_view::HEIGHT + 2);
 
+/// The list's first entry.
+pub const EXPERT_NAME: &str = "A* expert (built-in)";
+
+/// Who is watched: the built-in expert, or an agent saved in a file.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Watched {
+    Expert,
+    Saved(PathBuf),
+}
+
+impl Watched {
+    /// The expert's name, or the agent's file name.
+    pub fn name(&self) -> String {
+        match self {
+            Watched::Expert => EXPERT_NAME.into(),
+            Watched::Saved(path) => path
+                .file_name()
+                .map_or_else(String::new, |n| n.to_string_lossy().into_owned()),
+        }
+    }
+}
+
 /// Open the list of saved agents.
 pub fn open_list() -> Request {
     Request::open(|ctx, _| Box::new(WatchState::new(&ctx.agents_dir)))
 }
 
-/// Watch the agent saved in `agent` play the level of `choices` (remembered for the
-/// next agent watched).
-pub fn open(agent: PathBuf, choices: PlayChoices) -> Request {
+/// Watch `agent` play the level of `choices` (remembered for the next agent watched).
+pub fn open(agent: Watched, choices: PlayChoices) -> Request {
     Request::open(move |ctx, now| {
         ctx.watch_choices = choices.clone();
         Box::new(WatchState::watching(&ctx.agents_dir, agent, choices, now))
     })
 }
 
-/// Choose a level for the agent saved in `agent`, starting from the last one watched.
-fn choose_level(agent: PathBuf) -> Request {
+/// Choose a level for `agent`, starting from the last one watched.
+fn choose_level(agent: Watched) -> Request {
     Request::open(move |ctx, _| Box::new(SetupState::for_watch(ctx.watch_choices.clone(), agent)))
 }
 
@@ -105,15 +129,15 @@ enum Watching {
     Ready(Box<Ready>),
 }
 
-/// An agent playing, and where its episode started (for a restart).
+/// A player playing, and where its episode started (for a restart).
 struct Ready {
     run: GreedyRun,
     start: Moment,
 }
 
-/// One agent on one level.
+/// One player on one level.
 pub struct Viewer {
-    pub agent: PathBuf,
+    pub agent: Watched,
     pub choices: PlayChoices,
     watching: Watching,
     clock: TickClock,
@@ -139,10 +163,10 @@ impl WatchState {
         }
     }
 
-    /// Watch the agent saved in `agent` play the level of `choices`.
+    /// Watch `agent` play the level of `choices`.
     pub fn watching(
         agents_dir: &Path,
-        agent: PathBuf,
+        agent: Watched,
         choices: PlayChoices,
         now: Instant,
     ) -> WatchState {
@@ -171,7 +195,7 @@ impl WatchState {
     /// Take what the background has read, and play the ticks that are due.
     fn take_and_play(&mut self, now: Instant) {
         self.agents.update();
-        self.cursor = self.cursor.min(self.agents.files.len().saturating_sub(1));
+        self.cursor = self.cursor.min(self.agents.files.len());
         if let Some(v) = &mut self.viewer {
             v.advance(now);
         }
@@ -202,16 +226,18 @@ impl WatchState {
                 }
             };
         }
-        let n = self.agents.files.len().max(1);
+        // The expert, then the files.
+        let n = self.agents.files.len() + 1;
         match key.code {
             KeyCode::Up | KeyCode::Char('k') => self.cursor = (self.cursor + n - 1) % n,
             KeyCode::Down | KeyCode::Char('j') => self.cursor = (self.cursor + 1) % n,
             KeyCode::Char('r') => self.agents = AgentFiles::scan(&self.agents_dir),
+            KeyCode::Enter if self.cursor == 0 => return choose_level(Watched::Expert),
             KeyCode::Enter => {
-                if let Some(f) = self.agents.files.get(self.cursor)
+                if let Some(f) = self.agents.files.get(self.cursor - 1)
                     && matches!(f.summary, Some(Ok(_)))
                 {
-                    return choose_level(f.path.clone());
+                    return choose_level(Watched::Saved(f.path.clone()));
                 }
             }
             KeyCode::Esc | KeyCode::Char('q') => return Request::Back,
@@ -266,12 +292,21 @@ impl Screen for WatchState {
 }
 
 impl Viewer {
-    fn new(agent: PathBuf, choices: PlayChoices, now: Instant) -> Viewer {
-        let (path, level) = (agent.clone(), choices.clone());
+    fn new(agent: Watched, choices: PlayChoices, now: Instant) -> Viewer {
+        let (watched, level) = (agent.clone(), choices.clone());
         let load = Background::once(move || {
-            let agent = Agent::load(&path).map_err(|e| e.to_string())?;
-            let (env, features) = level.start(&agent.episode)?;
-            let run = GreedyRun::new(Arc::new(agent), env, features);
+            // The expert plays the episodes Play does.
+            let run = match watched {
+                Watched::Saved(path) => {
+                    let agent = Agent::load(&path).map_err(|e| e.to_string())?;
+                    let (env, features) = level.start(&agent.episode)?;
+                    GreedyRun::new(Player::Agent(Arc::new(agent)), env, features)
+                }
+                Watched::Expert => {
+                    let (env, features) = level.start(&EpisodeConfig::default())?;
+                    GreedyRun::new(Player::Expert(Box::default()), env, features)
+                }
+            };
             Ok(Box::new(Ready {
                 start: run.now().clone(),
                 run,
@@ -376,7 +411,10 @@ impl WatchState {
         let block = Block::bordered()
             .border_style(THEME.border)
             .title(Span::styled(
-                format!(" Saved agents in {}/ ", self.agents_dir.display()),
+                format!(
+                    " The expert, and saved agents in {}/ ",
+                    self.agents_dir.display()
+                ),
                 THEME.title,
             ));
         let inner = block.inner(area);
@@ -394,52 +432,38 @@ impl WatchState {
             THEME.dim,
         )
         .render(header, buf);
-        if !self.agents.listed {
-            Line::styled("  reading the folder…", THEME.dim).render(list_area, buf);
-            return;
-        }
-        if self.agents.files.is_empty() {
-            Paragraph::new(vec![
-                Line::styled("  No saved agents yet.", THEME.text),
-                Line::styled(
-                    "  Train some on the Train screen; they are saved here when training ends.",
-                    THEME.dim,
-                ),
-            ])
-            .render(list_area, buf);
-            return;
-        }
-        let items: Vec<ListItem> = self
-            .agents
-            .files
-            .iter()
-            .map(|f| {
-                let mut name = f.name();
-                if name.chars().count() > 32 {
-                    name = name.chars().take(31).collect::<String>() + "…";
-                }
-                let when = f.modified.map_or_else(String::new, date);
-                let line = match &f.summary {
-                    None => Line::from(vec![
-                        Span::styled(format!("{name:<32} "), THEME.text),
-                        Span::styled("reading…", THEME.dim),
-                    ]),
-                    Some(Ok(s)) => Line::styled(
-                        format!(
-                            "{name:<32} {:>5} {:>9} {:>13.1} {:>6}   {when}",
-                            s.space, s.episodes, s.mean_reward, s.wins
-                        ),
-                        THEME.text,
+        let expert = ListItem::new(Line::from(vec![
+            Span::styled(format!("{EXPERT_NAME:<32} "), THEME.text),
+            Span::styled("plans with A* over copies of the world", THEME.dim),
+        ]));
+        let files = self.agents.files.iter().map(|f| {
+            let mut name = f.name();
+            if name.chars().count() > 32 {
+                name = name.chars().take(31).collect::<String>() + "…";
+            }
+            let when = f.modified.map_or_else(String::new, date);
+            let line = match &f.summary {
+                None => Line::from(vec![
+                    Span::styled(format!("{name:<32} "), THEME.text),
+                    Span::styled("reading…", THEME.dim),
+                ]),
+                Some(Ok(s)) => Line::styled(
+                    format!(
+                        "{name:<32} {:>5} {:>9} {:>13.1} {:>6}   {when}",
+                        s.space, s.episodes, s.mean_reward, s.wins
                     ),
-                    // In full below the list while it is the one selected.
-                    Some(Err(_)) => Line::from(vec![
-                        Span::styled(format!("{name:<32} "), THEME.text),
-                        Span::styled("does not load", THEME.error),
-                    ]),
-                };
-                ListItem::new(line)
-            })
-            .collect();
+                    THEME.text,
+                ),
+                // In full below the list while it is the one selected.
+                Some(Err(_)) => Line::from(vec![
+                    Span::styled(format!("{name:<32} "), THEME.text),
+                    Span::styled("does not load", THEME.error),
+                ]),
+            };
+            ListItem::new(line)
+        });
+        let items: Vec<ListItem> = std::iter::once(expert).chain(files).collect();
+        let shown = items.len() as u16;
         let mut state = ListState::default().with_selected(Some(self.cursor));
         StatefulWidget::render(
             List::new(items)
@@ -449,7 +473,27 @@ impl WatchState {
             buf,
             &mut state,
         );
-        if let Some(Some(Err(e))) = self.agents.files.get(self.cursor).map(|f| &f.summary) {
+        let [_, note] = list_area.layout(&Layout::vertical([
+            Constraint::Length(shown + 1),
+            Constraint::Fill(1),
+        ]));
+        if !self.agents.listed {
+            Line::styled("  reading the folder…", THEME.dim).render(note, buf);
+        } else if self.agents.files.is_empty() {
+            Paragraph::new(vec![
+                Line::styled("  No saved agents yet.", THEME.text),
+                Line::styled(
+                    "  Train some on the Train screen; they are saved here when training ends.",
+                    THEME.dim,
+                ),
+            ])
+            .render(note, buf);
+        }
+        let selected = self
+            .cursor
+            .checked_sub(1)
+            .and_then(|i| self.agents.files.get(i));
+        if let Some(Some(Err(e))) = selected.map(|f| &f.summary) {
             Paragraph::new(e.as_str())
                 .style(THEME.error)
                 .wrap(Wrap { trim: false })
@@ -460,10 +504,7 @@ impl WatchState {
 
 impl Viewer {
     fn render(&self, zoom: Zoom, area: Rect, buf: &mut Buffer) {
-        let name = self
-            .agent
-            .file_name()
-            .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+        let name = self.agent.name();
         let ready = match &self.watching {
             Watching::Ready(r) => r,
             Watching::Loading(_) => {
@@ -492,18 +533,35 @@ impl Viewer {
             Constraint::Length(agent_view::WIDTH),
         ]));
         self.render_hud(&name, run, hud, buf);
-        WorldView {
-            world: m.env.world(),
-            zoom,
+        let world = m.env.world();
+        WorldView { world, zoom }.render(world_area, buf);
+        match (&m.choice, run.player()) {
+            (Choice::Agent { thought, action }, Player::Agent(agent)) => AgentView {
+                space: &agent.space,
+                features: &m.features,
+                thought,
+                action: *action,
+            }
+            .render(panel, buf),
+            (
+                Choice::Expert {
+                    buttons,
+                    path,
+                    simulated,
+                },
+                _,
+            ) => {
+                PathView { world, zoom, path }.render(world_area, buf);
+                ExpertView {
+                    buttons: *buttons,
+                    path,
+                    simulated: *simulated,
+                    x: world.mario().x,
+                }
+                .render(panel, buf);
+            }
+            (Choice::Agent { .. }, Player::Expert(_)) => {}
         }
-        .render(world_area, buf);
-        AgentView {
-            space: &run.agent().space,
-            features: &m.features,
-            thought: &m.thought,
-            action: m.action,
-        }
-        .render(panel, buf);
         if let Some(info) = &m.ended {
             let ticks = info.ticks.max(1);
             let row = |k: &str, v: String| {
@@ -518,30 +576,36 @@ impl Viewer {
             } else {
                 THEME.error
             };
+            let mut lines = vec![
+                Line::styled(ending.headline(), style).centered(),
+                Line::default(),
+                row("reward", format!("{}", info.total_reward)),
+                row("distance", format!("{:.0} px", info.distance)),
+                row("kills", info.kills.to_string()),
+                row("coins", info.coins.to_string()),
+                row("time", format!("{} ticks", info.ticks)),
+            ];
+            // The expert was never trained.
+            if let Player::Agent(_) = run.player() {
+                lines.push(row(
+                    "seen in training",
+                    format!(
+                        "{:.0}% of its {} states",
+                        100.0 * f64::from(m.visited_ticks) / f64::from(ticks + 1),
+                        ticks + 1
+                    ),
+                ));
+            }
+            lines.extend([
+                Line::default(),
+                Line::styled(
+                    "  R again · L another level · ← rewind · Esc agents",
+                    THEME.dim,
+                ),
+            ]);
             Popup {
                 title: " episode summary ".into(),
-                lines: vec![
-                    Line::styled(ending.headline(), style).centered(),
-                    Line::default(),
-                    row("reward", format!("{}", info.total_reward)),
-                    row("distance", format!("{:.0} px", info.distance)),
-                    row("kills", info.kills.to_string()),
-                    row("coins", info.coins.to_string()),
-                    row("time", format!("{} ticks", info.ticks)),
-                    row(
-                        "seen in training",
-                        format!(
-                            "{:.0}% of its {} states",
-                            100.0 * f64::from(m.visited_ticks) / f64::from(ticks + 1),
-                            ticks + 1
-                        ),
-                    ),
-                    Line::default(),
-                    Line::styled(
-                        "  R again · L another level · ← rewind · Esc agents",
-                        THEME.dim,
-                    ),
-                ],
+                lines,
                 width: 56,
             }
             .render(world_area, buf);
@@ -574,17 +638,17 @@ impl Viewer {
             spans.push(Span::styled(" PAUSED ", THEME.paused));
         }
         Line::from(spans).render(first, buf);
-        let agent = run.agent();
+        let about = match run.player() {
+            Player::Agent(agent) => format!(
+                " (k {}, {} episodes)",
+                agent.space.label(),
+                agent.episodes()
+            ),
+            Player::Expert(_) => " (plans every tick; the dots are its path)".into(),
+        };
         Line::from(vec![
             Span::styled(format!(" {name}"), THEME.title),
-            Span::styled(
-                format!(
-                    " (k {}, {} episodes)",
-                    agent.space.label(),
-                    agent.episodes()
-                ),
-                THEME.dim,
-            ),
+            Span::styled(about, THEME.dim),
             Span::styled("   level ", THEME.dim),
             Span::styled(
                 format!(

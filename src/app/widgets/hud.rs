@@ -23,6 +23,8 @@ pub struct Hud<'a> {
     pub input: InputMode,
     pub speed: f64,
     pub paused: bool,
+    /// Whether the expert has the controls.
+    pub expert: bool,
 }
 
 /// The episode so far, as the HUD's first line starts: reward, coins, game-seconds
@@ -57,15 +59,23 @@ impl Widget for Hud<'_> {
             format!(" ● REC {} states ", self.recorded),
             THEME.recording,
         ));
+        if self.expert {
+            stats.push(Span::styled(" EXPERT PLAYING ", THEME.selected));
+        }
         if self.paused {
             stats.push(Span::styled(" PAUSED ", THEME.paused));
         }
         Line::from(stats).render(first, buf);
+        let input = if self.expert {
+            "the A* expert (E: take over)"
+        } else {
+            self.input.describe()
+        };
         Line::from(vec![
             Span::styled(" ", THEME.dim),
             Span::styled(self.level.to_string(), THEME.title),
             Span::styled("   input ", THEME.dim),
-            Span::styled(self.input.describe(), THEME.text),
+            Span::styled(input, THEME.text),
             Span::styled("   speed ", THEME.dim),
             Span::styled(format!("{}×", self.speed), THEME.text),
         ])

@@ -1,6 +1,7 @@
 //! Widgets shared by the screens.
 
 pub mod agent_view;
+pub mod expert_view;
 pub mod hud;
 pub mod key_hints;
 pub mod learning_chart;

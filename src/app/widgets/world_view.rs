@@ -152,6 +152,38 @@ impl Widget for WorldView<'_> {
     }
 }
 
+/// Positions in the world (pixels; x, feet y) marked with dots over a world already
+/// drawn by [`WorldView`] with the same world, zoom and area: the expert's planned path.
+pub struct PathView<'a> {
+    pub world: &'a World,
+    pub zoom: Zoom,
+    pub path: &'a [(f32, f32)],
+}
+
+impl Widget for PathView<'_> {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        if area.is_empty() {
+            return;
+        }
+        let scale = self
+            .zoom
+            .scale(self.world.level().height(), area.width, area.height);
+        let cam = Camera::follow(self.world, area.width, area.height, scale);
+        let s = cam.scale as f32;
+        for &(x, y) in self.path {
+            // A column is 8/s px and a row 16/s px; the dot sits just above the feet.
+            let col = (x * s / PIXEL as f32).floor() as i32 - cam.col0;
+            let row = ((y - 1.0) * s / CELL as f32).floor() as i32 - cam.row0;
+            if col < 0 || row < 0 || col >= area.width as i32 || row >= area.height as i32 {
+                continue;
+            }
+            buf[(area.x + col as u16, area.y + row as u16)]
+                .set_char('•')
+                .set_fg(colors::PLAN);
+        }
+    }
+}
+
 /// The character and colours of one half (left or right column) of a tile.
 fn tile_look(world: &World, tx: i32, ty: i32, right: bool, pal: &Palette) -> (char, Color, Color) {
     let level = world.level();
