@@ -371,3 +371,50 @@ fn world_colours_ground_sky_and_mario() {
     // Next to him, sky.
     assert_eq!((buf[(2, 3)].bg, buf[(5, 3)].bg), (pal.sky, pal.sky));
 }
+
+#[test]
+fn e_hands_the_controls_to_the_expert_and_back_and_the_demo_says_so() {
+    let demos = tempfile::tempdir().unwrap();
+    let t0 = Instant::now();
+    let mut app = app_in(Some(seed_one()), &demos, t0);
+    let x = |app: &App| app.shown::<PlayState>().unwrap().world().mario().x;
+    let x0 = x(&app);
+    // No key held: the expert runs Mario right, and draws where it plans to go.
+    press(&mut app, KeyCode::Char('e'), t0);
+    let now = play_for(&mut app, t0, 48);
+    assert!(app.shown::<PlayState>().unwrap().expert_plays());
+    assert!(x(&app) > x0 + 100.0, "from {x0} to {}", x(&app));
+    let terminal = draw(&app);
+    let dots = terminal
+        .backend()
+        .buffer()
+        .content()
+        .iter()
+        .filter(|c| c.symbol() == "•" && c.fg == colors::PLAN)
+        .count();
+    assert!(dots >= 3, "the planned path is drawn: {dots} dots");
+    insta::assert_snapshot!("play_expert", terminal.backend());
+    // Back to the person, who holds nothing.
+    press(&mut app, KeyCode::Char('e'), now);
+    let now = play_for(&mut app, now, 24);
+    let screen = draw(&app).backend().to_string();
+    assert!(!screen.contains("EXPERT PLAYING"), "{screen}");
+    press(&mut app, KeyCode::Char('q'), now);
+    let play = app.shown::<PlayState>().unwrap();
+    let path = play.summary().unwrap().saved.clone().unwrap();
+    let demo = Demo::load(&path).unwrap();
+    assert_eq!(
+        demo.source,
+        "human and A* expert (A* expert played 48 of 72 ticks)"
+    );
+    let buttons = &demo.episodes[0].buttons;
+    assert_eq!(buttons.len(), 72);
+    assert!(
+        buttons[..48]
+            .iter()
+            .filter(|b| b.has(Buttons::RIGHT))
+            .count()
+            > 40
+    );
+    assert!(buttons[48..].iter().all(|&b| b == Buttons::NONE));
+}

@@ -112,7 +112,7 @@ pub const KEYS: &[Hint] = &[
     ("↓ / S", "duck (large Mario)"),
     ("Space Z K ↑ W", "jump (hold for a higher jump)"),
     ("X J", "run; throw a fireball in fire mode"),
-    ("E", "hand the controls to the A* expert / take them back"),
+    ("E", "hand over to the A* expert and back"),
     ("P", "pause / resume"),
     (". N", "one tick while paused"),
     ("+ / -", "faster / slower (0.25× to 2×)"),
