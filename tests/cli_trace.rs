@@ -2,33 +2,13 @@
 //! the original Java engine in the fixtures, and with its reward column.
 
 mod cli_support;
+mod java_csv;
 
 use std::collections::BTreeMap;
 use std::path::Path;
 
 use cli_support::{fails, ok};
-
-/// A CSV file's rows as maps from column name to field (fields may be quoted, without
-/// quotes inside).
-fn read_csv(text: &str) -> Vec<BTreeMap<String, String>> {
-    let split = |line: &str| -> Vec<String> {
-        let mut fields = vec![String::new()];
-        let mut quoted = false;
-        for c in line.chars() {
-            match c {
-                '"' => quoted = !quoted,
-                ',' if !quoted => fields.push(String::new()),
-                _ => fields.last_mut().unwrap().push(c),
-            }
-        }
-        fields
-    };
-    let mut lines = text.lines();
-    let header = split(lines.next().unwrap());
-    lines
-        .map(|l| header.iter().cloned().zip(split(l)).collect())
-        .collect()
-}
+use java_csv::read_csv;
 
 fn fixture(name: &str) -> Vec<BTreeMap<String, String>> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -7,6 +7,8 @@
 //! `MARIO_PCA_JAVA_EPISODES=DIR[:DIR…]` checks more sets made the same way (same files,
 //! `traces.csv` uncompressed) besides the fixture.
 
+mod java_csv;
+
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -26,29 +28,11 @@ fn sets() -> Vec<PathBuf> {
         .collect()
 }
 
-type Row = std::collections::HashMap<String, String>;
+type Row = std::collections::BTreeMap<String, String>;
 
-/// The rows of a CSV file as maps from column name to field; fields may be quoted.
 fn read_csv(path: &Path) -> Vec<Row> {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let mut lines = text.lines();
-    let header: Vec<String> = split_fields(lines.next().unwrap());
-    lines
-        .map(|l| header.iter().cloned().zip(split_fields(l)).collect())
-        .collect()
-}
-
-fn split_fields(line: &str) -> Vec<String> {
-    let (mut fields, mut field, mut quoted) = (Vec::new(), String::new(), false);
-    for c in line.chars() {
-        match c {
-            '"' => quoted = !quoted,
-            ',' if !quoted => fields.push(std::mem::take(&mut field)),
-            _ => field.push(c),
-        }
-    }
-    fields.push(field);
-    fields
+    java_csv::read_csv(&text)
 }
 
 struct Episode {
@@ -56,7 +40,7 @@ struct Episode {
     id: String,
     agent: String,
     params: GenParams,
-    outcome: std::collections::HashMap<String, String>,
+    outcome: Row,
     keys: String,
 }
 

@@ -108,10 +108,6 @@ pub fn replay(ep: &DemoEpisode) -> Result<Vec<Features>, EnvError> {
         .collect())
 }
 
-/// Episodes stop here when the configuration sets no time limit (an hour of game
-/// time), so a player that never finishes still ends.
-const UNLIMITED_CAP: u32 = 24 * 60 * 60;
-
 /// Keeps the random player's stream apart from the environment's, which is seeded
 /// with the same number; the agents then play the same levels at the same seed.
 const PLAYER_SALT: u64 = 0x9e37_79b9_7f4a_7c15;
@@ -129,16 +125,12 @@ pub fn play_agent(
 ) -> Result<Vec<Info>, EnvError> {
     let mut env = Env::new(config.clone())?;
     let mut player = Player::new(agent, seed ^ PLAYER_SALT);
-    let cap = if config.time_limit == 0 {
-        UNLIMITED_CAP
-    } else {
-        u32::MAX // the time limit ends it
-    };
     Ok((0..episodes)
         .map(|i| {
             env.reset((i == 0).then_some(seed));
             player.start_episode();
-            for _ in 0..cap {
+            // `Env::new` refuses an episode without a time limit, so each one ends.
+            loop {
                 let b = player.act(env.world());
                 let step = env.step_buttons(b);
                 each(i, env.spec(), b, &step);
