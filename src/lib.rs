@@ -19,5 +19,6 @@ pub mod learn;
 /// results folder records it, and resuming or merging across a change is refused.
 /// 2: generated levels played as the benchmark's (creatures inside tiles, passable inside
 /// corners, the original wave goomba and bump generator), the reward paid per stomp, and
-/// the learner in f64.
-pub const RULES_VERSION: u32 = 2;
+/// the learner in f64. 3: trial seeds drawn from the episodes' settings only, so that
+/// variants of the learner and the PCA play the same trials.
+pub const RULES_VERSION: u32 = 3;

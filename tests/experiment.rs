@@ -47,6 +47,7 @@ fn fake_trial(
                 coins: rng.random_range(0..20),
                 ticks: rng.random_range(100..3000),
                 states: 10 * (episode + 1) * k as u32,
+                dims: k.min(9.0) as u8,
             },
         });
         std::thread::yield_now();
@@ -105,7 +106,7 @@ fn a_run_writes_every_output_in_job_order() {
     let mut lines = episodes.lines();
     assert_eq!(
         lines.next(),
-        Some("k,trial,episode,reward,win,distance,kills,coins,ticks,states")
+        Some("k,trial,episode,reward,win,distance,kills,coins,ticks,states,dims")
     );
     let keys: Vec<(String, String, String)> = lines
         .map(|l| {

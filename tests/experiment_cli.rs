@@ -63,7 +63,9 @@ fn the_real_learner_gives_the_same_results_whatever_the_threads_shards_or_interr
     run_into(&config, &one, &["--threads", "1"]);
     let episodes = std::fs::read_to_string(one.join("episodes.csv")).unwrap();
     assert_eq!(episodes.lines().count(), 1 + 2 * 2 * 3);
-    assert!(episodes.starts_with("k,trial,episode,reward,win,distance,kills,coins,ticks,states\n"));
+    assert!(
+        episodes.starts_with("k,trial,episode,reward,win,distance,kills,coins,ticks,states,dims\n")
+    );
 
     let two = dir.path().join("two");
     run_into(&config, &two, &["--threads", "2"]);

@@ -113,7 +113,7 @@ fn command_line_overrides_apply_and_are_checked() {
 }
 
 #[test]
-fn the_pca_section_chooses_the_demonstrations_and_the_trial_seeds_follow() {
+fn the_pca_section_chooses_the_demonstrations_and_the_trials_stay_paired() {
     let path =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/configs/good/random_demos.toml");
     let config = ExperimentConfig::load(&path).unwrap();
@@ -130,22 +130,26 @@ fn the_pca_section_chooses_the_demonstrations_and_the_trial_seeds_follow() {
         set.name
     );
 
-    // Every choice of source and amount is a different trial.
+    // Every choice of source and amount is another result, on the same levels.
     let default = ExperimentConfig::default();
     assert_eq!(default.pca.source, DemoSource::Expert);
-    let mut seeds = vec![jobs(&default)[0].seed, jobs(&config)[0].seed];
+    let mut variants = vec![default.clone(), config.clone()];
     for source in [DemoSource::Right, DemoSource::Random, DemoSource::Mix] {
         let mut c = default.clone();
         c.pca.source = source;
-        seeds.push(jobs(&c)[0].seed);
+        variants.push(c);
     }
     let mut c = default.clone();
     c.pca.episodes = 12;
-    seeds.push(jobs(&c)[0].seed);
+    variants.push(c.clone());
     c.pca.states = 500;
-    seeds.push(jobs(&c)[0].seed);
-    let distinct: std::collections::BTreeSet<u64> = seeds.iter().copied().collect();
-    assert_eq!(distinct.len(), seeds.len(), "{seeds:?}");
+    variants.push(c);
+    let identities: std::collections::BTreeSet<u64> =
+        variants.iter().map(|v| v.identity().hash()).collect();
+    assert_eq!(identities.len(), variants.len());
+    for v in &variants {
+        assert_eq!(jobs(v)[0].seed, jobs(&default)[0].seed, "paired trials");
+    }
 
     // `mario-pca config` prints the keys with their comments.
     let text = String::from_utf8(mario_pca(&["config"]).stdout).unwrap();

@@ -37,7 +37,17 @@ fn the_smallest_shipped_agent_is_what_its_command_trains_now() {
     let out = dir.path().join("k2.agent");
     // saves/README.md's command, run where a user runs it: the repository's root.
     let run = Command::new(env!("CARGO_BIN_EXE_mario-pca"))
-        .args(["train", "--k", "2", "--episodes", "100", "--seed", "1"])
+        .args([
+            "train",
+            "--k",
+            "2",
+            "--episodes",
+            "100",
+            "--seed",
+            "1",
+            "--tilings",
+            "1",
+        ])
         .args(["--headless", "--out"])
         .arg(&out)
         .current_dir(root())

@@ -45,14 +45,21 @@ pub struct RunArgs {
     /// `default`, and the configuration's hash, so the same command finds its folder again].
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub workers: Workers,
+    #[command(flatten)]
+    pub overrides: Overrides,
+}
+
+/// Where a run's jobs go: how many threads, and which share of the jobs.
+#[derive(Args, Debug)]
+pub struct Workers {
     /// Worker threads [default: one per core].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
     pub threads: Option<u32>,
     /// Run only the jobs numbered I modulo N (0 ≤ I < N), e.g. one node's share.
     #[arg(long, value_name = "I/N", default_value_t = Shard::ALL)]
     pub shard: Shard,
-    #[command(flatten)]
-    pub overrides: Overrides,
 }
 
 #[derive(Args, Debug)]
@@ -94,6 +101,17 @@ fn run_experiment(args: &RunArgs) -> Result<()> {
         Some(dir) => dir.clone(),
         None => default_out(args.config.as_deref(), &config),
     };
+    run_in(&config, &out, &args.workers)?;
+    Ok(())
+}
+
+/// Run (or resume) `config`'s experiment into `out`, saying what it does on stderr.
+pub(super) fn run_in(
+    config: &ExperimentConfig,
+    out: &Path,
+    workers: &Workers,
+) -> Result<experiment::RunReport> {
+    let (threads, shard) = (workers.threads, workers.shard);
     let e = &config.experiment;
     let spaces: Vec<String> = e.spaces.iter().map(|s| s.to_string()).collect();
     eprintln!(
@@ -102,10 +120,10 @@ fn run_experiment(args: &RunArgs) -> Result<()> {
         spaces.join(","),
         e.trials,
         e.episodes,
-        if args.shard == Shard::ALL {
+        if shard == Shard::ALL {
             String::new()
         } else {
-            format!(", shard {}", args.shard)
+            format!(", shard {shard}")
         },
         out.display()
     );
@@ -113,16 +131,16 @@ fn run_experiment(args: &RunArgs) -> Result<()> {
         "each finished trial is saved at once: after an interruption, rerun the same command to resume"
     );
     let options = RunOptions {
-        threads: args.threads.map(|n| n as usize),
-        shard: args.shard,
+        threads: threads.map(|n| n as usize),
+        shard,
         progress: true,
     };
-    if let Some((name, states)) = trial::demonstrations(&config)? {
+    if let Some((name, states)) = trial::demonstrations(config)? {
         eprintln!("PCA is fitted on {name} ({states} states)");
     }
-    let loadings = trial::loadings(&config)?;
+    let loadings = trial::loadings(config)?;
     let report =
-        experiment::run_experiment(&config, &out, &options, loadings.as_ref(), trial::run_trial)?;
+        experiment::run_experiment(config, out, &options, loadings.as_ref(), trial::run_trial)?;
     eprintln!(
         "played {} trials in {:.0} s; {} of {} are in {}",
         report.trials_this_time,
@@ -133,10 +151,10 @@ fn run_experiment(args: &RunArgs) -> Result<()> {
     );
     if report.complete {
         eprintln!("wrote episodes.csv, summary.csv and curves.svg");
-    } else if args.shard != Shard::ALL {
+    } else if shard != Shard::ALL {
         eprintln!("when every shard is done: mario-pca experiment merge SHARD_DIRS... --out DIR");
     }
-    Ok(())
+    Ok(report)
 }
 
 /// `saves/runs/NAME-HASH`: the same configuration always finds the same folder.

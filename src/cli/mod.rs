@@ -18,6 +18,7 @@ mod pca;
 mod play;
 mod record;
 mod screenshot;
+mod sweep;
 mod trace;
 mod train;
 mod watch;
@@ -51,6 +52,10 @@ pub enum Command {
     Bench(bench::BenchArgs),
     /// Run the paper's experiment headless (every k × trials × episodes), or merge shards.
     Experiment(experiment::ExperimentArgs),
+    /// Run a sweep of experiment variants (the paper's open choices) into one folder, and
+    /// judge the paper's claims on each.
+    #[command(subcommand)]
+    Sweep(sweep::SweepCommand),
     /// Print the experiment's configuration as TOML: the default, or a file's, checked.
     Config(config::ConfigArgs),
     /// Record a built-in agent's episodes as a demonstration file.
@@ -84,6 +89,7 @@ pub fn run() -> ExitCode {
         Some(Command::Levels(cmd)) => levels::run(&cmd),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Experiment(args)) => experiment::run(&args),
+        Some(Command::Sweep(cmd)) => sweep::run(&cmd),
         Some(Command::Config(args)) => config::run(&args),
         Some(Command::Record(args)) => record::run(&args),
         Some(Command::Pca(cmd)) => pca::run(&cmd),

@@ -56,8 +56,8 @@ pub struct TrainArgs {
     /// Bins per component [default: 10].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1000))]
     pub bins: Option<u32>,
-    /// Tile coding with this many tilings (1 = a plain grid) [default: 1].
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=16))]
+    /// Tile coding with this many tilings (1 = a plain grid) [default: 32].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=64))]
     pub tilings: Option<u32>,
     /// Learning rate [default: 0.01].
     #[arg(long)]
@@ -119,8 +119,9 @@ impl TrainArgs {
     }
 
     fn discretization(&self) -> Discretization {
-        let bins = self.bins.unwrap_or(10);
-        match self.tilings.unwrap_or(1) {
+        let default = LearnerConfig::default().discretization;
+        let bins = self.bins.unwrap_or(default.bins());
+        match self.tilings.unwrap_or(default.tilings() as u32) {
             1 => Discretization::Grid { bins },
             tilings => Discretization::Tiles { tilings, bins },
         }
@@ -250,6 +251,7 @@ impl TrainArgs {
                 traces: params.traces,
                 trace_cutoff: params.cutoff,
                 discretization: self.discretization(),
+                ..LearnerConfig::default()
             },
             pca: PcaConfig::with_files(self.scaling.unwrap_or_default(), self.demos.clone()),
             ..ExperimentConfig::default()

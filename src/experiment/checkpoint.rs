@@ -245,7 +245,7 @@ pub fn check_trials(dir: &Path, config: &ExperimentConfig) -> Result<()> {
             );
         }
         let named_right = trial_path(dir, &h.job) == path;
-        if !named_right || h.job.seed != trial_seed(key.identity.hash(), h.job.trial) {
+        if !named_right || h.job.seed != trial_seed(config.trial_hash(), h.job.trial) {
             bail!("{}: not the trial file its name says", path.display());
         }
     }

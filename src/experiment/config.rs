@@ -12,7 +12,8 @@ pub use crate::experiment::validation::Problem;
 use crate::files::content_hash;
 use crate::learn::discretize::Discretization;
 use crate::learn::env::EpisodeConfig;
-use crate::learn::pca::Scaling;
+use crate::learn::iterative::Schedule;
+use crate::learn::pca::{Projection, Scaling};
 use crate::learn::qlambda::TraceKind;
 use crate::learn::setup::{DemoChoice, DemoSource};
 
@@ -75,6 +76,9 @@ pub struct LearnerConfig {
     pub traces: TraceKind,
     /// Traces below this are dropped, in [0, 1).
     pub trace_cutoff: f64,
+    /// `fixed`: learn in the k components from the start; `iterative`: start in one and
+    /// add one at a time up to k, the lower tables frozen (the paper's future work).
+    pub schedule: Schedule,
     /// How a projected state becomes table entries (the full state keys on its 9
     /// integers as they are).
     pub discretization: Discretization,
@@ -89,7 +93,8 @@ impl Default for LearnerConfig {
             epsilon: 0.05,
             traces: TraceKind::Accumulating,
             trace_cutoff: 0.01,
-            discretization: Discretization::Grid { bins: 10 },
+            schedule: Schedule::Fixed,
+            discretization: Discretization::AUTHORS,
         }
     }
 }
@@ -98,6 +103,9 @@ impl Default for LearnerConfig {
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PcaConfig {
+    /// `pca`: the principal components; `random`: as many random orthonormal directions
+    /// (a control: does it matter that PCA picks the directions?).
+    pub projection: Projection,
     /// How each variable is scaled before the eigendecomposition.
     pub scaling: Scaling,
     /// Who played the demonstrations: a built-in player, or `files`.
@@ -173,16 +181,36 @@ impl ExperimentConfig {
     /// Parse and check a configuration; `origin` names it in messages. A value out of
     /// range is reported with its line.
     pub fn from_toml(text: &str, origin: &str) -> Result<ExperimentConfig, ConfigError> {
-        let config: ExperimentConfig =
-            toml::from_str(text).map_err(|error| ConfigError::Parse {
-                origin: origin.to_string(),
-                error,
-            })?;
+        let parsed = toml::from_str(text);
+        ExperimentConfig::checked(parsed, origin, |problems| {
+            validation::locate(problems, text)
+        })
+    }
+
+    /// A configuration from TOML already parsed (a sweep's variant), checked; problems
+    /// are located by `locate` when it can.
+    pub fn from_value(
+        value: toml::Table,
+        origin: &str,
+        locate: impl FnOnce(&mut [Problem]),
+    ) -> Result<ExperimentConfig, ConfigError> {
+        ExperimentConfig::checked(toml::Value::Table(value).try_into(), origin, locate)
+    }
+
+    fn checked(
+        parsed: Result<ExperimentConfig, toml::de::Error>,
+        origin: &str,
+        locate: impl FnOnce(&mut [Problem]),
+    ) -> Result<ExperimentConfig, ConfigError> {
+        let config = parsed.map_err(|error| ConfigError::Parse {
+            origin: origin.to_string(),
+            error,
+        })?;
         let mut problems = validation::problems(&config);
         if problems.is_empty() {
             return Ok(config);
         }
-        validation::locate(&mut problems, text);
+        locate(&mut problems);
         Err(ConfigError::Invalid {
             origin: origin.to_string(),
             problems,
@@ -246,9 +274,45 @@ impl ExperimentConfig {
             .collect()
     }
 
-    /// [`ExperimentConfig::identity`] as one number; the trial seeds derive from it.
+    /// What a full-state trial depends on: its seed, its episodes and the learner's
+    /// parameters, not the discretization, the schedule or the PCA (it uses none).
+    pub fn full_state_trials(&self) -> u64 {
+        let l = &self.learner;
+        json_hash(&(
+            self.trial_hash(),
+            self.experiment.episodes,
+            &self.episode.reward,
+            (
+                l.alpha,
+                l.gamma,
+                l.lambda,
+                l.epsilon,
+                l.traces,
+                l.trace_cutoff,
+            ),
+        ))
+    }
+
+    /// What the trial seeds derive from: the rules version, the master seed, the
+    /// `[episode]` section but its reward, and the level file's contents. The learner,
+    /// the PCA and the reward are left out on purpose: trial t of any variant of a setup
+    /// plays the same levels and starting modes and draws the same random numbers, so
+    /// variants compare on paired differences, and the full state (which neither the
+    /// discretization nor the PCA touch) is the same trial in all of them.
     pub fn trial_hash(&self) -> u64 {
-        self.identity().hash()
+        let mut episode = self.episode.clone();
+        let level = episode.level_file.take();
+        episode.reward = Default::default();
+        let contents = level
+            .as_deref()
+            .and_then(|path| std::fs::read(path).ok())
+            .map(|b| content_hash(&b));
+        json_hash(&(
+            crate::RULES_VERSION,
+            self.experiment.seed,
+            &episode,
+            contents,
+        ))
     }
 }
 
@@ -354,10 +418,18 @@ const DOCS: &[(&str, &str)] = &[
     ),
     ("learner.trace_cutoff", "Traces below this are dropped."),
     (
+        "learner.schedule",
+        "\"fixed\" (all k components from the start) or \"iterative\" (one, then one more at each switch, up to k).",
+    ),
+    (
         "learner.discretization",
-        "kind = \"grid\" (bins per component) or \"tiles\" (tilings offset grids of bins).",
+        "kind = \"tiles\" (tilings offset grids of bins, summed; 32 × 10 as the authors' code) or \"grid\" (one grid; kind = \"grid\", bins = 10 is the plain table).",
     ),
     ("pca", "How the PCA basis is fitted."),
+    (
+        "pca.projection",
+        "\"pca\" (the principal components) or \"random\" (random orthonormal directions, drawn per trial).",
+    ),
     (
         "pca.scaling",
         "Before fitting: \"standard\" (z-score), \"range\" (divide by range) or \"none\".",
@@ -441,14 +513,16 @@ mod tests {
             tilings: 8,
             bins: 10,
         };
-        assert_ne!(a.trial_hash(), c.trial_hash());
-        let mut d = a.clone();
-        d.episode.reward.reading = Reading::Kills;
-        assert_ne!(
+        c.pca.scaling = Scaling::None;
+        c.episode.reward.reading = Reading::Kills;
+        assert_eq!(
             a.trial_hash(),
-            d.trial_hash(),
-            "the reward changes what is learned, so it changes every trial's seed"
+            c.trial_hash(),
+            "variants of the learner, the PCA and the reward play the same trials"
         );
+        assert_ne!(a.identity(), c.identity(), "but they are other results");
+        c.episode.difficulty = 1;
+        assert_ne!(a.trial_hash(), c.trial_hash());
     }
 
     #[test]

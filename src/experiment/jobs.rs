@@ -36,8 +36,8 @@ pub fn jobs(config: &ExperimentConfig) -> Vec<Job> {
         .collect()
 }
 
-/// A trial's seed: a hash of the configuration's trial hash (the master seed and every
-/// setting that changes what a trial means) and the trial number.
+/// A trial's seed: a hash of the configuration's trial hash (the master seed and the
+/// episodes' settings, see [`ExperimentConfig::trial_hash`]) and the trial number.
 ///
 /// The state space, the number of trials and of episodes are left out on purpose:
 /// trial 7 plays the same stream of levels and starting modes in every space (a paired
@@ -123,7 +123,7 @@ mod tests {
     }
 
     #[test]
-    fn a_trial_has_the_same_seed_in_every_space_and_run_length() {
+    fn a_trial_has_the_same_seed_in_every_space_run_length_and_variant() {
         let mut config = ExperimentConfig::default();
         config.experiment.trials = 3;
         let short = jobs(&config);
@@ -134,6 +134,8 @@ mod tests {
         config.experiment.episodes = 10;
         assert_eq!(jobs(&config)[2].seed, short[2].seed);
         config.learner.alpha = 0.02;
+        assert_eq!(jobs(&config)[0].seed, short[0].seed, "and in every variant");
+        config.episode.difficulty = 2;
         assert_ne!(jobs(&config)[0].seed, short[0].seed);
     }
 

@@ -11,6 +11,7 @@
 //! Everything but `run.json` depends only on the configuration, byte for byte.
 
 pub mod checkpoint;
+pub mod claims;
 pub mod config;
 pub mod jobs;
 pub mod live;
@@ -23,6 +24,7 @@ pub mod report;
 pub mod runner;
 pub mod summary;
 pub mod svg;
+pub mod sweep;
 pub mod trial;
 mod validation;
 

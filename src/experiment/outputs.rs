@@ -26,7 +26,8 @@ pub const RUN_INFO: &str = "run.json";
 pub const DERIVED: [&str; 3] = [EPISODES, SUMMARY, CURVES];
 
 /// The columns of `episodes.csv`: the space, the trial, then `EpisodeRecord`'s.
-pub const EPISODES_HEADER: &str = "k,trial,episode,reward,win,distance,kills,coins,ticks,states";
+pub const EPISODES_HEADER: &str =
+    "k,trial,episode,reward,win,distance,kills,coins,ticks,states,dims";
 
 /// Write the outputs made from the trials into `dir`, reading each job's trial from
 /// `trial_file(job)`.

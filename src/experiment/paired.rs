@@ -20,8 +20,10 @@ use anyhow::{Context, Result, bail};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::experiment::Space;
+use crate::experiment::checkpoint::{TrialKey, read_trial, trial_path};
+use crate::experiment::jobs::jobs;
 use crate::experiment::outputs::EPISODES;
+use crate::experiment::{ExperimentConfig, Space};
 use crate::files::write_atomic;
 
 /// Episodes in the first and the last span compared.
@@ -69,9 +71,38 @@ pub struct Paired {
 }
 
 /// Each trial's rewards, episode by episode, for one space.
-struct SpaceRewards {
-    k: Space,
-    trials: Vec<(u32, Vec<f64>)>,
+#[derive(Clone, Debug, PartialEq)]
+pub struct SpaceRewards {
+    pub k: Space,
+    /// (trial, rewards), in the order read.
+    pub trials: Vec<(u32, Vec<f64>)>,
+}
+
+/// The finished trials of `config`'s run in `dir`, read from its trial files (so also
+/// of a run still under way), per space in the configuration's order.
+pub fn read_trials(dir: &Path, config: &ExperimentConfig) -> Result<Vec<SpaceRewards>> {
+    let key = TrialKey::of(config);
+    let mut spaces: Vec<SpaceRewards> = Vec::new();
+    for job in jobs(config) {
+        if spaces.last().is_none_or(|s| s.k != job.space) {
+            spaces.push(SpaceRewards {
+                k: job.space,
+                trials: Vec::new(),
+            });
+        }
+        let path = trial_path(dir, &job);
+        if !path.exists() {
+            continue;
+        }
+        let records = read_trial(&path, key, &job)?;
+        let rewards = records.iter().map(|r| r.outcome.reward).collect();
+        spaces
+            .last_mut()
+            .expect("pushed")
+            .trials
+            .push((job.trial, rewards));
+    }
+    Ok(spaces)
 }
 
 /// Read `episodes.csv`'s space, trial and reward columns, in the file's order.
@@ -149,19 +180,30 @@ pub fn compare(dir: &Path, against: Space, span: u32, window: u32) -> Result<Pai
     let Some(base) = spaces.iter().find(|s| s.k == against) else {
         bail!("{}: the run has no space {against}", path.display());
     };
+    compare_with(&spaces, base, span, window).with_context(|| path.display().to_string())
+}
+
+/// [`compare`] of `spaces` with `base`, which may come from another run of the same
+/// trials (a sweep's variant and the full state of another).
+pub fn compare_with(
+    spaces: &[SpaceRewards],
+    base: &SpaceRewards,
+    span: u32,
+    window: u32,
+) -> Result<Paired> {
+    let against = base.k;
     let episodes = base.trials.first().map_or(0, |t| t.1.len());
-    for s in &spaces {
+    for s in spaces {
         if let Some((t, r)) = s.trials.iter().find(|t| t.1.len() != episodes) {
             bail!(
-                "{}: space {} trial {t} has {} episodes, space {against} {episodes}",
-                path.display(),
+                "space {} trial {t} has {} episodes, space {against} {episodes}",
                 s.k,
                 r.len()
             );
         }
     }
     if episodes == 0 {
-        bail!("{}: no episodes in it", path.display());
+        bail!("no finished trial of space {against}");
     }
     let span = (span.max(1) as usize).min(episodes);
     let spans = [0..span, episodes - span..episodes, 0..episodes];
@@ -328,11 +370,11 @@ mod tests {
     fn run(full: [[f64; 4]; 3], two: [[f64; 4]; 3]) -> tempfile::TempDir {
         let dir = tempfile::tempdir().unwrap();
         let mut text =
-            String::from("k,trial,episode,reward,win,distance,kills,coins,ticks,states\n");
+            String::from("k,trial,episode,reward,win,distance,kills,coins,ticks,states,dims\n");
         for (k, trials) in [("2", two), ("full", full)] {
             for (t, rewards) in trials.iter().enumerate() {
                 for (e, r) in rewards.iter().enumerate() {
-                    text += &format!("{k},{t},{e},{r},0,0,0,0,0,0\n");
+                    text += &format!("{k},{t},{e},{r},0,0,0,0,0,0,0\n");
                 }
             }
         }

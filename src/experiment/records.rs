@@ -16,14 +16,15 @@ pub struct EpisodeRecord {
 
 impl EpisodeRecord {
     /// The columns of `write_csv`.
-    pub const CSV_HEADER: &'static str = "episode,reward,win,distance,kills,coins,ticks,states";
+    pub const CSV_HEADER: &'static str =
+        "episode,reward,win,distance,kills,coins,ticks,states,dims";
 
     /// Append the record's CSV fields (no newline); `win` is 0 or 1.
     pub fn write_csv(&self, out: &mut String) {
         let o = &self.outcome;
         let _ = write!(
             out,
-            "{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{}",
             self.episode,
             o.reward,
             u8::from(o.win),
@@ -31,16 +32,28 @@ impl EpisodeRecord {
             o.kills,
             o.coins,
             o.ticks,
-            o.states
+            o.states,
+            o.dims
         );
     }
 
     /// Read the fields `write_csv` wrote.
     pub fn parse_csv(line: &str) -> Result<EpisodeRecord, String> {
         let fields: Vec<&str> = line.split(',').collect();
-        let [episode, reward, win, distance, kills, coins, ticks, states] = fields[..] else {
+        let [
+            episode,
+            reward,
+            win,
+            distance,
+            kills,
+            coins,
+            ticks,
+            states,
+            dims,
+        ] = fields[..]
+        else {
             return Err(format!(
-                "expected 8 fields ({}), found {}",
+                "expected 9 fields ({}), found {}",
                 Self::CSV_HEADER,
                 fields.len()
             ));
@@ -63,6 +76,7 @@ impl EpisodeRecord {
                 coins: num("coins", coins)?,
                 ticks: num("ticks", ticks)?,
                 states: num("states", states)?,
+                dims: num("dims", dims)?,
             },
         })
     }
@@ -84,6 +98,7 @@ mod tests {
                 coins: 12,
                 ticks: 3000,
                 states: 98765,
+                dims: 4,
             },
         };
         let mut row = String::new();
@@ -98,6 +113,6 @@ mod tests {
             r.outcome.reward.to_bits()
         );
         assert!(EpisodeRecord::parse_csv("1,2,3").is_err());
-        assert!(EpisodeRecord::parse_csv("1,2,yes,4,5,6,7,8").is_err());
+        assert!(EpisodeRecord::parse_csv("1,2,yes,4,5,6,7,8,9").is_err());
     }
 }

@@ -9,7 +9,7 @@ use crate::experiment::config::{LearnerConfig, PcaConfig};
 use crate::experiment::{EpisodeRecord, ExperimentConfig, Job, Loadings, Space};
 use crate::learn::agent::{self, Agent};
 use crate::learn::features::FEATURE_NAMES;
-use crate::learn::pca::Pca;
+use crate::learn::pca::{Pca, Projection};
 use crate::learn::qlambda::QLambdaParams;
 use crate::learn::setup::DemoSet;
 use crate::learn::train::Trainer;
@@ -52,7 +52,16 @@ pub fn new_agent(config: &ExperimentConfig, job: &Job) -> Result<Agent> {
         Space::Full => agent::Space::Full,
         Space::Pca(_) => {
             let f = fitted(&config.pca)?;
-            job.space.build(&f.1, &f.0, config.learner.discretization)
+            match config.pca.projection {
+                Projection::Pca => job.space.build(&f.1, &f.0, config.learner.discretization),
+                // Drawn from the trial's seed: trial t has the same directions at every
+                // k, and each trial its own.
+                Projection::Random => job.space.build(
+                    &f.1.random_directions(&f.0.rows, job.seed),
+                    &f.0,
+                    config.learner.discretization,
+                ),
+            }
         }
     };
     Ok(Agent::new(
@@ -60,7 +69,8 @@ pub fn new_agent(config: &ExperimentConfig, job: &Job) -> Result<Agent> {
         params(&config.learner),
         config.episode.clone(),
         job.seed,
-    ))
+    )
+    .with_schedule(config.learner.schedule))
 }
 
 /// Play one trial: learn for `config.experiment.episodes` episodes in `job.space`, with
@@ -98,9 +108,10 @@ pub fn demonstrations(config: &ExperimentConfig) -> Result<Option<(String, usize
 }
 
 /// The PCA basis the trials learn in, fitted as `config.pca` says; `None` when the run
-/// has no PCA space (only the full state).
+/// has no PCA space (only the full state) or projects on random directions.
 pub fn loadings(config: &ExperimentConfig) -> Result<Option<Loadings>> {
-    if !has_pca_space(config) {
+    // Random directions are each trial's own: there is no one basis to draw.
+    if !has_pca_space(config) || config.pca.projection == Projection::Random {
         return Ok(None);
     }
     let f = fitted(&config.pca)?;

@@ -133,6 +133,36 @@ pub fn locate(problems: &mut [Problem], text: &str) {
     }
 }
 
+/// Fill in the line of each problem from the first of `tables` (ways into the parsed
+/// `text`, each a list of keys and array positions from its root) that holds its key:
+/// a sweep's variant, then its base.
+pub fn locate_in(problems: &mut [Problem], text: &str, tables: &[&[(&str, Option<usize>)]]) {
+    let Ok(doc) = DeTable::parse(text) else {
+        return;
+    };
+    let find = |path: &[(&str, Option<usize>)]| {
+        let mut table = doc.get_ref();
+        for &(key, index) in path {
+            table = match (table.get(key)?.get_ref(), index) {
+                (DeValue::Table(t), None) => t,
+                (DeValue::Array(items), Some(i)) => match items.get(i)?.get_ref() {
+                    DeValue::Table(t) => t,
+                    _ => return None,
+                },
+                _ => return None,
+            };
+        }
+        Some(table)
+    };
+    for p in problems {
+        p.line = tables
+            .iter()
+            .filter_map(|path| span_of(find(path)?, &p.key, p.index))
+            .next()
+            .map(|start| text[..start].matches('\n').count() + 1);
+    }
+}
+
 /// Where the value of a dotted key (or one element of it) starts.
 fn span_of(table: &DeTable<'_>, key: &str, index: Option<usize>) -> Option<usize> {
     let (head, rest) = match key.split_once('.') {
@@ -177,7 +207,7 @@ mod tests {
             [
                 "x.toml:2: experiment.trials: must be at least 1",
                 "x.toml:6: learner.alpha: is 0; it must be in (0, 1]",
-                "x.toml:7: learner.discretization: tilings must be 1 to 16, not 0",
+                "x.toml:7: learner.discretization: tilings must be 1 to 64, not 0",
                 "x.toml:3: experiment.k: lists 1 twice",
             ]
         );

@@ -12,6 +12,7 @@ use super::actions::N_ACTIONS;
 use super::discretize::{Discretization, Encoder};
 use super::env::{EpisodeConfig, Step};
 use super::features::{Features, N_FEATURES};
+use super::iterative::{Schedule, Stages, StagesData};
 use super::pca::Pca;
 use super::qlambda::{Choice, MAX_TILINGS, QLambda, QLambdaParams, Tiles, choose};
 use super::qtable::{QTable, QTableData, Row};
@@ -20,8 +21,8 @@ use crate::files::{self, FileError, Kind};
 const KIND: Kind = Kind {
     tag: *b"AGNT",
     // 2: the reward's reading; 3: the episode stream; 4: action values in f64 (and all
-    // three: two lines of work numbered 2 and 3 differently).
-    version: 4,
+    // three: two lines of work numbered 2 and 3 differently); 5: the iterative schedule.
+    version: 5,
     name: "saved agent",
 };
 
@@ -61,15 +62,27 @@ impl Space {
         }
     }
 
-    fn encoder(&self) -> Encoder {
+    /// The encoder of the space's first `dims` components (the full state has one).
+    fn encoder(&self, dims: usize) -> Encoder {
         match self {
             Space::Full => Encoder::Full,
             Space::Pca {
-                k,
                 pca,
                 ranges,
                 discretization,
-            } => Encoder::projected(&pca.linear(*k), ranges, *discretization),
+                ..
+            } => {
+                let dims = dims.min(ranges.len());
+                Encoder::projected(&pca.linear(dims), &ranges[..dims], *discretization)
+            }
+        }
+    }
+
+    /// How many numbers a state of the space has.
+    pub fn dims(&self) -> usize {
+        match self {
+            Space::Full => N_FEATURES,
+            Space::Pca { k, .. } => *k,
         }
     }
 }
@@ -86,6 +99,9 @@ pub struct EpisodeOutcome {
     pub ticks: u32,
     /// Distinct states (or tiles) in the table afterwards.
     pub states: u32,
+    /// Components the episode was learned in: the space's k, or under the iterative
+    /// schedule the current stage's (9 for the full state).
+    pub dims: u8,
 }
 
 /// What the agent makes of a moment: its state, the values there, what it would do.
@@ -124,6 +140,21 @@ pub struct Agent {
     /// projection and binning run once per distinct vector rather than once per tick.
     /// Rows are never removed from the table, so an entry stays true.
     projected: FxHashMap<u64, Tiles>,
+    /// Under the iterative schedule (`None`: fixed), the frozen tables and the switch
+    /// rule; the learner's own table is the current stage's.
+    pub stages: Option<Stages>,
+    /// The encoders of the frozen tables, and what those tables say of each feature
+    /// vector met in this stage (they never change, so neither does that).
+    frozen_encoders: Vec<Encoder>,
+    frozen_values: FxHashMap<u64, Row>,
+}
+
+/// A state as the learner sees it: its tiles in the current table and, under the
+/// iterative schedule, the frozen tables' values there.
+#[derive(Copy, Clone)]
+struct State {
+    tiles: Tiles,
+    frozen: Option<Row>,
 }
 
 /// Most feature vectors [`Agent`] keeps the tiles of (about 5 MB).
@@ -141,12 +172,13 @@ struct AgentFile {
     wins: u32,
     rng: ChaCha8Rng,
     episode_stream: ChaCha8Rng,
+    stages: Option<StagesData>,
 }
 
 impl Agent {
     pub fn new(space: Space, params: QLambdaParams, episode: EpisodeConfig, seed: u64) -> Agent {
         Agent {
-            encoder: space.encoder(),
+            encoder: space.encoder(N_FEATURES),
             space,
             episode,
             learner: QLambda::new(params, QTable::new()),
@@ -157,7 +189,26 @@ impl Agent {
             rng: ChaCha8Rng::seed_from_u64(seed ^ 0x5eed_a9e7),
             last: None,
             projected: FxHashMap::default(),
+            stages: None,
+            frozen_encoders: Vec::new(),
+            frozen_values: FxHashMap::default(),
         }
+    }
+
+    /// The agent learning under `schedule`: iteratively, a PCA space starts in its
+    /// first component. For an agent that has not trained yet; the full state has no
+    /// components to add and stays fixed.
+    pub fn with_schedule(mut self, schedule: Schedule) -> Agent {
+        if schedule == Schedule::Iterative && matches!(self.space, Space::Pca { .. }) {
+            self.stages = Some(Stages::default());
+            self.encoder = self.space.encoder(1);
+        }
+        self
+    }
+
+    /// Components the agent learns in now.
+    pub fn dims(&self) -> usize {
+        self.stages.as_ref().map_or(self.space.dims(), Stages::dim)
     }
 
     pub fn episodes(&self) -> usize {
@@ -224,23 +275,36 @@ impl Agent {
         Tiles::from_rows(&rows[..n])
     }
 
-    /// The action values of `f` without learning: tiles never seen count as zero.
+    /// The action values of `f` without learning: tiles never seen count as zero (and
+    /// under the iterative schedule, the frozen tables' values are added).
     pub fn values(&self, f: &Features) -> (Row, bool) {
-        let mut keys = [0u64; MAX_TILINGS];
-        let n = self.encoder.keys(f, &mut keys);
-        let mut q = [0.0f64; N_ACTIONS];
-        let mut visited = true;
-        for k in &keys[..n] {
-            match self.learner.table.find(*k) {
-                Some(row) => {
-                    for (v, w) in q.iter_mut().zip(self.learner.table.row(row)) {
-                        *v += w;
-                    }
-                }
-                None => visited = false,
-            }
-        }
+        let mut q = self.frozen(f).unwrap_or([0.0; N_ACTIONS]);
+        let visited = add_values(&self.encoder, &self.learner.table, f, &mut q);
         (q, visited)
+    }
+
+    /// What the frozen tables say of `f`; `None` under the fixed schedule.
+    fn frozen(&self, f: &Features) -> Option<Row> {
+        let stages = self.stages.as_ref()?;
+        let mut q = [0.0; N_ACTIONS];
+        for (encoder, table) in self.frozen_encoders.iter().zip(&stages.frozen) {
+            add_values(encoder, table, f, &mut q);
+        }
+        Some(q)
+    }
+
+    /// [`Agent::frozen`], remembered for the stage.
+    fn frozen_cached(&mut self, f: &Features) -> Option<Row> {
+        self.stages.as_ref()?;
+        if let Some(q) = self.frozen_values.get(&f.key()) {
+            return Some(*q);
+        }
+        let q = self.frozen(f)?;
+        if self.frozen_values.len() >= PROJECTED_CACHE {
+            self.frozen_values.clear();
+        }
+        self.frozen_values.insert(f.key(), q);
+        Some(q)
     }
 
     /// The greedy action for `f` (ties broken by the agent's stream).
@@ -256,9 +320,9 @@ impl Agent {
         let greedy = values.iter().position(|&v| v == best).unwrap_or(0);
         let projected = match &self.space {
             Space::Full => Vec::new(),
-            Space::Pca { k, pca, .. } => {
-                let mut y = vec![0.0; *k];
-                pca.linear(*k).apply(f, &mut y);
+            Space::Pca { pca, .. } => {
+                let mut y = vec![0.0; self.dims()];
+                pca.linear(self.dims()).apply(f, &mut y);
                 y
             }
         };
@@ -297,30 +361,86 @@ impl Agent {
             coins: info.coins,
             ticks: info.ticks,
             states: self.learner.table.len() as u32,
+            dims: self.dims() as u8,
         };
         if learn {
             self.curve.push(outcome.reward as f32);
             self.wins += outcome.win as u32;
+            let (dims, k) = (self.dims(), self.space.dims());
+            if let Some(stages) = &mut self.stages
+                && dims < k
+                && stages.rule.end_episode(dims)
+            {
+                self.move_up();
+            }
         }
         outcome
     }
 
+    /// Freeze the current table and start learning in one more component.
+    fn move_up(&mut self) {
+        let Some(stages) = &mut self.stages else {
+            return;
+        };
+        stages.frozen.push(std::mem::take(&mut self.learner.table));
+        stages.switches.push(self.curve.len() as u32);
+        let dims = stages.dim();
+        let encoder = std::mem::replace(&mut self.encoder, self.space.encoder(dims));
+        self.frozen_encoders.push(encoder);
+        // Both caches name rows of the old table, or its values.
+        self.projected.clear();
+        self.frozen_values.clear();
+        self.last = None;
+    }
+
     fn learn_episode(&mut self, env: &mut super::env::Env, f: Features) -> Step {
         let epsilon = self.learner.params.epsilon;
-        let mut s = self.visit(&f);
-        let mut a = choose(&self.learner.values(&s), epsilon, &mut self.rng).action;
+        let mut s = self.state(&f);
+        let mut a = choose(&self.q(&s), epsilon, &mut self.rng).action;
         loop {
             let step = env.step(a);
             if step.done() {
-                self.learner.update(&s, a, step.reward, None);
+                self.learn(&s, a, step.reward, None);
                 self.learner.end_episode();
                 return step;
             }
-            let next = self.visit(&step.features);
-            let choice: Choice = choose(&self.learner.values(&next), epsilon, &mut self.rng);
-            self.learner.update(&s, a, step.reward, Some(choice));
+            let next = self.state(&step.features);
+            let choice: Choice = choose(&self.q(&next), epsilon, &mut self.rng);
+            self.learn(&s, a, step.reward, Some(choice));
             s = next;
             a = choice.action;
+        }
+    }
+
+    fn state(&mut self, f: &Features) -> State {
+        State {
+            tiles: self.visit(f),
+            frozen: self.frozen_cached(f),
+        }
+    }
+
+    #[inline]
+    fn q(&self, s: &State) -> Row {
+        let mut q = self.learner.values(&s.tiles);
+        if let Some(frozen) = &s.frozen {
+            for (v, w) in q.iter_mut().zip(frozen) {
+                *v += w;
+            }
+        }
+        q
+    }
+
+    /// The update, and under the iterative schedule its count for the switch rule:
+    /// whether the greedy action of `s` is the same after it.
+    fn learn(&mut self, s: &State, a: usize, r: f64, next: Option<Choice>) {
+        let Some(frozen) = s.frozen else {
+            return self.learner.update(&s.tiles, a, r, next);
+        };
+        let before = first_best(&self.q(s));
+        self.learner.update_with(&s.tiles, frozen[a], a, r, next);
+        let unchanged = first_best(&self.q(s)) == before;
+        if let Some(stages) = &mut self.stages {
+            stages.rule.count(unchanged);
         }
     }
 
@@ -335,6 +455,7 @@ impl Agent {
             wins: self.wins,
             rng: self.rng.clone(),
             episode_stream: self.episode_stream.clone(),
+            stages: self.stages.as_ref().map(Stages::to_data),
         };
         files::save(path, KIND, &file)
     }
@@ -362,8 +483,23 @@ impl Agent {
         {
             return Err(corrupted("its state space is inconsistent"));
         }
+        let stages = match file.stages {
+            None => None,
+            Some(data) => {
+                let stages = Stages::from_data(data)
+                    .ok_or_else(|| corrupted("a frozen table is inconsistent"))?;
+                if !matches!(file.space, Space::Pca { .. }) || stages.dim() > file.space.dims() {
+                    return Err(corrupted("its stages do not fit its state space"));
+                }
+                Some(stages)
+            }
+        };
+        let dims = stages.as_ref().map_or(N_FEATURES, Stages::dim);
         Ok(Agent {
-            encoder: file.space.encoder(),
+            encoder: file.space.encoder(dims),
+            frozen_encoders: (1..dims).map(|d| file.space.encoder(d)).collect(),
+            frozen_values: FxHashMap::default(),
+            stages,
             space: file.space,
             episode: file.episode,
             learner: QLambda::new(file.params, table),
@@ -376,4 +512,27 @@ impl Agent {
             projected: FxHashMap::default(),
         })
     }
+}
+
+/// Add to `q` the values `table` holds for `f`'s tiles; whether every tile was there.
+fn add_values(encoder: &Encoder, table: &QTable, f: &Features, q: &mut Row) -> bool {
+    let mut keys = [0u64; MAX_TILINGS];
+    let n = encoder.keys(f, &mut keys);
+    let mut visited = true;
+    for k in &keys[..n] {
+        match table.find(*k) {
+            Some(row) => {
+                for (v, w) in q.iter_mut().zip(table.row(row)) {
+                    *v += w;
+                }
+            }
+            None => visited = false,
+        }
+    }
+    visited
+}
+
+/// The first of the best actions (as Curran's rule compares them).
+fn first_best(q: &Row) -> usize {
+    (1..N_ACTIONS).fold(0, |best, a| if q[a] > q[best] { a } else { best })
 }

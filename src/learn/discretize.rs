@@ -63,6 +63,14 @@ impl<'de> serde::Deserialize<'de> for Discretization {
 }
 
 impl Discretization {
+    /// The reading closest to the authors' own code (agent-facts §2): hashed tile coding,
+    /// 32 tilings (their most common number), each component cut into 10 intervals of
+    /// its range (their code of 2015).
+    pub const AUTHORS: Discretization = Discretization::Tiles {
+        tilings: 32,
+        bins: 10,
+    };
+
     pub fn tilings(&self) -> usize {
         match self {
             Discretization::Grid { .. } => 1,

@@ -9,6 +9,7 @@ pub mod discretize;
 pub mod env;
 pub mod expert;
 pub mod features;
+pub mod iterative;
 pub mod pca;
 pub mod qlambda;
 pub mod qtable;

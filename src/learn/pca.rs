@@ -7,6 +7,8 @@
 use std::path::Path;
 
 use nalgebra::{DMatrix, SymmetricEigen};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 
 use crate::files::{self, FileError, Kind};
 use crate::learn::discretize::Linear;
@@ -47,6 +49,18 @@ impl Scaling {
     pub fn parse(s: &str) -> Option<Scaling> {
         Scaling::ALL.into_iter().find(|m| m.name() == s)
     }
+}
+
+/// Which directions a space projects on.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Projection {
+    /// The principal components, in order of variance.
+    #[default]
+    Pca,
+    /// Random orthonormal directions in the same scaled space (Liu et al.'s compressive
+    /// reinforcement learning), drawn from the trial's seed.
+    Random,
 }
 
 /// Why a basis could not be fitted.
@@ -153,6 +167,47 @@ impl Pca {
         range
     }
 
+    /// The same centring and scaling with random orthonormal directions in place of the
+    /// principal components, drawn from `seed` (Gaussian vectors, orthonormalized in
+    /// order, so the first k of them are k random directions); each direction's variance
+    /// over `samples`, for display.
+    pub fn random_directions(&self, samples: &[[f64; N]], seed: u64) -> Pca {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x007a_6d0d_1ec7);
+        let mut components = [[0.0; N]; N];
+        let mut i = 0;
+        while i < N {
+            let mut v: [f64; N] = std::array::from_fn(|_| gaussian(&mut rng));
+            for done in &components[..i] {
+                let dot: f64 = v.iter().zip(done).map(|(a, b)| a * b).sum();
+                for (x, d) in v.iter_mut().zip(done) {
+                    *x -= dot * d;
+                }
+            }
+            let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            // A draw (almost) in the span of the others is drawn again.
+            if norm > 1e-6 {
+                components[i] = v.map(|x| x / norm);
+                i += 1;
+            }
+        }
+        let mut out = Pca {
+            components,
+            variances: [0.0; N],
+            source: format!("random directions (seed {seed}), scaled as {}", self.source),
+            ..self.clone()
+        };
+        let linear = out.linear(N);
+        let n = samples.len().max(2) as f64;
+        let mut y = [0.0; N];
+        for x in samples {
+            linear.apply_row(x, &mut y);
+            for (v, yi) in out.variances.iter_mut().zip(y) {
+                *v += yi * yi / (n - 1.0);
+            }
+        }
+        out
+    }
+
     pub fn save(&self, path: &Path) -> Result<(), FileError> {
         files::save(path, KIND, self)
     }
@@ -160,6 +215,13 @@ impl Pca {
     pub fn load(path: &Path) -> Result<Pca, FileError> {
         files::load(path, KIND).map(|(_, pca)| pca)
     }
+}
+
+/// A standard normal draw (Box–Muller).
+fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
+    let u: f64 = 1.0 - rng.random::<f64>();
+    let v: f64 = rng.random();
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
 }
 
 /// Each feature's mean and scale, and whether it never changes. A constant feature is
@@ -249,4 +311,35 @@ fn principal_axes(
         (0.0, v)
     }));
     axes
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn random_directions_are_orthonormal_seeded_and_keep_the_scaling() {
+        let samples: Vec<[f64; N]> = (0..50)
+            .map(|i| std::array::from_fn(|j| ((i * (j + 3)) % 7) as f64 + j as f64))
+            .collect();
+        let pca = Pca::fit(&samples, Scaling::Standard).unwrap();
+        let a = pca.random_directions(&samples, 1);
+        for i in 0..N {
+            for j in 0..N {
+                let dot: f64 = (0..N)
+                    .map(|c| a.components[i][c] * a.components[j][c])
+                    .sum();
+                let want = if i == j { 1.0 } else { 0.0 };
+                assert!((dot - want).abs() < 1e-9, "({i}, {j}): {dot}");
+            }
+        }
+        assert_eq!((a.mean, a.scale), (pca.mean, pca.scale));
+        assert_eq!(a, pca.random_directions(&samples, 1), "the seed fixes them");
+        let b = pca.random_directions(&samples, 2);
+        assert_ne!(a.components, b.components);
+        assert_ne!(a.components, pca.components);
+        // z-scored features: the total variance is the same along any orthonormal basis.
+        let total = |p: &Pca| p.variances.iter().sum::<f64>();
+        assert!((total(&a) - total(&pca)).abs() < 1e-6 * total(&pca));
+    }
 }

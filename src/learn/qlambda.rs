@@ -9,8 +9,8 @@ use rand::{Rng, RngExt};
 use super::actions::N_ACTIONS;
 use super::qtable::{QTable, Row};
 
-/// The most tilings a state can have.
-pub const MAX_TILINGS: usize = 16;
+/// The most tilings a state can have: Curran's own tile-coded learners used 8 to 64.
+pub const MAX_TILINGS: usize = 64;
 
 /// How a visited state-action's trace is set.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -160,12 +160,21 @@ struct Trace {
     e: f64,
 }
 
+#[inline(always)]
+fn slot(row: u32, action: u8) -> usize {
+    row as usize * N_ACTIONS + action as usize
+}
+
 /// The learner: its table and its traces.
 #[derive(Clone, Debug)]
 pub struct QLambda {
     pub params: QLambdaParams,
     pub table: QTable,
     traces: Vec<Trace>,
+    /// Where the trace of (row, action) is in `traces`, plus one (0: none), at
+    /// `row · N_ACTIONS + action`: with many tilings a state has many traces, and finding
+    /// each of its tiles' by a scan of all of them would cost tilings² a step.
+    slots: Vec<u32>,
 }
 
 impl QLambda {
@@ -174,6 +183,7 @@ impl QLambda {
             params,
             table,
             traces: Vec::with_capacity(64),
+            slots: Vec::new(),
         }
     }
 
@@ -193,27 +203,40 @@ impl QLambda {
     /// Learn from taking `a` in `s` for reward `r`. `next` is the next state and the
     /// action chosen there, or `None` when the episode ended (nothing to bootstrap from).
     pub fn update(&mut self, s: &Tiles, a: usize, r: f64, next: Option<Choice>) {
+        self.update_from(s, self.values(s)[a], a, r, next);
+    }
+
+    /// [`QLambda::update`] where part of Q(s, a) lies outside this table: `frozen` is
+    /// what other (frozen) tables add to it, as `next.best` includes theirs.
+    pub fn update_with(&mut self, s: &Tiles, frozen: f64, a: usize, r: f64, next: Option<Choice>) {
+        self.update_from(s, frozen + self.values(s)[a], a, r, next);
+    }
+
+    fn update_from(&mut self, s: &Tiles, q_sa: f64, a: usize, r: f64, next: Option<Choice>) {
         let p = self.params;
-        let q_sa = self.values(s)[a];
         let target = r + next.map_or(0.0, |c| p.gamma * c.best);
         let delta = target - q_sa;
+        if self.slots.len() < self.table.len() * N_ACTIONS {
+            self.slots.resize(self.table.len() * N_ACTIONS, 0);
+        }
         for &row in s.rows() {
-            match self
-                .traces
-                .iter_mut()
-                .find(|t| t.row == row && t.action as usize == a)
-            {
-                Some(t) => {
+            let slot = slot(row, a as u8);
+            match self.slots[slot] {
+                0 => {
+                    self.traces.push(Trace {
+                        row,
+                        action: a as u8,
+                        e: 1.0,
+                    });
+                    self.slots[slot] = self.traces.len() as u32;
+                }
+                i => {
+                    let t = &mut self.traces[i as usize - 1];
                     t.e = match p.traces {
                         TraceKind::Accumulating => t.e + 1.0,
                         TraceKind::Replacing => 1.0,
                     }
                 }
-                None => self.traces.push(Trace {
-                    row,
-                    action: a as u8,
-                    e: 1.0,
-                }),
             }
         }
         let step = p.alpha / s.rows().len() as f64 * delta;
@@ -224,18 +247,35 @@ impl QLambda {
             // After a greedy action the traces fade; small ones are dropped.
             Some(c) if c.greedy => {
                 let (decay, cutoff) = (p.gamma * p.lambda, p.cutoff);
-                self.traces.retain_mut(|t| {
+                let mut kept = 0;
+                for i in 0..self.traces.len() {
+                    let mut t = self.traces[i];
                     t.e *= decay;
-                    t.e >= cutoff
-                });
+                    let slot = slot(t.row, t.action);
+                    if t.e >= cutoff {
+                        self.traces[kept] = t;
+                        kept += 1;
+                        self.slots[slot] = kept as u32;
+                    } else {
+                        self.slots[slot] = 0;
+                    }
+                }
+                self.traces.truncate(kept);
             }
             // After an exploratory action (or the end) the past no longer leads here.
-            _ => self.traces.clear(),
+            _ => self.clear_traces(),
         }
     }
 
-    pub fn end_episode(&mut self) {
+    fn clear_traces(&mut self) {
+        for t in &self.traces {
+            self.slots[slot(t.row, t.action)] = 0;
+        }
         self.traces.clear();
+    }
+
+    pub fn end_episode(&mut self) {
+        self.clear_traces();
     }
 
     /// Traces alive now.

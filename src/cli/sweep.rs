@@ -1,0 +1,222 @@
+//! `mario-pca sweep`: run the variants of a sweep file into one folder, merge a sharded
+//! sweep, and judge the paper's claims on every variant.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, Subcommand};
+
+use super::experiment::{Workers, run_in};
+use crate::experiment::claims::{self, Verdict};
+use crate::experiment::paired::{self, SPAN};
+use crate::experiment::sweep::{SWEEP_FILE, Sweep, Variant};
+use crate::experiment::{self, Space, trial};
+use crate::files::write_atomic;
+
+#[derive(Subcommand, Debug)]
+pub enum SweepCommand {
+    /// Run (or resume) every variant of a sweep file, one after another, each into
+    /// DIR/NAME, an ordinary results folder.
+    Run(SweepRunArgs),
+    /// Join the folders of a sharded sweep into the folder one unsharded run makes.
+    Merge {
+        /// The shards' sweep folders.
+        #[arg(required = true, value_name = "DIR")]
+        dirs: Vec<PathBuf>,
+        /// The merged sweep folder.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
+    /// Judge the paper's four claims on every variant of a sweep folder (finished trials
+    /// only, so also while it runs): print the table, write claims.md and claims.csv.
+    Table {
+        /// A sweep folder.
+        #[arg(value_name = "DIR")]
+        dir: PathBuf,
+    },
+}
+
+#[derive(Args, Debug)]
+pub struct SweepRunArgs {
+    /// The sweep file: `[base]`, an experiment configuration, and `[[variant]]`s, each
+    /// a name and the keys it changes (configs/sweep.toml is the shipped one).
+    #[arg(value_name = "FILE")]
+    pub file: PathBuf,
+    /// Sweep folder [default: saves/runs/NAME, the file's name].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Threads, and the share of every variant's jobs to run (e.g. one node's).
+    #[command(flatten)]
+    pub workers: Workers,
+    /// Only these variants, by name (comma-separated).
+    #[arg(long, value_delimiter = ',', value_name = "NAMES")]
+    pub only: Vec<String>,
+    /// At most this many trials of each variant: a first pass over all of them, which a
+    /// later run without it extends (trial t is the same trial in both).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub trials: Option<u32>,
+}
+
+pub fn run(cmd: &SweepCommand) -> Result<()> {
+    match cmd {
+        SweepCommand::Run(args) => run_sweep(args),
+        SweepCommand::Merge { dirs, out } => merge(dirs, out),
+        SweepCommand::Table { dir } => table(dir),
+    }
+}
+
+fn run_sweep(args: &SweepRunArgs) -> Result<()> {
+    let sweep = Sweep::load(&args.file)?;
+    for name in &args.only {
+        if !sweep.variants.iter().any(|v| &v.name == name) {
+            bail!("{}: no variant is named `{name}`", args.file.display());
+        }
+    }
+    let out = args.out.clone().unwrap_or_else(|| {
+        let stem = args.file.file_stem().unwrap_or_default().to_string_lossy();
+        Path::new("saves/runs").join(stem.as_ref())
+    });
+    std::fs::create_dir_all(&out).with_context(|| out.display().to_string())?;
+    let text = std::fs::read(&args.file).with_context(|| args.file.display().to_string())?;
+    write_atomic(&out.join(SWEEP_FILE), &text)?;
+    let chosen: Vec<&Variant> = sweep
+        .variants
+        .iter()
+        .filter(|v| args.only.is_empty() || args.only.contains(&v.name))
+        .collect();
+    for (i, v) in chosen.iter().enumerate() {
+        let mut config = v.config.clone();
+        if let Some(cap) = args.trials {
+            config.experiment.trials = config.experiment.trials.min(cap);
+        }
+        eprintln!(
+            "\nvariant {} of {}: {} — {}",
+            i + 1,
+            chosen.len(),
+            v.name,
+            v.note
+        );
+        run_in(&config, &out.join(&v.name), &args.workers)?;
+    }
+    eprintln!(
+        "\nthe claims, on the trials finished so far: mario-pca sweep table {}",
+        out.display()
+    );
+    Ok(())
+}
+
+fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
+    let file = dirs[0].join(SWEEP_FILE);
+    let sweep = Sweep::load(&file)?;
+    let text = std::fs::read(&file).with_context(|| file.display().to_string())?;
+    for d in &dirs[1..] {
+        if std::fs::read(d.join(SWEEP_FILE)).ok().as_deref() != Some(&text[..]) {
+            bail!(
+                "{}: not a shard of the same sweep as {} (their {SWEEP_FILE} differ)",
+                d.display(),
+                dirs[0].display()
+            );
+        }
+    }
+    std::fs::create_dir_all(out).with_context(|| out.display().to_string())?;
+    for v in &sweep.variants {
+        let parts: Vec<PathBuf> = dirs.iter().map(|d| d.join(&v.name)).collect();
+        let report = experiment::merge(&parts, &out.join(&v.name))
+            .with_context(|| format!("variant `{}`", v.name))?;
+        eprintln!("{}: merged {} trials", v.name, report.trials_total);
+    }
+    write_atomic(&out.join(SWEEP_FILE), &text)?;
+    Ok(())
+}
+
+/// One variant's verdicts, or why it has none yet.
+struct Judged {
+    trials: usize,
+    planned: u32,
+    verdicts: Result<[Verdict; 4]>,
+}
+
+fn judge(sweep: &Sweep, dir: &Path, i: usize) -> Judged {
+    let v = &sweep.variants[i];
+    let spaces = paired::read_trials(&dir.join(&v.name), &v.config);
+    let trials = spaces.as_ref().map_or(0, |s| {
+        s.iter()
+            .filter(|s| s.k != Space::Full)
+            .map(|s| s.trials.len())
+            .min()
+            .unwrap_or(0)
+    });
+    let verdicts = spaces.and_then(|spaces| {
+        let Some(b) = sweep.baseline(i) else {
+            bail!("no variant has the full state for its trials");
+        };
+        let base = &sweep.variants[b];
+        let full = paired::read_trials(&dir.join(&base.name), &base.config)?
+            .into_iter()
+            .find(|s| s.k == Space::Full)
+            .filter(|s| !s.trials.is_empty())
+            .with_context(|| format!("no finished full-state trial in `{}`", base.name))?;
+        let window = v.config.experiment.window;
+        let compared = paired::compare_with(&spaces, &full, SPAN, window)?;
+        let loadings = trial::loadings(&v.config)?;
+        Ok(claims::judge(
+            &compared,
+            &spaces,
+            &full,
+            window,
+            loadings.as_ref(),
+        ))
+    });
+    Judged {
+        trials,
+        planned: v.config.experiment.trials,
+        verdicts,
+    }
+}
+
+fn table(dir: &Path) -> Result<()> {
+    let sweep = Sweep::load(&dir.join(SWEEP_FILE))?;
+    let mut md = String::from(
+        "| variant | trials | 1. below 4: fast, to poor | 2. from 4: better, faster | \
+         3. above 5: like full | 4. loadings |\n| --- | ---: | --- | --- | --- | --- |\n",
+    );
+    let mut csv = format!("{}\n", claims::CSV_HEADER);
+    for i in 0..sweep.variants.len() {
+        let name = &sweep.variants[i].name;
+        let j = judge(&sweep, dir, i);
+        let trials = if j.trials as u32 >= j.planned {
+            j.trials.to_string()
+        } else {
+            format!("{} of {}", j.trials, j.planned)
+        };
+        match &j.verdicts {
+            Ok(verdicts) => {
+                let cells: Vec<String> = verdicts
+                    .iter()
+                    .map(|v| format!("**{}**: {}", v.holds.word(), v.detail))
+                    .collect();
+                md += &format!("| {name} | {trials} | {} |\n", cells.join(" | "));
+                claims::csv_rows(&mut csv, name, verdicts);
+            }
+            Err(e) => {
+                md += &format!("| {name} | {trials} | not judged: {e:#} | | | |\n");
+            }
+        }
+    }
+    md += &format!(
+        "\nPaired differences (space − full state) of the mean reward per episode over the \
+         first and last {SPAN} episodes, with 95% percentile-bootstrap intervals over trials; \
+         \"90% in\": episodes until the mean curve reaches 90% of its rise; claim 3's margin \
+         is ±{:.0}% of the full state's final level; claim 4's homes are the components \
+         carrying most of each feature's weight.\n",
+        claims::LIKE_FULL * 100.0
+    );
+    super::put(&md)?;
+    write_atomic(&dir.join("claims.md"), md.as_bytes())?;
+    write_atomic(&dir.join("claims.csv"), csv.as_bytes())?;
+    say!(
+        "written to {} and claims.csv",
+        dir.join("claims.md").display()
+    )?;
+    Ok(())
+}
