@@ -175,6 +175,13 @@ fn judge(sweep: &Sweep, dir: &Path, i: usize) -> Judged {
 }
 
 fn table(dir: &Path) -> Result<()> {
+    if !dir.join(SWEEP_FILE).exists() {
+        bail!(
+            "{}: not a sweep folder (it has no {SWEEP_FILE}; `mario-pca sweep run FILE --out \
+             DIR` makes one)",
+            dir.display()
+        );
+    }
     let sweep = Sweep::load(&dir.join(SWEEP_FILE))?;
     let mut md = String::from(
         "| variant | trials | 1. below 4: fast, to poor | 2. from 4: better, faster | \

@@ -14,10 +14,12 @@
 //!    intervals of the last [`SPAN`] episodes and of the whole run lie within ±10 % of
 //!    the full state's final level ([`LIKE_FULL`]), an equivalence test.
 //! 4. *Jump, ground and direction load the first components, the close enemies the
-//!    last*: each feature's home is the component that carries most of its weight
-//!    (the largest squared loading); the claim holds when the homes of can-jump,
-//!    on-ground and direction are among components 1–3 and that of enemies-close among
-//!    7–9. It is about the basis, so it has no interval; random directions have none.
+//!    last* ("entirely in the last few"): a feature's weight is spread over the 9
+//!    components (its squared loadings, summing to 1); the claim holds when can-jump,
+//!    on-ground and direction each have more of theirs in components 1–3, and
+//!    enemies-close more of its in components 7–9, than an even spread would put there
+//!    ([`EVEN_SHARE`]). It is about the basis, so it has no interval; random directions
+//!    have none.
 
 use std::fmt::Write;
 
@@ -245,18 +247,23 @@ pub fn claim_3(paired: &Paired, full_level: f64) -> Verdict {
     }
 }
 
-/// Each feature's home: the component (from 1) with its largest squared loading.
-pub fn homes(l: &Loadings) -> [usize; 9] {
-    std::array::from_fn(|f| {
-        (0..9).fold(0, |best, c| {
-            if l.components[c][f].powi(2) > l.components[best][f].powi(2) {
-                c
-            } else {
-                best
-            }
-        }) + 1
-    })
+/// How much of feature `f`'s weight (its squared loadings, which sum to 1 over the
+/// components) lies in components `from..=to` (numbered from 1).
+pub fn share(l: &Loadings, f: usize, from: usize, to: usize) -> f64 {
+    (from - 1..to).map(|c| l.components[c][f].powi(2)).sum()
 }
+
+/// Claim 4's features, each with the components it should weigh most in, and the name
+/// of its statistic; `k` in `claims.csv` is the last of those components.
+const CLAIM_4: [(usize, usize, usize, &str); 4] = [
+    (0, 1, 3, "can jump in PC1-3"),
+    (1, 1, 3, "on ground in PC1-3"),
+    (3, 1, 3, "direction in PC1-3"),
+    (4, 7, 9, "enemies close in PC7-9"),
+];
+
+/// What an even spread over the 9 components puts in any three.
+pub const EVEN_SHARE: f64 = 3.0 / 9.0;
 
 /// Claim 4; `None` when the run has no one basis (random directions).
 pub fn claim_4(loadings: Option<&Loadings>) -> Verdict {
@@ -267,24 +274,32 @@ pub fn claim_4(loadings: Option<&Loadings>) -> Verdict {
             rows: Vec::new(),
         };
     };
-    let home = homes(l);
-    // can jump, on ground, direction first; enemies close last.
-    let tests = [home[0] <= 3, home[1] <= 3, home[3] <= 3, home[4] >= 7];
-    let rows = [0, 1, 3, 4]
+    let rows: Vec<Row> = CLAIM_4
         .iter()
-        .zip(tests)
-        .map(|(&f, pass)| Row {
-            k: Space::Pca(home[f]),
-            statistic: l.names[f],
-            value: point(Some(home[f] as u32)),
-            pass,
+        .map(|&(f, from, to, statistic)| {
+            let v = share(l, f, from, to);
+            Row {
+                k: Space::Pca(to),
+                statistic,
+                value: Interval {
+                    mean: v,
+                    low: v,
+                    high: v,
+                },
+                pass: v > EVEN_SHARE,
+            }
         })
         .collect();
+    let passes: Vec<bool> = rows.iter().map(|r| r.pass).collect();
+    let v = |i: usize| rows[i].value.mean;
     Verdict {
-        holds: Holds::of(&tests),
+        holds: Holds::of(&passes),
         detail: format!(
-            "homes: jump {}, ground {}, direction {}, enemies close {}",
-            home[0], home[1], home[3], home[4]
+            "in PC1–3: jump {:.2}, ground {:.2}, direction {:.2}; enemies close in PC7–9: {:.2}",
+            v(0),
+            v(1),
+            v(2),
+            v(3)
         ),
         rows,
     }
@@ -416,10 +431,10 @@ mod tests {
     }
 
     #[test]
-    fn claim_four_reads_each_feature_s_home_component() {
+    fn claim_four_weighs_where_each_feature_s_loadings_lie() {
         let mut components = [[0.0; 9]; 9];
-        // Component c carries feature σ(c): jump, ground, direction first, enemies
-        // close last.
+        // Component c carries feature σ(c) alone: jump, ground, direction first,
+        // enemies close last.
         for (c, f) in [0, 1, 3, 2, 5, 6, 7, 8, 4].into_iter().enumerate() {
             components[c][f] = 1.0;
         }
@@ -432,10 +447,24 @@ mod tests {
         assert_eq!(v.holds, Holds::Yes, "{}", v.detail);
         assert_eq!(
             v.detail,
-            "homes: jump 1, ground 2, direction 3, enemies close 9"
+            "in PC1–3: jump 1.00, ground 1.00, direction 1.00; enemies close in PC7–9: 1.00"
         );
-        components.swap(0, 8);
+        // Jump and ground split between components 1 and 9, as a correlated pair does
+        // (half of each in the first three is more than an even share); enemies close
+        // in component 4.
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let mut components = [[0.0; 9]; 9];
+        (components[0][0], components[0][1]) = (h, h);
+        (components[8][0], components[8][1]) = (h, -h);
+        for (c, f) in [(1, 3), (2, 2), (3, 4), (4, 6), (5, 7), (6, 8), (7, 5)] {
+            components[c][f] = 1.0;
+        }
         let l = Loadings { components, ..l };
-        assert_eq!(claim_4(Some(&l)).holds, Holds::Partly);
+        let v = claim_4(Some(&l));
+        assert_eq!(v.holds, Holds::Partly, "{}", v.detail);
+        assert_eq!(
+            v.detail,
+            "in PC1–3: jump 0.50, ground 0.50, direction 1.00; enemies close in PC7–9: 0.00"
+        );
     }
 }

@@ -3,6 +3,7 @@
 //! outputs.
 
 use std::path::Path;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
@@ -38,7 +39,8 @@ pub type TrialFn<'a> =
 /// basis, is drawn as `loadings.svg` when given.
 ///
 /// Stops at the first trial that fails, once the trials under way have finished (and
-/// been saved).
+/// been saved). The jobs are played in order of trial, so a run cut short holds the
+/// first trials of every space.
 pub fn run_experiment(
     config: &ExperimentConfig,
     dir: &Path,
@@ -54,24 +56,40 @@ pub fn run_experiment(
     }
     let key = TrialKey::of(config);
     let all = jobs(config);
-    let pending: Vec<&Job> = all
+    let mut pending: Vec<&Job> = all
         .iter()
         .enumerate()
         .filter(|(i, job)| options.shard.contains(*i) && !trial_path(dir, job).exists())
         .map(|(_, job)| job)
         .collect();
+    // Trial by trial, every space of a trial before the next trial, each job taken in
+    // turn by the next free worker: a run stopped part way holds whole trials of every
+    // space (the first ones), which compare on paired differences already.
+    pending.sort_by_key(|job| job.trial);
 
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(options.threads.unwrap_or(0))
         .build()
         .context("starting the worker threads")?;
     let progress = Progress::new(pending.len(), config.experiment.episodes);
+    let (next, failed) = (AtomicUsize::new(0), AtomicBool::new(false));
+    let worker = || -> Result<()> {
+        while !failed.load(Ordering::Relaxed) {
+            let Some(job) = pending.get(next.fetch_add(1, Ordering::Relaxed)) else {
+                break;
+            };
+            run_job(config, job, dir, key, &progress, &run_trial).inspect_err(|_| {
+                failed.store(true, Ordering::Relaxed);
+            })?;
+        }
+        Ok(())
+    };
     let work = || {
         pool.install(|| {
-            pending
-                .par_iter()
+            (0..pool.current_num_threads())
+                .into_par_iter()
                 .with_max_len(1)
-                .try_for_each(|job| run_job(config, job, dir, key, &progress, &run_trial))
+                .try_for_each(|_| worker())
         })
     };
     if options.progress {

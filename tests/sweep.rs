@@ -1,0 +1,156 @@
+//! `mario-pca sweep` end to end: variants run into one folder, resumed, sharded and
+//! merged, and judged on the paper's claims.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn mario_pca(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mario-pca"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn ok(out: Output) -> (String, String) {
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    );
+    assert!(out.status.success(), "{stderr}");
+    (stdout, stderr)
+}
+
+/// Two variants of 2 trials × 4 short episodes: the default tile coding with its full
+/// state, and a grid compared with that full state.
+const SWEEP: &str = r#"
+[base.experiment]
+trials = 2
+episodes = 4
+window = 2
+k = [1, 2]
+
+[base.episode]
+time_limit = 200
+
+[[variant]]
+name = "tiles"
+note = "the defaults"
+experiment.k = [1, 2, "full"]
+
+[[variant]]
+name = "grid"
+learner.discretization = { kind = "grid", bins = 5 }
+"#;
+
+fn write_sweep(dir: &Path, text: &str) -> String {
+    let path = dir.join("tiny.toml");
+    std::fs::write(&path, text).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+fn run(file: &str, out: &Path, extra: &[&str]) -> String {
+    let mut args = vec!["sweep", "run", file, "--out", out.to_str().unwrap()];
+    args.extend_from_slice(extra);
+    ok(mario_pca(&args)).1
+}
+
+#[test]
+fn a_sweep_runs_each_variant_into_its_folder_resumes_and_is_judged() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write_sweep(dir.path(), SWEEP);
+    let out = dir.path().join("out");
+
+    // A first pass of one trial each, then the rest: trial 0 is the same trial in both.
+    let first = run(&file, &out, &["--trials", "1", "--threads", "2"]);
+    assert!(first.contains("variant 2 of 2: grid"), "{first}");
+    let rest = run(&file, &out, &[]);
+    assert!(rest.contains("played 3 trials"), "{rest}");
+    assert!(rest.contains("played 2 trials"), "{rest}");
+    for name in ["tiles", "grid"] {
+        let episodes = std::fs::read_to_string(out.join(name).join("episodes.csv")).unwrap();
+        assert!(episodes.starts_with("k,trial,episode,"), "{name}");
+    }
+    let again = run(&file, &out, &[]);
+    assert_eq!(again.matches("played 0 trials").count(), 2, "{again}");
+
+    // Trial 0 of both variants has the same seed: the same levels, paired.
+    let seed = |name: &str| {
+        let text = std::fs::read_to_string(out.join(name).join("trials/k1-t00000.csv")).unwrap();
+        text.lines()
+            .next()
+            .unwrap()
+            .rsplit("seed=")
+            .next()
+            .unwrap()
+            .to_string()
+    };
+    assert_eq!(seed("tiles"), seed("grid"));
+
+    let (table, _) = ok(mario_pca(&["sweep", "table", out.to_str().unwrap()]));
+    assert!(table.contains("| tiles | 2 | **"), "{table}");
+    assert!(table.contains("| grid | 2 | **"), "{table}");
+    assert!(table.contains("no k = 4"), "claim 2 needs k = 4: {table}");
+    let csv = std::fs::read_to_string(out.join("claims.csv")).unwrap();
+    assert!(csv.starts_with("variant,claim,holds,k,statistic,value,low,high,pass\n"));
+    assert!(csv.contains("\ngrid,1,"), "{csv}");
+    let md = std::fs::read_to_string(out.join("claims.md")).unwrap();
+    assert!(table.starts_with(&md), "claims.md is the table printed");
+}
+
+#[test]
+fn a_sharded_sweep_merges_into_what_one_run_makes() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write_sweep(dir.path(), SWEEP);
+    let whole = dir.path().join("whole");
+    run(&file, &whole, &["--only", "grid,tiles"]);
+    let shards: Vec<_> = (0..2).map(|i| dir.path().join(format!("s{i}"))).collect();
+    for (i, s) in shards.iter().enumerate() {
+        run(&file, s, &["--shard", &format!("{i}/2")]);
+    }
+    let merged = dir.path().join("merged");
+    ok(mario_pca(&[
+        "sweep",
+        "merge",
+        shards[0].to_str().unwrap(),
+        shards[1].to_str().unwrap(),
+        "--out",
+        merged.to_str().unwrap(),
+    ]));
+    for name in ["tiles", "grid"] {
+        let read = |d: &Path| std::fs::read(d.join(name).join("episodes.csv")).unwrap();
+        assert!(read(&whole) == read(&merged), "{name}");
+    }
+}
+
+#[test]
+fn a_bad_variant_is_named_with_its_line_and_nothing_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write_sweep(dir.path(), &SWEEP.replace("bins = 5", "bins = 0"));
+    let out = dir.path().join("out");
+    let run = mario_pca(&["sweep", "run", &file, "--out", out.to_str().unwrap()]);
+    assert!(!run.status.success());
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        err.contains(
+            "tiny.toml (variant `grid`):18: learner.discretization: bins must be at least 1"
+        ),
+        "{err}"
+    );
+    assert!(
+        !out.exists(),
+        "nothing is written for a sweep that cannot run"
+    );
+
+    let only = mario_pca(&[
+        "sweep",
+        "run",
+        &write_sweep(dir.path(), SWEEP),
+        "--only",
+        "nope",
+    ]);
+    assert!(!only.status.success());
+    assert!(String::from_utf8_lossy(&only.stderr).contains("no variant is named `nope`"));
+    let table = mario_pca(&["sweep", "table", dir.path().to_str().unwrap()]);
+    assert!(!table.status.success());
+    assert!(String::from_utf8_lossy(&table.stderr).contains("not a sweep folder"));
+}
