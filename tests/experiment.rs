@@ -241,6 +241,28 @@ fn a_run_stopped_part_way_resumes_to_the_same_results() {
     assert!(report.complete);
     assert!(report.trials_this_time < 9 - 4);
     assert_eq!(outputs(&dir), outputs(&whole));
+
+    // run.json keeps every sitting, the one cut short too: what each played, on what.
+    let run: serde_json::Value = serde_json::from_str(&text(&dir, "run.json")).unwrap();
+    let history = run["history"].as_array().unwrap();
+    let trials: Vec<u64> = history
+        .iter()
+        .map(|s| s["trials"].as_u64().unwrap())
+        .collect();
+    assert_eq!(trials.len(), 3, "{run}");
+    assert_eq!(trials[0], 4);
+    assert_eq!(
+        trials.iter().sum::<u64>(),
+        9,
+        "every trial counted once: {trials:?}"
+    );
+    assert_eq!(history[2]["threads"], 2);
+    assert!(history[0]["machine"].as_str().unwrap().ends_with(" cores"));
+    let total: f64 = history
+        .iter()
+        .map(|s| s["wall_seconds"].as_f64().unwrap())
+        .sum();
+    assert_eq!(run["total_wall_seconds"].as_f64().unwrap(), total);
 }
 
 #[test]

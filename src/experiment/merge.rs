@@ -11,6 +11,7 @@ use crate::experiment::checkpoint::{check_trials, folder_config, prepare_folder,
 use crate::experiment::config::hex;
 use crate::experiment::jobs::jobs;
 use crate::experiment::outputs::{LOADINGS, RunReport, write_outputs};
+use crate::experiment::sittings;
 use crate::experiment::{ExperimentConfig, Space};
 use crate::files::write_atomic;
 
@@ -74,6 +75,8 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<RunReport> {
         complete: true,
         merged_from: inputs.to_vec(),
         wall_seconds: start.elapsed().as_secs_f64(),
+        // The shards' sittings: what the whole run took, machine by machine.
+        history: inputs.iter().flat_map(|d| sittings::history(d)).collect(),
         ..RunReport::new("experiment merge", &config)
     };
     report.write(out)?;

@@ -6,7 +6,8 @@
 //!
 //! A results folder holds `trials/` (one CSV per finished trial: the checkpoint),
 //! `config.toml`, and, once every trial is there, `episodes.csv`, `summary.csv`,
-//! `curves.svg`; `loadings.svg` when a PCA basis is given; `run.json` (timings); and
+//! `curves.svg`; `loadings.svg` when a PCA basis is given; `run.json` (timings, every
+//! sitting's); and
 //! `paired.csv` once `experiment report` has compared the spaces.
 //! Everything but `run.json` depends only on the configuration, byte for byte.
 
@@ -22,6 +23,7 @@ mod progress;
 pub mod records;
 pub mod report;
 pub mod runner;
+pub mod sittings;
 pub mod summary;
 pub mod svg;
 pub mod sweep;

@@ -11,6 +11,7 @@ use serde::Serialize;
 use crate::experiment::checkpoint::{TrialKey, read_trial};
 use crate::experiment::config::hex;
 use crate::experiment::jobs::jobs;
+use crate::experiment::sittings::Sitting;
 use crate::experiment::summary::{summarize, summary_csv, trial_windows};
 use crate::experiment::svg::curves::curves_svg;
 use crate::experiment::{ExperimentConfig, Job};
@@ -91,7 +92,12 @@ pub struct RunReport {
     pub threads: Option<usize>,
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub merged_from: Vec<PathBuf>,
+    /// This command's wall time.
     pub wall_seconds: f64,
+    /// Every sitting that played the folder's trials, this one last; their wall times
+    /// added up.
+    pub history: Vec<Sitting>,
+    pub total_wall_seconds: f64,
 }
 
 impl RunReport {
@@ -110,11 +116,15 @@ impl RunReport {
             threads: None,
             merged_from: Vec::new(),
             wall_seconds: 0.0,
+            history: Vec::new(),
+            total_wall_seconds: 0.0,
         }
     }
 
     pub fn write(&self, dir: &Path) -> Result<()> {
-        let mut json = serde_json::to_string_pretty(self).context("encoding run.json")?;
+        let mut report = self.clone();
+        report.total_wall_seconds = report.history.iter().map(|s| s.wall_seconds).sum();
+        let mut json = serde_json::to_string_pretty(&report).context("encoding run.json")?;
         json.push('\n');
         Ok(write_atomic(&dir.join(RUN_INFO), json.as_bytes())?)
     }

@@ -3,6 +3,7 @@
 //! outputs.
 
 use std::path::Path;
+use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -13,6 +14,7 @@ use crate::experiment::checkpoint::{TrialKey, prepare_folder, trial_path, write_
 use crate::experiment::jobs::jobs;
 use crate::experiment::outputs::{LOADINGS, RunReport, write_outputs};
 use crate::experiment::progress::{Progress, show_while};
+use crate::experiment::sittings::{self, Sitting};
 use crate::experiment::svg::loadings::loadings_svg;
 use crate::experiment::{EpisodeRecord, ExperimentConfig, Job, Loadings, Shard};
 use crate::files::write_atomic;
@@ -72,15 +74,38 @@ pub fn run_experiment(
         .build()
         .context("starting the worker threads")?;
     let progress = Progress::new(pending.len(), config.experiment.episodes);
+    let shard = (options.shard != Shard::ALL).then(|| options.shard.to_string());
+    let mut history = sittings::history(dir);
+    history.push(Sitting::begin(pool.current_num_threads(), shard.clone()));
+    let in_folder_before = all.iter().filter(|j| trial_path(dir, j).exists()).count();
+    let report = Mutex::new(RunReport {
+        trials_in_folder: in_folder_before,
+        shard,
+        threads: Some(pool.current_num_threads()),
+        history,
+        ..RunReport::new("experiment", config)
+    });
+    // The report as it stands, in run.json: after every trial, and at the end.
+    let account = |finished: usize| -> Result<RunReport> {
+        let mut guard = report.lock().unwrap_or_else(|e| e.into_inner());
+        let r = &mut *guard;
+        r.trials_this_time += finished;
+        r.trials_in_folder += finished;
+        r.wall_seconds = start.elapsed().as_secs_f64();
+        let now = r.history.last_mut().expect("this sitting");
+        (now.trials, now.wall_seconds) = (r.trials_this_time, r.wall_seconds);
+        r.write(dir)?;
+        Ok(r.clone())
+    };
     let (next, failed) = (AtomicUsize::new(0), AtomicBool::new(false));
     let worker = || -> Result<()> {
         while !failed.load(Ordering::Relaxed) {
             let Some(job) = pending.get(next.fetch_add(1, Ordering::Relaxed)) else {
                 break;
             };
-            run_job(config, job, dir, key, &progress, &run_trial).inspect_err(|_| {
-                failed.store(true, Ordering::Relaxed);
-            })?;
+            run_job(config, job, dir, key, &progress, &run_trial)
+                .and_then(|()| account(1).map(drop))
+                .inspect_err(|_| failed.store(true, Ordering::Relaxed))?;
         }
         Ok(())
     };
@@ -98,22 +123,12 @@ pub fn run_experiment(
         work()
     }?;
 
-    let in_folder = all.iter().filter(|j| trial_path(dir, j).exists()).count();
-    let complete = in_folder == all.len();
+    let complete = all.iter().all(|j| trial_path(dir, j).exists());
     if complete {
         write_outputs(dir, config, |job| trial_path(dir, job))?;
     }
-    let report = RunReport {
-        trials_this_time: pending.len(),
-        trials_in_folder: in_folder,
-        complete,
-        shard: (options.shard != Shard::ALL).then(|| options.shard.to_string()),
-        threads: Some(pool.current_num_threads()),
-        wall_seconds: start.elapsed().as_secs_f64(),
-        ..RunReport::new("experiment", config)
-    };
-    report.write(dir)?;
-    Ok(report)
+    report.lock().unwrap_or_else(|e| e.into_inner()).complete = complete;
+    account(0)
 }
 
 /// Play one trial and save it.
