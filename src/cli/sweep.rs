@@ -8,10 +8,14 @@ use clap::{Args, Subcommand};
 
 use super::experiment::{Workers, run_in};
 use crate::experiment::claims::{self, Verdict};
+use crate::experiment::outputs::curves_so_far;
 use crate::experiment::paired::{self, SPAN};
 use crate::experiment::sweep::{SWEEP_FILE, Sweep, Variant};
 use crate::experiment::{self, Space, trial};
 use crate::files::write_atomic;
+
+/// Where `sweep table` draws each variant's learning curves.
+const FIGURES: &str = "figures";
 
 #[derive(Subcommand, Debug)]
 pub enum SweepCommand {
@@ -147,6 +151,9 @@ fn judge(sweep: &Sweep, dir: &Path, i: usize) -> Judged {
             .unwrap_or(0)
     });
     let verdicts = spaces.and_then(|spaces| {
+        if trials == 0 {
+            bail!("no trial finished in every space yet");
+        }
         let Some(b) = sweep.baseline(i) else {
             bail!("no variant has the full state for its trials");
         };
@@ -214,15 +221,22 @@ fn table(dir: &Path) -> Result<()> {
         "\nPaired differences (space − full state) of the mean reward per episode over the \
          first and last {SPAN} episodes, with 95% percentile-bootstrap intervals over trials; \
          \"90% in\": episodes until the mean curve reaches 90% of its rise; claim 3's margin \
-         is ±{:.0}% of the full state's final level; claim 4's homes are the components \
-         carrying most of each feature's weight.\n",
+         is ±{:.0}% of the full state's final level; claim 4 weighs the share of each \
+         feature's squared loadings in components 1–3 (7–9 for enemies close) against an \
+         even spread's third.\n",
         claims::LIKE_FULL * 100.0
     );
     super::put(&md)?;
     write_atomic(&dir.join("claims.md"), md.as_bytes())?;
     write_atomic(&dir.join("claims.csv"), csv.as_bytes())?;
+    let figures = dir.join(FIGURES);
+    for v in &sweep.variants {
+        if let Some(svg) = curves_so_far(&dir.join(&v.name), &v.config)? {
+            write_atomic(&figures.join(format!("{}.svg", v.name)), svg.as_bytes())?;
+        }
+    }
     say!(
-        "written to {} and claims.csv",
+        "written to {}, claims.csv and {FIGURES}/NAME.svg (each variant's curves so far)",
         dir.join("claims.md").display()
     )?;
     Ok(())

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use serde::Serialize;
 
-use crate::experiment::checkpoint::{TrialKey, read_trial};
+use crate::experiment::checkpoint::{TrialKey, read_trial, trial_path};
 use crate::experiment::config::hex;
 use crate::experiment::jobs::jobs;
 use crate::experiment::sittings::Sitting;
@@ -67,6 +67,28 @@ pub fn write_outputs(
         curves_svg(&summaries, e.episodes).as_bytes(),
     )?;
     Ok(())
+}
+
+/// The learning curves (as `curves.svg` draws them) of the trials finished so far in
+/// `dir`, for a run under way: each space over the trials it has; `None` if it has none.
+pub fn curves_so_far(dir: &Path, config: &ExperimentConfig) -> Result<Option<String>> {
+    let key = TrialKey::of(config);
+    let e = &config.experiment;
+    let all = jobs(config);
+    let mut summaries = Vec::new();
+    for &space in &e.spaces {
+        let mut windows = Vec::new();
+        for job in all.iter().filter(|j| j.space == space) {
+            let path = trial_path(dir, job);
+            if path.exists() {
+                windows.push(trial_windows(&read_trial(&path, key, job)?, e.window));
+            }
+        }
+        if !windows.is_empty() {
+            summaries.push(summarize(space, &windows, e.window, e.episodes));
+        }
+    }
+    Ok((!summaries.is_empty()).then(|| curves_svg(&summaries, e.episodes)))
 }
 
 /// `run.json`: what made the folder's outputs, and how long it took. The one output that
