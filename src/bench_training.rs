@@ -7,13 +7,17 @@ use std::time::Duration;
 
 use crate::bench::median_rate;
 use crate::experiment::{ExperimentConfig, Job, Space, trial};
+use crate::learn::discretize::Discretization;
 use crate::learn::train::Trainer;
 
 /// The training figures of `mario-pca bench`.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct TrainingFigures {
-    /// Steps per second of a k = 4 agent learning with the paper's settings, one thread.
+    /// Steps per second of a k = 4 agent learning with the paper's settings (32 tilings),
+    /// one thread.
     pub train_steps_per_s: f64,
+    /// The same with a plain grid (one tiling of 10 bins).
+    pub train_grid_steps_per_s: f64,
     /// The same for the full-state agent.
     pub train_full_steps_per_s: f64,
     /// Mean episode length over the timed training, ticks.
@@ -26,22 +30,26 @@ pub struct TrainingFigures {
     pub paper_experiment_estimate_s: f64,
 }
 
-/// A trainer for `space` as the experiment would start trial 0.
-fn trainer(space: Space) -> Trainer {
-    let config = ExperimentConfig::default();
+/// A trainer for `space` as the experiment of `config` would start trial 0.
+fn trainer(config: &ExperimentConfig, space: Space) -> Trainer {
     let job = Job {
         space,
         trial: 0,
         seed: 1,
     };
-    let agent = trial::new_agent(&config, &job).expect("the default configuration is valid");
+    let agent = trial::new_agent(config, &job).expect("the default configuration is valid");
     Trainer::new(agent).expect("the default episodes are generated levels")
 }
 
 /// Time training episodes of an agent in `space` (the agent keeps learning across
 /// repetitions); returns steps per second and the mean episode length.
-fn training_rate(space: Space, reps: usize, each: Duration) -> (f64, f64) {
-    let mut t = trainer(space);
+fn training_rate(
+    config: &ExperimentConfig,
+    space: Space,
+    reps: usize,
+    each: Duration,
+) -> (f64, f64) {
+    let mut t = trainer(config, space);
     let (mut ticks, mut episodes) = (0u64, 0u64);
     let rate = median_rate(reps, each, |_| {
         let o = black_box(t.train_episode());
@@ -53,8 +61,12 @@ fn training_rate(space: Space, reps: usize, each: Duration) -> (f64, f64) {
 }
 
 pub fn training_figures(reps: usize, each: Duration) -> TrainingFigures {
-    let (k4, k4_len) = training_rate(Space::Pca(4), reps, each);
-    let (full, full_len) = training_rate(Space::Full, reps, each);
+    let paper = ExperimentConfig::default();
+    let mut grid = paper.clone();
+    grid.learner.discretization = Discretization::Grid { bins: 10 };
+    let (k4, k4_len) = training_rate(&paper, Space::Pca(4), reps, each);
+    let (k4_grid, _) = training_rate(&grid, Space::Pca(4), reps, each);
+    let (full, full_len) = training_rate(&paper, Space::Full, reps, each);
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let ticks_per_episode = (k4_len + full_len) / 2.0;
     let d = ExperimentConfig::default().experiment;
@@ -63,6 +75,7 @@ pub fn training_figures(reps: usize, each: Duration) -> TrainingFigures {
     let steps_per_s = (9.0 * k4 + full) / 10.0;
     TrainingFigures {
         train_steps_per_s: k4,
+        train_grid_steps_per_s: k4_grid,
         train_full_steps_per_s: full,
         train_ticks_per_episode: ticks_per_episode,
         cores,

@@ -83,8 +83,12 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     )?;
     say!("training (an engine tick, features, projection, discretization, Q(λ) update)")?;
     say!(
-        "  k = 4 agent                {:>12.0} steps/s",
+        "  k = 4 agent, 32 tilings    {:>12.0} steps/s",
         t.train_steps_per_s
+    )?;
+    say!(
+        "  k = 4 agent, plain grid    {:>12.0} steps/s",
+        t.train_grid_steps_per_s
     )?;
     say!(
         "  full-state agent           {:>12.0} steps/s",
