@@ -6,11 +6,13 @@ mod app_support;
 
 use std::time::{Duration, Instant};
 
-use app_support::{Folders, app, draw, press, settle, text, type_keys};
+use app_support::{Folders, app, buffer, draw, press, settle, text, type_keys};
 use mario_pca::app::screens::train::TrainScreen;
 use mario_pca::app::screens::watch::WatchState;
+use mario_pca::app::widgets::learning_chart::space_color;
 use mario_pca::experiment::{ExperimentConfig, Space};
 use mario_pca::learn::agent::Agent;
+use mario_pca::learn::iterative::Schedule;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 /// Short episodes, so that sessions end in moments.
@@ -43,7 +45,7 @@ fn a_session_set_up_in_the_form_trains_to_its_end_and_saves_its_agents() {
     press(&mut app, KeyCode::Char('t'), t0);
     assert!(app.screen.is::<TrainScreen>());
     // To the spaces: add k = 3 and take it out again; episodes typed as 30.
-    for _ in 0..4 {
+    for _ in 0..5 {
         press(&mut app, KeyCode::Up, t0);
     }
     type_keys(&mut app, "3", t0);
@@ -53,8 +55,9 @@ fn a_session_set_up_in_the_form_trains_to_its_end_and_saves_its_agents() {
     );
     insta::assert_snapshot!("train_form", draw(&app).backend());
     type_keys(&mut app, "3", t0);
-    press(&mut app, KeyCode::Down, t0);
-    press(&mut app, KeyCode::Down, t0);
+    for _ in 0..3 {
+        press(&mut app, KeyCode::Down, t0);
+    }
     for _ in 0..4 {
         press(&mut app, KeyCode::Backspace, t0);
     }
@@ -84,6 +87,68 @@ fn a_session_set_up_in_the_form_trains_to_its_end_and_saves_its_agents() {
     // W: the saved agents, in the Watch screen.
     press(&mut app, KeyCode::Char('w'), t1);
     assert!(app.screen.is::<WatchState>());
+}
+
+#[test]
+fn an_iterative_session_set_in_the_form_marks_its_switches_on_the_curve() {
+    let folders = Folders::new();
+    let t0 = Instant::now();
+    let mut app = app(&folders.options(quick(1000)), t0);
+    press(&mut app, KeyCode::Char('t'), t0);
+    // Up from "train" to the schedule; → makes it iterative, → again fixed, ← iterative.
+    for _ in 0..4 {
+        press(&mut app, KeyCode::Up, t0);
+    }
+    press(&mut app, KeyCode::Right, t0);
+    assert!(text(&app).contains("iterative n → n+1"), "{}", text(&app));
+    press(&mut app, KeyCode::Right, t0);
+    assert_eq!(app.ctx.training.config.learner.schedule, Schedule::Fixed);
+    press(&mut app, KeyCode::Left, t0);
+    assert_eq!(
+        app.ctx.training.config.learner.schedule,
+        Schedule::Iterative
+    );
+    // Episodes: 70, past the earliest switch (after 55 episodes in one component).
+    press(&mut app, KeyCode::Down, t0);
+    press(&mut app, KeyCode::Down, t0);
+    for _ in 0..4 {
+        press(&mut app, KeyCode::Backspace, t0);
+    }
+    type_keys(&mut app, "70", t0);
+    press(&mut app, KeyCode::Enter, t0);
+    let t1 = t0 + Duration::from_secs(10);
+    settle(&mut app, t1, |a| !a.ctx.training.active());
+    // The switches the screen saw are those the saved agents record.
+    let stats = &app.ctx.training.run.as_ref().unwrap().stats;
+    for (a, name) in stats.agents.iter().zip(saved_names(&folders)) {
+        let agent = Agent::load(&folders.agents().join(&name)).unwrap();
+        let switches = agent.stages.as_ref().map(|s| s.switches.clone());
+        match a.job.space {
+            Space::Pca(2) => assert_eq!(Some(a.switches.clone()), switches, "{name}"),
+            _ => assert_eq!(switches, None, "{name}: the full state has no stages"),
+        }
+    }
+    let switched = stats.switches(Space::Pca(2));
+    assert!(
+        !switched.is_empty(),
+        "no k = 2 trial switched in 70 episodes"
+    );
+    let screen = folders.mask(&draw(&app).backend().to_string());
+    assert!(screen.contains("k2, full · iterative"), "{screen}");
+    assert!(screen.contains("2/2"), "{screen}");
+    // A switch mark, in k = 2's colour, inside the chart (below its title, where the
+    // agents' progress bars are not).
+    let buf = buffer(&app);
+    let chart = text(&app)
+        .lines()
+        .position(|l| l.contains("█ one component more"))
+        .expect("the chart's key") as u16;
+    let marks = (chart + 1..buf.area.height)
+        .flat_map(|y| (0..buf.area.width).map(move |x| (x, y)))
+        .filter(|&xy| buf[xy].symbol() == "█" && buf[xy].fg == space_color(Space::Pca(2)))
+        .count();
+    assert!(marks >= 1, "{screen}");
+    insta::assert_snapshot!("train_iterative", screen);
 }
 
 #[test]
@@ -152,7 +217,7 @@ fn a_session_that_cannot_start_says_why_in_the_form() {
     let mut app = app(&folders.options(quick(10)), t0);
     press(&mut app, KeyCode::Char('t'), t0);
     // Spaces: take out k = 2 and the full state.
-    for _ in 0..4 {
+    for _ in 0..5 {
         press(&mut app, KeyCode::Up, t0);
     }
     type_keys(&mut app, "2f", t0);
@@ -160,6 +225,7 @@ fn a_session_that_cannot_start_says_why_in_the_form() {
     assert!(text(&app).contains("choose at least one state space"));
     type_keys(&mut app, "f", t0);
     // Trials: erased to 0.
+    press(&mut app, KeyCode::Down, t0);
     press(&mut app, KeyCode::Down, t0);
     press(&mut app, KeyCode::Backspace, t0);
     press(&mut app, KeyCode::Enter, t0);

@@ -1,8 +1,11 @@
 //! `mario-pca train --headless`, run as a user would: resuming a saved agent continues
-//! its run exactly, and options that would change the agent are refused.
+//! its run exactly, and options that would change the agent are refused; an agent
+//! trained under the iterative schedule moves up a component and keeps its schedule.
 
 use std::path::Path;
 use std::process::{Command, Output};
+
+use mario_pca::learn::agent::Agent;
 
 fn run(dir: &Path, args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_mario-pca"))
@@ -33,7 +36,12 @@ fn train(dir: &Path, space: &[&str], episodes: &str, resume: Option<&str>, out: 
 fn n_episodes_then_a_resume_for_m_is_the_n_plus_m_run_byte_for_byte() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
-    for space in [&["--full"][..], &["--k", "3", "--tilings", "2"][..]] {
+    let iterative = ["--k", "2", "--tilings", "2", "--schedule", "iterative"];
+    for space in [
+        &["--full"][..],
+        &["--k", "3", "--tilings", "2"][..],
+        &iterative,
+    ] {
         train(d, space, "4", None, "first.agent");
         train(d, space, "3", Some("first.agent"), "resumed.agent");
         train(d, space, "7", None, "once.agent");
@@ -121,4 +129,96 @@ fn options_that_would_change_a_resumed_agent_are_refused_by_name() {
     assert!(!stderr.contains("--epsilon"), "{stderr}");
     assert!(stderr.starts_with("error: a.agent: "), "{stderr}");
     assert!(!d.join("saves").exists(), "nothing was trained");
+}
+
+#[test]
+fn an_iterative_agent_moves_up_a_component_and_a_resume_keeps_its_schedule() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    // 70 episodes: the earliest switch is after 55 in one component.
+    let k2 = ["--k", "2", "--tilings", "2", "--schedule", "iterative"];
+    let said = ok(
+        d,
+        &[
+            &[
+                "train",
+                "--headless",
+                "--episodes",
+                "70",
+                "--out",
+                "it.agent",
+            ][..],
+            &k2,
+        ]
+        .concat(),
+    );
+    assert!(said.contains("iterative, dims 2/2"), "{said}");
+    let agent = Agent::load(&d.join("it.agent")).unwrap();
+    let stages = agent
+        .stages
+        .as_ref()
+        .expect("an iterative agent has stages");
+    assert_eq!(agent.dims(), 2);
+    assert!(
+        matches!(stages.switches[..], [at] if (55..=70).contains(&at)),
+        "{:?}",
+        stages.switches
+    );
+    // The same options without the schedule make a fixed agent.
+    ok(
+        d,
+        &[
+            "train",
+            "--headless",
+            "--episodes",
+            "1",
+            "--k",
+            "2",
+            "--out",
+            "fixed.agent",
+        ],
+    );
+    assert!(
+        Agent::load(&d.join("fixed.agent"))
+            .unwrap()
+            .stages
+            .is_none()
+    );
+    // A resume that names another schedule is refused; its own is no conflict.
+    let resume = [
+        "train",
+        "--headless",
+        "--resume",
+        "it.agent",
+        "--episodes",
+        "1",
+    ];
+    let out = run(d, &[&resume[..], &["--schedule", "fixed"]].concat());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        stderr.contains("--schedule fixed (the agent's: iterative)"),
+        "{stderr}"
+    );
+    ok(
+        d,
+        &[
+            &resume[..],
+            &["--schedule", "iterative", "--out", "b.agent"],
+        ]
+        .concat(),
+    );
+    assert_eq!(Agent::load(&d.join("b.agent")).unwrap().episodes(), 71);
+}
+
+#[test]
+fn a_schedule_that_is_not_one_is_refused_with_the_choices() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = run(
+        dir.path(),
+        &["train", "--headless", "--k", "2", "--schedule", "n+1"],
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(stderr.contains("use fixed or iterative"), "{stderr}");
 }

@@ -1,6 +1,7 @@
 //! What the Train screen shows of a session, gathered from its reports: for each agent
-//! its rewards, wins and table size; for each state space the mean learning curve over
-//! its trials, window by window, with the standard error.
+//! its rewards, wins, table size and, under the iterative schedule, its components and
+//! where it switched to more; for each state space the mean learning curve over its
+//! trials, window by window, with the standard error.
 
 use crate::experiment::live::Report;
 use crate::experiment::summary::mean_and_stderr;
@@ -18,6 +19,11 @@ pub struct AgentStats {
     pub wins: u32,
     /// Distinct states (or tiles) in its table.
     pub states: u32,
+    /// Components its latest episode was learned in (0 before the first).
+    pub dims: u8,
+    /// Episodes it had played when it moved up to more components, in order (the
+    /// iterative schedule's switches, as its saved stages list them).
+    pub switches: Vec<u32>,
     /// Why it could not start.
     pub failed: Option<String>,
     /// Mean reward of each finished window of episodes.
@@ -74,6 +80,8 @@ impl RunStats {
                     recent: Vec::new(),
                     wins: 0,
                     states: 0,
+                    dims: 0,
+                    switches: Vec::new(),
                     failed: None,
                     windows: Vec::new(),
                     window_sum: 0.0,
@@ -93,9 +101,13 @@ impl RunStats {
                     a.recent.drain(..RECENT);
                 }
                 a.recent.push(p.outcome.reward as f32);
-                a.played += 1;
                 a.wins += u32::from(p.outcome.win);
                 a.states = p.outcome.states;
+                if a.dims != 0 && p.outcome.dims > a.dims {
+                    a.switches.push(a.played as u32);
+                }
+                a.dims = p.outcome.dims;
+                a.played += 1;
                 a.window_sum += p.outcome.reward;
                 if a.played.is_multiple_of(window) {
                     a.windows.push(a.window_sum / window as f64);
@@ -129,6 +141,20 @@ impl RunStats {
             }
         }
         spaces
+    }
+
+    /// Where `space`'s trials switched to more components: the episodes, each once, in
+    /// order.
+    pub fn switches(&self, space: Space) -> Vec<u32> {
+        let mut at: Vec<u32> = self
+            .agents
+            .iter()
+            .filter(|a| a.job.space == space)
+            .flat_map(|a| a.switches.iter().copied())
+            .collect();
+        at.sort_unstable();
+        at.dedup();
+        at
     }
 
     /// The learning curve of `space`: one point per window that at least one trial has
@@ -167,6 +193,18 @@ mod tests {
     use crate::learn::agent::EpisodeOutcome;
 
     fn episode(job: usize, episode: u32, reward: f64) -> Report {
+        in_dims(job, episode, reward, 9)
+    }
+
+    fn job(space: Space, trial: u32) -> Job {
+        Job {
+            space,
+            trial,
+            seed: 0,
+        }
+    }
+
+    fn in_dims(job: usize, episode: u32, reward: f64, dims: u8) -> Report {
         Report::Episode(Progress {
             job,
             episode,
@@ -174,18 +212,38 @@ mod tests {
                 reward,
                 win: reward > 100.0,
                 states: 7,
+                dims,
                 ..EpisodeOutcome::default()
             },
         })
     }
 
     #[test]
+    fn switches_are_the_episodes_played_before_the_components_went_up() {
+        let jobs = [
+            job(Space::Pca(3), 0),
+            job(Space::Pca(3), 1),
+            job(Space::Full, 0),
+        ];
+        let mut stats = RunStats::new(&jobs, 400);
+        // Trial 0 learns episodes 0…54 in one component, 55…159 in two, then three;
+        // trial 1 moves up after 255 episodes, then only once.
+        for e in 0..400 {
+            let t0 = 1 + u8::from(e >= 55) + u8::from(e >= 160);
+            stats.record(&in_dims(0, e, 0.0, t0));
+            stats.record(&in_dims(1, e, 0.0, 1 + u8::from(e >= 255)));
+            stats.record(&episode(2, e, 0.0));
+        }
+        let a = &stats.agents;
+        assert_eq!((a[0].switches.as_slice(), a[0].dims), (&[55, 160][..], 3));
+        assert_eq!((a[1].switches.as_slice(), a[1].dims), (&[255][..], 2));
+        assert!(a[2].switches.is_empty(), "the full state never switches");
+        assert_eq!(stats.switches(Space::Pca(3)), [55, 160, 255]);
+        assert!(stats.switches(Space::Full).is_empty());
+    }
+
+    #[test]
     fn curves_average_window_means_over_the_trials_that_have_them() {
-        let job = |space, trial| Job {
-            space,
-            trial,
-            seed: 0,
-        };
         let jobs = [
             job(Space::Pca(2), 0),
             job(Space::Pca(2), 1),

@@ -285,13 +285,14 @@ impl Training {
         self.error = None;
     }
 
-    /// E.g. `k2, k4, full · 2 trials · 500 episodes · seed 2015`.
+    /// E.g. `k2, k4, full · fixed · 2 trials · 500 episodes · seed 2015`.
     pub fn describe(config: &ExperimentConfig) -> String {
         let e = &config.experiment;
         let spaces: Vec<String> = e.spaces.iter().map(|s| space_name(*s)).collect();
         format!(
-            "{} · {} trial{} · {} episodes · seed {}",
+            "{} · {} · {} trial{} · {} episodes · seed {}",
             spaces.join(", "),
+            config.learner.schedule.name(),
             e.trials,
             if e.trials == 1 { "" } else { "s" },
             e.episodes,

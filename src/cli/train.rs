@@ -16,6 +16,7 @@ use crate::learn::agent::{Agent, Space as AgentSpace};
 use crate::learn::demo::{AgentKind, play_agent};
 use crate::learn::discretize::Discretization;
 use crate::learn::env::EpisodeConfig;
+use crate::learn::iterative::Schedule;
 use crate::learn::pca::Scaling;
 use crate::learn::qlambda::{QLambdaParams, TraceKind};
 use crate::learn::reward::{Reading, RewardWeights};
@@ -59,6 +60,10 @@ pub struct TrainArgs {
     /// Tile coding with this many tilings (1 = a plain grid) [default: 32].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=64))]
     pub tilings: Option<u32>,
+    /// `fixed`: learn in all K components from the start; `iterative`: start in one and
+    /// add one at each switch, up to K (the full state is always fixed) [default: fixed].
+    #[arg(long, value_parser = parse_schedule)]
+    pub schedule: Option<Schedule>,
     /// Learning rate [default: 0.01].
     #[arg(long)]
     pub alpha: Option<f64>,
@@ -87,6 +92,10 @@ pub struct TrainArgs {
     /// In the app: how held keys are read.
     #[arg(long, value_enum, default_value_t, conflicts_with = "headless")]
     pub input: InputChoice,
+}
+
+fn parse_schedule(s: &str) -> Result<Schedule, String> {
+    Schedule::parse(s).ok_or_else(|| format!("`{s}` is not a schedule: use fixed or iterative"))
 }
 
 fn parse_scaling(s: &str) -> Result<Scaling, String> {
@@ -202,6 +211,16 @@ impl TrainArgs {
                 given(self.tilings),
                 tilings.to_string(),
             );
+            let saved = match agent.stages {
+                Some(_) => Schedule::Iterative,
+                None => Schedule::Fixed,
+            };
+            differs(
+                self.schedule.is_some(),
+                "schedule",
+                self.schedule.unwrap_or_default().name().into(),
+                saved.name().into(),
+            );
         }
         // The basis is fitted once, when the agent is made.
         differs(
@@ -251,7 +270,7 @@ impl TrainArgs {
                 traces: params.traces,
                 trace_cutoff: params.cutoff,
                 discretization: self.discretization(),
-                ..LearnerConfig::default()
+                schedule: self.schedule.unwrap_or_default(),
             },
             pca: PcaConfig::with_files(self.scaling.unwrap_or_default(), self.demos.clone()),
             ..ExperimentConfig::default()
@@ -314,11 +333,12 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             let secs = start.elapsed().as_secs_f64();
             let a = &trainer.agent;
             eprintln!(
-                "episode {e}/{}  mean reward (last 100) {:8.1}  wins {}  states {}  {:.0} episodes/s  {:.0} steps/s",
+                "episode {e}/{}  mean reward (last 100) {:8.1}  wins {}  states {}{}  {:.0} episodes/s  {:.0} steps/s",
                 args.episodes,
                 a.recent_mean(100),
                 a.wins,
                 a.learner.table.len(),
+                stage(a).map_or_else(String::new, |s| format!("  {s}")),
                 e as f64 / secs,
                 ticks as f64 / secs,
             );
@@ -326,13 +346,22 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     }
     trainer.agent.save(&out).context("saving the agent")?;
     say!(
-        "trained k={} for {} episodes (total {}), saved to {}",
+        "trained k={} for {} episodes (total {}{}), saved to {}",
         trainer.agent.space.label(),
         args.episodes,
         trainer.agent.episodes(),
+        stage(&trainer.agent).map_or_else(String::new, |s| format!(", iterative, {s}")),
         out.display()
     )?;
     Ok(())
+}
+
+/// Under the iterative schedule, `dims 2/4`: the components it learns in now, of k.
+fn stage(agent: &Agent) -> Option<String> {
+    agent
+        .stages
+        .as_ref()
+        .map(|_| format!("dims {}/{}", agent.dims(), agent.space.dims()))
 }
 
 fn new_agent(args: &TrainArgs) -> Result<Agent> {
@@ -351,12 +380,10 @@ fn new_agent(args: &TrainArgs) -> Result<Agent> {
             choice.build(&pca, &demos, disc)
         }
     };
-    Ok(Agent::new(
-        space,
-        args.params()?,
-        args.episode(),
-        args.seed(),
-    ))
+    Ok(
+        Agent::new(space, args.params()?, args.episode(), args.seed())
+            .with_schedule(args.schedule.unwrap_or_default()),
+    )
 }
 
 #[derive(Args, Debug)]

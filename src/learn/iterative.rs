@@ -14,6 +14,22 @@ pub enum Schedule {
     Iterative,
 }
 
+impl Schedule {
+    pub const ALL: [Schedule; 2] = [Schedule::Fixed, Schedule::Iterative];
+
+    /// The name in configurations and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Schedule::Fixed => "fixed",
+            Schedule::Iterative => "iterative",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Schedule> {
+        Schedule::ALL.into_iter().find(|m| m.name() == s)
+    }
+}
+
 use super::qtable::{QTable, QTableData};
 
 /// The switch rule of agent-facts §2 (Curran's `is_converged`, called once an episode):
@@ -156,6 +172,18 @@ mod tests {
             rule.end_episode(7)
         });
         assert_eq!(at, Some(355));
+    }
+
+    #[test]
+    fn schedule_names_are_those_of_the_configuration() {
+        for s in Schedule::ALL {
+            assert_eq!(
+                serde_json::to_string(&s).unwrap(),
+                format!("\"{}\"", s.name())
+            );
+            assert_eq!(Schedule::parse(s.name()), Some(s));
+        }
+        assert_eq!(Schedule::parse("n+1"), None);
     }
 
     #[test]

@@ -1,5 +1,6 @@
-//! The Train screen: choose state spaces (any of k = 1…9 and the full state), trials,
-//! episodes and seed; train them all (the app's [`Training`] session, which goes on
+//! The Train screen: choose state spaces (any of k = 1…9 and the full state), the
+//! schedule (all k components from the start, or n → n+1), trials, episodes and seed;
+//! train them all (the app's [`Training`] session, which goes on
 //! behind the other screens) and follow each agent and each space's mean learning
 //! curve; pause, resume or stop.
 
@@ -14,19 +15,22 @@ use crate::app::context::Context;
 use crate::app::training::{SPACES, Saving, Training};
 use crate::app::widgets::key_hints::Hint;
 use crate::experiment::{ExperimentConfig, Space};
+use crate::learn::iterative::Schedule;
 
 /// The rows of the set-up form.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub(super) enum Field {
     Spaces,
+    Schedule,
     Trials,
     Episodes,
     Seed,
     Start,
 }
 
-const FIELDS: [Field; 5] = [
+pub(super) const FIELDS: [Field; 6] = [
     Field::Spaces,
+    Field::Schedule,
     Field::Trials,
     Field::Episodes,
     Field::Seed,
@@ -61,6 +65,7 @@ pub const DONE_HINTS: &[Hint] = &[
 pub const KEYS: &[Hint] = &[
     ("↑ ↓ / Tab", "move between fields (set-up)"),
     ("← →", "change the value; on spaces, move"),
+    ("← → on schedule", "fixed, or iterative n → n+1 up to k"),
     ("Space", "add / remove the space under the cursor"),
     ("1-9 F", "add / remove k = 1…9, the full state"),
     ("0-9 Backspace", "type trials, episodes, seed"),
@@ -159,6 +164,13 @@ impl TrainScreen {
             Field::Trials => e.trials = step(e.trials, 1),
             Field::Episodes => e.episodes = step(e.episodes, 100),
             Field::Seed => e.seed = e.seed.saturating_add_signed(by),
+            // Two choices: either way goes to the other.
+            Field::Schedule => {
+                config.learner.schedule = match config.learner.schedule {
+                    Schedule::Fixed => Schedule::Iterative,
+                    Schedule::Iterative => Schedule::Fixed,
+                }
+            }
             Field::Start => {}
         }
     }
@@ -179,7 +191,7 @@ impl TrainScreen {
                     append(e.episodes.into(), MAX_COUNT.into()).map_or(e.episodes, |v| v as u32)
             }
             Field::Seed => e.seed = append(e.seed, i64::MAX as u64).unwrap_or(e.seed),
-            Field::Spaces | Field::Start => {}
+            Field::Spaces | Field::Schedule | Field::Start => {}
         }
     }
 
@@ -189,7 +201,7 @@ impl TrainScreen {
             Field::Trials => e.trials /= 10,
             Field::Episodes => e.episodes /= 10,
             Field::Seed => e.seed /= 10,
-            Field::Spaces | Field::Start => {}
+            Field::Spaces | Field::Schedule | Field::Start => {}
         }
     }
 }

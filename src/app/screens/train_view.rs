@@ -8,18 +8,26 @@ use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Padding, Paragraph, Sparkline, Widget, Wrap};
 
-use super::train::{Field, TrainScreen};
+use super::train::{FIELDS, Field, TrainScreen};
 use crate::app::theme::THEME;
 use crate::app::train_stats::AgentStats;
 use crate::app::training::{Run, SPACES, Saving, Training};
-use crate::app::widgets::learning_chart::{LearningChart, space_color, space_name};
-use crate::experiment::ExperimentConfig;
+use crate::app::widgets::learning_chart::{
+    LearningChart, SWITCH_SYMBOL, SpaceCurve, space_color, space_name,
+};
+use crate::experiment::{ExperimentConfig, Space};
 use crate::learn::discretize::Discretization;
+use crate::learn::iterative::Schedule;
 
-/// Columns of an agent's sparkline.
+/// Most columns of an agent's sparkline, and fewest, in a narrow terminal.
 const SPARK: u16 = 24;
+const MIN_SPARK: u16 = 8;
 /// Columns of a progress bar in an agent's row.
 const BAR: u16 = 10;
+/// Columns of an agent's row besides the sparkline: name, gap, progress bar, the
+/// numbers, and under the iterative schedule its components.
+const ROW_REST: u16 = 9 + 1 + BAR + 46;
+const DIMS: u16 = 7;
 
 impl TrainScreen {
     /// The set-up form, or the session under way.
@@ -34,6 +42,7 @@ impl TrainScreen {
 fn field_name(f: Field) -> &'static str {
     match f {
         Field::Spaces => "state spaces",
+        Field::Schedule => "schedule",
         Field::Trials => "trials",
         Field::Episodes => "episodes",
         Field::Seed => "seed",
@@ -50,18 +59,23 @@ impl TrainScreen {
         block.render(area, buf);
         let e = &training.config.experiment;
         let mut lines = vec![Line::default()];
-        for f in [
-            Field::Spaces,
-            Field::Trials,
-            Field::Episodes,
-            Field::Seed,
-            Field::Start,
-        ] {
+        for f in FIELDS {
             let focused = f == self.focus;
             let value_style = if focused { THEME.selected } else { THEME.text };
             let mut spans = vec![Span::styled(format!("{:>14}   ", field_name(f)), THEME.dim)];
             match f {
                 Field::Spaces => spans.extend(self.space_toggles(&training.config, focused)),
+                Field::Schedule => {
+                    let schedule = training.config.learner.schedule;
+                    spans.push(Span::styled(
+                        format!(" {} ", schedule_name(schedule)),
+                        value_style,
+                    ));
+                    spans.push(Span::styled(
+                        format!("  {}", schedule_means(schedule)),
+                        THEME.dim,
+                    ));
+                }
                 Field::Trials => spans.push(Span::styled(format!(" {} ", e.trials), value_style)),
                 Field::Episodes => {
                     spans.push(Span::styled(format!(" {} ", e.episodes), value_style))
@@ -123,6 +137,21 @@ impl TrainScreen {
                 Span::styled(text, style)
             })
             .collect()
+    }
+}
+
+/// `fixed` or `iterative n → n+1`.
+fn schedule_name(schedule: Schedule) -> &'static str {
+    match schedule {
+        Schedule::Fixed => "fixed",
+        Schedule::Iterative => "iterative n → n+1",
+    }
+}
+
+fn schedule_means(schedule: Schedule) -> &'static str {
+    match schedule {
+        Schedule::Fixed => "all k components from the first episode",
+        Schedule::Iterative => "1 component first, one more at each switch",
     }
 }
 
@@ -208,12 +237,20 @@ fn state_of(run: &Run) -> (&'static str, Style) {
 
 fn render_run(run: &Run, area: Rect, buf: &mut Buffer) {
     let (state, state_style) = state_of(run);
+    // Cut short, rather than clipped, where the state would cover it: a clipped seed
+    // would read as another seed.
+    let room = (area.width as usize).saturating_sub(state.chars().count() + 14);
+    let mut about = Training::describe(&run.config);
+    if about.chars().count() > room {
+        about = about
+            .chars()
+            .take(room.saturating_sub(1))
+            .collect::<String>()
+            + "…";
+    }
     let block = Block::bordered()
         .border_style(THEME.border)
-        .title(Span::styled(
-            format!(" Train: {} ", Training::describe(&run.config)),
-            THEME.title,
-        ))
+        .title(Span::styled(format!(" Train: {about} "), THEME.title))
         .title_top(Line::styled(format!(" {state} "), state_style).right_aligned());
     let inner = block.inner(area);
     block.render(area, buf);
@@ -250,8 +287,7 @@ fn render_run(run: &Run, area: Rect, buf: &mut Buffer) {
     } else {
         done as f64 / total as f64
     };
-    Line::from(vec![
-        Span::styled(format!(" {} ", bar(fraction, 24)), THEME.title),
+    let mut spans = vec![
         Span::styled(format!("{:>3.0}%  ", 100.0 * fraction), THEME.text),
         Span::styled(format!("{done}/{total} episodes"), THEME.text),
         Span::styled(format!(" · {rate:.0}/s · ETA {eta}"), THEME.dim),
@@ -264,20 +300,36 @@ fn render_run(run: &Run, area: Rect, buf: &mut Buffer) {
             ),
             THEME.dim,
         ),
-    ])
-    .render(progress, buf);
+    ];
+    // The bar takes what the numbers leave, so that they fit a narrow terminal.
+    let numbers: usize = spans.iter().map(Span::width).sum();
+    let width = (inner.width as usize)
+        .saturating_sub(numbers + 2)
+        .clamp(8, 24);
+    spans.insert(
+        0,
+        Span::styled(format!(" {} ", bar(fraction, width as u16)), THEME.title),
+    );
+    Line::from(spans).render(progress, buf);
+    let iterative = run.config.learner.schedule == Schedule::Iterative;
+    let columns = Columns::fit(inner.width, iterative);
     Line::styled(
         format!(
-            " {:<8}{:<w$} {:<b$} {:>13} {:>6} {:>9} {:>6} {:>7}",
+            " {:<8}{:<w$} {:<b$} {:>13} {:>6} {:>9} {:>6} {:>7}{}",
             "agent",
-            "recent rewards",
+            if columns.spark >= 14 {
+                "recent rewards"
+            } else {
+                "rewards"
+            },
             "progress",
             "episodes",
             "ep/s",
             "mean 100",
             "wins",
             "states",
-            w = SPARK as usize,
+            if iterative { "   dims" } else { "" },
+            w = columns.spark as usize,
             b = BAR as usize
         ),
         THEME.dim,
@@ -295,22 +347,33 @@ fn render_run(run: &Run, area: Rect, buf: &mut Buffer) {
             height: 1,
             ..rows
         };
-        agent_row(a, run, seconds, row, buf);
+        agent_row(a, run, &columns, seconds, row, buf);
     }
     let window = run.stats.window;
-    let chart_block = Block::bordered()
-        .border_style(THEME.border)
-        .title(Span::styled(
-            format!(" mean reward per {window} episodes, ± 1 s.e. over trials "),
+    let mut chart_title = vec![Span::styled(
+        format!(" mean reward per {window} episodes, ± 1 s.e. over trials "),
+        THEME.title,
+    )];
+    if iterative {
+        chart_title.push(Span::styled(
+            format!("· {SWITCH_SYMBOL} one component more "),
             THEME.title,
         ));
+    }
+    let chart_block = Block::bordered()
+        .border_style(THEME.border)
+        .title(Line::from(chart_title));
     let chart_inner = chart_block.inner(chart);
     chart_block.render(chart, buf);
-    let curves: Vec<_> = run
+    let curves: Vec<SpaceCurve> = run
         .stats
         .spaces()
         .into_iter()
-        .map(|s| (s, run.stats.curve(s)))
+        .map(|space| SpaceCurve {
+            space,
+            points: run.stats.curve(space),
+            switches: run.stats.switches(space),
+        })
         .collect();
     LearningChart {
         curves: &curves,
@@ -322,10 +385,35 @@ fn render_run(run: &Run, area: Rect, buf: &mut Buffer) {
     }
 }
 
-fn agent_row(a: &AgentStats, run: &Run, seconds: f64, area: Rect, buf: &mut Buffer) {
+/// The widths of an agent row's parts that depend on the terminal and the session.
+struct Columns {
+    spark: u16,
+    /// Whether the row ends with the agent's components.
+    dims: bool,
+}
+
+impl Columns {
+    /// The sparkline takes what the numbers leave of `width`, up to [`SPARK`].
+    fn fit(width: u16, iterative: bool) -> Columns {
+        let rest = ROW_REST + if iterative { DIMS } else { 0 };
+        Columns {
+            spark: width.saturating_sub(rest).clamp(MIN_SPARK, SPARK),
+            dims: iterative,
+        }
+    }
+}
+
+fn agent_row(
+    a: &AgentStats,
+    run: &Run,
+    columns: &Columns,
+    seconds: f64,
+    area: Rect,
+    buf: &mut Buffer,
+) {
     let [name, spark, rest] = area.layout(&Layout::horizontal([
         Constraint::Length(9),
-        Constraint::Length(SPARK + 1),
+        Constraint::Length(columns.spark + 1),
         Constraint::Fill(1),
     ]));
     let color = space_color(a.job.space);
@@ -344,7 +432,7 @@ fn agent_row(a: &AgentStats, run: &Run, seconds: f64, area: Rect, buf: &mut Buff
         );
         return;
     }
-    let recent = a.recent(SPARK as usize);
+    let recent = a.recent(columns.spark as usize);
     let (lo, hi) = recent
         .iter()
         .fold((f32::INFINITY, f32::NEG_INFINITY), |(l, h), &r| {
@@ -367,7 +455,7 @@ fn agent_row(a: &AgentStats, run: &Run, seconds: f64, area: Rect, buf: &mut Buff
         .style(Style::new().fg(color))
         .render(
             Rect {
-                width: SPARK,
+                width: columns.spark,
                 ..spark
             },
             buf,
@@ -379,7 +467,7 @@ fn agent_row(a: &AgentStats, run: &Run, seconds: f64, area: Rect, buf: &mut Buff
         0.0
     };
     let fraction = episodes as f64 / f64::from(run.stats.episodes.max(1));
-    Line::from(vec![
+    let mut spans = vec![
         Span::styled(bar(fraction, BAR), Style::new().fg(color)),
         Span::styled(
             format!(
@@ -391,8 +479,19 @@ fn agent_row(a: &AgentStats, run: &Run, seconds: f64, area: Rect, buf: &mut Buff
             ),
             THEME.text,
         ),
-    ])
-    .render(rest, buf);
+    ];
+    if columns.dims {
+        // Components now, of k; the full state has no stages.
+        let dims = match a.job.space {
+            Space::Pca(k) if a.dims > 0 => format!("{}/{k}", a.dims),
+            _ => "–".to_string(),
+        };
+        spans.push(Span::styled(
+            format!(" {dims:>w$}", w = DIMS as usize - 1),
+            Style::new().fg(color),
+        ));
+    }
+    Line::from(spans).render(rest, buf);
 }
 
 /// Where the agents went: the folder, then the file names.
