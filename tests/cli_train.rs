@@ -212,7 +212,7 @@ fn an_iterative_agent_moves_up_a_component_and_a_resume_keeps_its_schedule() {
 }
 
 #[test]
-fn a_schedule_that_is_not_one_is_refused_with_the_choices() {
+fn a_schedule_that_is_not_one_or_has_no_components_to_add_is_refused() {
     let dir = tempfile::tempdir().unwrap();
     let out = run(
         dir.path(),
@@ -221,4 +221,23 @@ fn a_schedule_that_is_not_one_is_refused_with_the_choices() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success());
     assert!(stderr.contains("use fixed or iterative"), "{stderr}");
+    // The full state has no components to bring in, new or resumed.
+    let out = run(
+        dir.path(),
+        &["train", "--headless", "--full", "--schedule", "iterative"],
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("use it with --k"), "{stderr}");
+    train(dir.path(), &["--full"], "1", None, "full.agent");
+    let resume = ["--resume", "full.agent", "--schedule", "iterative"];
+    let out = run(
+        dir.path(),
+        &[&["train", "--headless"][..], &resume].concat(),
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("--schedule iterative (the agent's: fixed)"),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("saves").exists(), "nothing was trained");
 }

@@ -211,17 +211,17 @@ impl TrainArgs {
                 given(self.tilings),
                 tilings.to_string(),
             );
-            let saved = match agent.stages {
-                Some(_) => Schedule::Iterative,
-                None => Schedule::Fixed,
-            };
-            differs(
-                self.schedule.is_some(),
-                "schedule",
-                self.schedule.unwrap_or_default().name().into(),
-                saved.name().into(),
-            );
         }
+        let saved = match agent.stages {
+            Some(_) => Schedule::Iterative,
+            None => Schedule::Fixed,
+        };
+        differs(
+            self.schedule.is_some(),
+            "schedule",
+            self.schedule.unwrap_or_default().name().into(),
+            saved.name().into(),
+        );
         // The basis is fitted once, when the agent is made.
         differs(
             self.scaling.is_some() || !self.demos.is_empty(),
@@ -301,6 +301,15 @@ fn resumed(path: &std::path::Path, args: &TrainArgs) -> Result<Agent> {
 }
 
 pub fn run(args: &TrainArgs) -> Result<()> {
+    if args.resume.is_none()
+        && matches!(args.choice(), SpaceChoice::Full)
+        && args.schedule == Some(Schedule::Iterative)
+    {
+        bail!(
+            "--schedule iterative brings a PCA space's components in one at a time; \
+             the full state has none: use it with --k"
+        );
+    }
     if !args.headless {
         return app::run(&AppOptions {
             input: args.input,
