@@ -147,9 +147,14 @@ pub fn claim_1(paired: &Paired, rise: &dyn Fn(Space) -> Option<u32>) -> Verdict 
         parts.push(format!("k{k} last {}, 90% in {time}", interval(&c.last)));
     }
     let full = full_rise.map_or("never".into(), |t| t.to_string());
+    let detail = if parts.is_empty() {
+        "no k in 1–3".into()
+    } else {
+        format!("{}; full 90% in {full}", parts.join("; "))
+    };
     Verdict {
         holds: Holds::of(&tests),
-        detail: format!("{}; full 90% in {full}", parts.join("; ")),
+        detail,
         rows,
     }
 }
@@ -231,18 +236,18 @@ pub fn claim_3(paired: &Paired, full_level: f64) -> Verdict {
             like.push(k.to_string());
         }
     }
-    let tested = tests.len();
+    let detail = match (tests.len(), like.is_empty()) {
+        (0, _) => "no k in 6–9".into(),
+        (n, true) => format!("0 of {n} within ±{margin:.0}"),
+        (n, false) => format!(
+            "{} of {n} within ±{margin:.0} (k {})",
+            like.len(),
+            like.join(", ")
+        ),
+    };
     Verdict {
         holds: Holds::of(&tests),
-        detail: format!(
-            "{} of {tested} within ±{margin:.0}{}",
-            like.len(),
-            if like.is_empty() {
-                String::new()
-            } else {
-                format!(" (k {})", like.join(", "))
-            }
-        ),
+        detail,
         rows,
     }
 }
