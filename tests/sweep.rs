@@ -95,6 +95,26 @@ fn a_sweep_runs_each_variant_into_its_folder_resumes_and_is_judged() {
     assert!(csv.contains("\ngrid,1,"), "{csv}");
     let md = std::fs::read_to_string(out.join("claims.md")).unwrap();
     assert!(table.starts_with(&md), "claims.md is the table printed");
+    assert!(out.join("figures/grid.svg").exists());
+
+    // One figure of lines from both variants, named by variant and space.
+    let svg = dir.path().join("lines.svg");
+    let figure = |lines: &[&str]| {
+        let mut args = vec!["sweep", "figure", out.to_str().unwrap()];
+        for l in lines {
+            args.extend(["--line", l]);
+        }
+        args.extend(["--out", svg.to_str().unwrap()]);
+        mario_pca(&args)
+    };
+    ok(figure(&["tiles:2", "grid:2", "tiles:full"]));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    for label in ["tiles, k = 2", "grid, k = 2", "tiles, full state"] {
+        assert!(text.contains(label), "{label}");
+    }
+    let bad = figure(&["grid:full"]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("no finished trial of full in `grid`"));
 }
 
 #[test]

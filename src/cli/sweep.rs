@@ -8,8 +8,10 @@ use clap::{Args, Subcommand};
 
 use super::experiment::{Workers, run_in};
 use crate::experiment::claims::{self, Verdict};
-use crate::experiment::outputs::curves_so_far;
+use crate::experiment::outputs::{curves_so_far, summaries_so_far};
 use crate::experiment::paired::{self, SPAN};
+use crate::experiment::svg::curves::{Line, lines_svg};
+use crate::experiment::svg::nth_colour;
 use crate::experiment::sweep::{SWEEP_FILE, Sweep, Variant};
 use crate::experiment::{self, Space, trial};
 use crate::files::write_atomic;
@@ -29,6 +31,19 @@ pub enum SweepCommand {
         dirs: Vec<PathBuf>,
         /// The merged sweep folder.
         #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
+    /// Draw chosen curves of several variants in one figure (SVG), over their finished
+    /// trials, e.g. `--line authors:4 --line grid-10:4 --line authors:full`.
+    Figure {
+        /// A sweep folder.
+        #[arg(value_name = "DIR")]
+        dir: PathBuf,
+        /// A variant and one of its spaces, `NAME:K` (K is 1–9 or full); in legend order.
+        #[arg(long = "line", required = true, value_name = "NAME:K")]
+        lines: Vec<String>,
+        /// The SVG file to write.
+        #[arg(long, value_name = "FILE")]
         out: PathBuf,
     },
     /// Judge the paper's four claims on every variant of a sweep folder (finished trials
@@ -66,7 +81,63 @@ pub fn run(cmd: &SweepCommand) -> Result<()> {
         SweepCommand::Run(args) => run_sweep(args),
         SweepCommand::Merge { dirs, out } => merge(dirs, out),
         SweepCommand::Table { dir } => table(dir),
+        SweepCommand::Figure { dir, lines, out } => figure(dir, lines, out),
     }
+}
+
+/// The sweep of a sweep folder, or an error saying it is not one.
+fn folder_sweep(dir: &Path) -> Result<Sweep> {
+    if !dir.join(SWEEP_FILE).exists() {
+        bail!(
+            "{}: not a sweep folder (it has no {SWEEP_FILE}; `mario-pca sweep run FILE --out \
+             DIR` makes one)",
+            dir.display()
+        );
+    }
+    Sweep::load(&dir.join(SWEEP_FILE))
+}
+
+fn figure(dir: &Path, specs: &[String], out: &Path) -> Result<()> {
+    let sweep = folder_sweep(dir)?;
+    let mut curves = Vec::new();
+    let mut episodes = 0;
+    for spec in specs {
+        let bad = || format!("--line {spec}: expected NAME:K, e.g. authors:4 or authors:full");
+        let (name, k) = spec.split_once(':').with_context(bad)?;
+        let space: Space = k
+            .parse()
+            .map_err(|e: String| anyhow::anyhow!("{}: {e}", bad()))?;
+        let Some(v) = sweep.variants.iter().find(|v| v.name == name) else {
+            bail!("--line {spec}: the sweep has no variant `{name}`");
+        };
+        let summary = summaries_so_far(&dir.join(name), &v.config)?
+            .into_iter()
+            .find(|s| s.space == space)
+            .with_context(|| format!("--line {spec}: no finished trial of {space} in `{name}`"))?;
+        episodes = episodes.max(v.config.experiment.episodes);
+        let label = match space {
+            Space::Full => format!("{name}, full state"),
+            Space::Pca(k) => format!("{name}, k = {k}"),
+        };
+        curves.push((label, summary));
+    }
+    let mut pca_lines = 0;
+    let lines: Vec<Line> = curves
+        .iter()
+        .map(|(label, summary)| Line {
+            label: label.clone(),
+            colour: if summary.space == Space::Full {
+                "#222222"
+            } else {
+                pca_lines += 1;
+                nth_colour(pca_lines - 1)
+            },
+            summary,
+        })
+        .collect();
+    write_atomic(out, lines_svg(&lines, episodes).as_bytes())?;
+    say!("wrote {}", out.display())?;
+    Ok(())
 }
 
 fn run_sweep(args: &SweepRunArgs) -> Result<()> {
@@ -182,14 +253,7 @@ fn judge(sweep: &Sweep, dir: &Path, i: usize) -> Judged {
 }
 
 fn table(dir: &Path) -> Result<()> {
-    if !dir.join(SWEEP_FILE).exists() {
-        bail!(
-            "{}: not a sweep folder (it has no {SWEEP_FILE}; `mario-pca sweep run FILE --out \
-             DIR` makes one)",
-            dir.display()
-        );
-    }
-    let sweep = Sweep::load(&dir.join(SWEEP_FILE))?;
+    let sweep = folder_sweep(dir)?;
     let mut md = String::from(
         "| variant | trials | 1. below 4: fast, to poor | 2. from 4: better, faster | \
          3. above 5: like full | 4. loadings |\n| --- | ---: | --- | --- | --- | --- |\n",

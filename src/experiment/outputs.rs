@@ -12,7 +12,7 @@ use crate::experiment::checkpoint::{TrialKey, read_trial, trial_path};
 use crate::experiment::config::hex;
 use crate::experiment::jobs::jobs;
 use crate::experiment::sittings::Sitting;
-use crate::experiment::summary::{summarize, summary_csv, trial_windows};
+use crate::experiment::summary::{SpaceSummary, summarize, summary_csv, trial_windows};
 use crate::experiment::svg::curves::curves_svg;
 use crate::experiment::{ExperimentConfig, Job};
 use crate::files::{AtomicFile, write_atomic};
@@ -72,6 +72,13 @@ pub fn write_outputs(
 /// The learning curves (as `curves.svg` draws them) of the trials finished so far in
 /// `dir`, for a run under way: each space over the trials it has; `None` if it has none.
 pub fn curves_so_far(dir: &Path, config: &ExperimentConfig) -> Result<Option<String>> {
+    let summaries = summaries_so_far(dir, config)?;
+    let episodes = config.experiment.episodes;
+    Ok((!summaries.is_empty()).then(|| curves_svg(&summaries, episodes)))
+}
+
+/// The curves of [`curves_so_far`], as numbers: the spaces with a finished trial.
+pub fn summaries_so_far(dir: &Path, config: &ExperimentConfig) -> Result<Vec<SpaceSummary>> {
     let key = TrialKey::of(config);
     let e = &config.experiment;
     let all = jobs(config);
@@ -88,7 +95,7 @@ pub fn curves_so_far(dir: &Path, config: &ExperimentConfig) -> Result<Option<Str
             summaries.push(summarize(space, &windows, e.window, e.episodes));
         }
     }
-    Ok((!summaries.is_empty()).then(|| curves_svg(&summaries, e.episodes)))
+    Ok(summaries)
 }
 
 /// `run.json`: what made the folder's outputs, and how long it took. The one output that

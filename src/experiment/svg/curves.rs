@@ -17,11 +17,32 @@ const BOTTOM: f64 = HEIGHT - 60.0;
 /// Index of the reward in `summary::METRICS`.
 const REWARD: usize = 0;
 
+/// One line of a curves figure: a space's curve, how it is named and drawn.
+pub struct Line<'a> {
+    pub label: String,
+    pub colour: &'static str,
+    pub summary: &'a SpaceSummary,
+}
+
 /// The figure for the curves of `spaces`, trials of `episodes` episodes each.
 pub fn curves_svg(spaces: &[SpaceSummary], episodes: u32) -> String {
-    let trials = spaces
+    let lines: Vec<Line> = spaces
         .iter()
-        .flat_map(|s| s.windows.first())
+        .map(|s| Line {
+            label: name(s.space),
+            colour: colour(s.space),
+            summary: s,
+        })
+        .collect();
+    lines_svg(&lines, episodes)
+}
+
+/// The figure for any curves, e.g. one space from each of several runs; a full state's
+/// line is drawn wider, as the reference.
+pub fn lines_svg(lines: &[Line], episodes: u32) -> String {
+    let trials = lines
+        .iter()
+        .flat_map(|l| l.summary.windows.first())
         .map(|w| w.trials)
         .max()
         .unwrap_or(0);
@@ -36,7 +57,7 @@ pub fn curves_svg(spaces: &[SpaceSummary], episodes: u32) -> String {
             .filter(|(_, m, e)| m.is_finite() && e.is_finite())
             .collect()
     };
-    let all: Vec<(f64, f64, f64)> = spaces.iter().flat_map(points).collect();
+    let all: Vec<(f64, f64, f64)> = lines.iter().flat_map(|l| points(l.summary)).collect();
     let lo = all
         .iter()
         .map(|(_, m, e)| m - e)
@@ -101,9 +122,8 @@ pub fn curves_svg(spaces: &[SpaceSummary], episodes: u32) -> String {
         (TOP + BOTTOM) / 2.0
     );
     // One group per space: its error bars as one path, its line as one polyline.
-    for s in spaces {
-        let c = colour(s.space);
-        let pts = points(s);
+    for l in lines {
+        let (c, pts) = (l.colour, points(l.summary));
         let mut bars = String::new();
         let mut line = String::new();
         for &(x, m, e) in &pts {
@@ -116,19 +136,23 @@ pub fn curves_svg(spaces: &[SpaceSummary], episodes: u32) -> String {
             );
             let _ = write!(line, "{px:.1},{:.1} ", sy(m));
         }
-        let width = if s.space == Space::Full { 2.5 } else { 1.8 };
+        let width = if l.summary.space == Space::Full {
+            2.5
+        } else {
+            1.8
+        };
         let _ = writeln!(
             out,
             r#"<g><title>{}</title>
 <path d="{bars}" fill="none" stroke="{c}" stroke-opacity="0.55"/>
 <polyline points="{}" fill="none" stroke="{c}" stroke-width="{width}"/>
 </g>"#,
-            escape(&name(s.space)),
+            escape(&l.label),
             line.trim_end()
         );
     }
-    // The legend, in the spaces' order.
-    for (i, s) in spaces.iter().enumerate() {
+    // The legend, in the lines' order.
+    for (i, l) in lines.iter().enumerate() {
         let y = TOP + 10.0 + 22.0 * i as f64;
         let _ = writeln!(
             out,
@@ -136,10 +160,10 @@ pub fn curves_svg(spaces: &[SpaceSummary], episodes: u32) -> String {
 <text x="{:.1}" y="{:.1}">{}</text>"#,
             RIGHT + 20.0,
             RIGHT + 45.0,
-            colour(s.space),
+            l.colour,
             RIGHT + 52.0,
             y + 4.0,
-            escape(&name(s.space))
+            escape(&l.label)
         );
     }
     out.push_str("</svg>\n");

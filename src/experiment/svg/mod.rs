@@ -13,6 +13,11 @@ const PALETTE: [&str; 9] = [
     "#9c755f",
 ];
 
+/// The colour of the `i`-th line of a figure of chosen lines.
+pub fn nth_colour(i: usize) -> &'static str {
+    PALETTE[i % PALETTE.len()]
+}
+
 /// A space's colour, the same in every figure whatever the list of spaces.
 fn colour(space: Space) -> &'static str {
     match space {
