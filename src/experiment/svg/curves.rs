@@ -40,12 +40,21 @@ pub fn curves_svg(spaces: &[SpaceSummary], episodes: u32) -> String {
 /// The figure for any curves, e.g. one space from each of several runs; a full state's
 /// line is drawn wider, as the reference.
 pub fn lines_svg(lines: &[Line], episodes: u32) -> String {
-    let trials = lines
+    // Lines of a run under way may have different numbers of trials.
+    let counts: Vec<usize> = lines
         .iter()
         .flat_map(|l| l.summary.windows.first())
         .map(|w| w.trials)
-        .max()
-        .unwrap_or(0);
+        .collect();
+    let (fewest, most) = (
+        counts.iter().copied().min().unwrap_or(0),
+        counts.iter().copied().max().unwrap_or(0),
+    );
+    let trials = if fewest == most {
+        most.to_string()
+    } else {
+        format!("{fewest}–{most}")
+    };
     // Each window is drawn at its middle, in episodes played.
     let points = |s: &SpaceSummary| -> Vec<(f64, f64, f64)> {
         s.windows
