@@ -200,16 +200,28 @@ impl QLambda {
         q
     }
 
+    /// Q(s, a) alone: the same sum as `values(s)[a]`, in the same order, without the
+    /// other eleven (with 32 tilings, 32 additions instead of 384).
+    #[inline]
+    fn value(&self, s: &Tiles, a: usize) -> f64 {
+        let rows = s.rows();
+        let mut v = self.table.row(rows[0])[a];
+        for &r in &rows[1..] {
+            v += self.table.row(r)[a];
+        }
+        v
+    }
+
     /// Learn from taking `a` in `s` for reward `r`. `next` is the next state and the
     /// action chosen there, or `None` when the episode ended (nothing to bootstrap from).
     pub fn update(&mut self, s: &Tiles, a: usize, r: f64, next: Option<Choice>) {
-        self.update_from(s, self.values(s)[a], a, r, next);
+        self.update_from(s, self.value(s, a), a, r, next);
     }
 
     /// [`QLambda::update`] where part of Q(s, a) lies outside this table: `frozen` is
     /// what other (frozen) tables add to it, as `next.best` includes theirs.
     pub fn update_with(&mut self, s: &Tiles, frozen: f64, a: usize, r: f64, next: Option<Choice>) {
-        self.update_from(s, frozen + self.values(s)[a], a, r, next);
+        self.update_from(s, frozen + self.value(s, a), a, r, next);
     }
 
     fn update_from(&mut self, s: &Tiles, q_sa: f64, a: usize, r: f64, next: Option<Choice>) {
