@@ -109,7 +109,7 @@ fn a_sweep_runs_each_variant_into_its_folder_resumes_and_is_judged() {
     };
     ok(figure(&["tiles:2", "grid:2", "tiles:full"]));
     let text = std::fs::read_to_string(&svg).unwrap();
-    for label in ["tiles, k = 2", "grid, k = 2", "tiles, full state"] {
+    for label in ["tiles, k = 2", "grid, k = 2", "tiles, full"] {
         assert!(text.contains(label), "{label}");
     }
     let bad = figure(&["grid:full"]);

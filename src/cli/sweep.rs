@@ -116,7 +116,7 @@ fn figure(dir: &Path, specs: &[String], out: &Path) -> Result<()> {
             .with_context(|| format!("--line {spec}: no finished trial of {space} in `{name}`"))?;
         episodes = episodes.max(v.config.experiment.episodes);
         let label = match space {
-            Space::Full => format!("{name}, full state"),
+            Space::Full => format!("{name}, full"),
             Space::Pca(k) => format!("{name}, k = {k}"),
         };
         curves.push((label, summary));
