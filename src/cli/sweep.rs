@@ -10,8 +10,8 @@ use super::experiment::{Workers, run_in};
 use crate::experiment::claims::{self, Verdict};
 use crate::experiment::outputs::{curves_so_far, summaries_so_far};
 use crate::experiment::paired::{self, SPAN};
+use crate::experiment::svg::chosen_colour;
 use crate::experiment::svg::curves::{Line, lines_svg};
-use crate::experiment::svg::nth_colour;
 use crate::experiment::sweep::{SWEEP_FILE, Sweep, Variant};
 use crate::experiment::{self, Space, trial};
 use crate::files::write_atomic;
@@ -121,18 +121,16 @@ fn figure(dir: &Path, specs: &[String], out: &Path) -> Result<()> {
         };
         curves.push((label, summary));
     }
-    let mut pca_lines = 0;
     let lines: Vec<Line> = curves
         .iter()
-        .map(|(label, summary)| Line {
-            label: label.clone(),
-            colour: if summary.space == Space::Full {
-                "#222222"
-            } else {
-                pca_lines += 1;
-                nth_colour(pca_lines - 1)
-            },
-            summary,
+        .scan(0, |pca_lines, (label, summary)| {
+            let colour = chosen_colour(summary.space, *pca_lines);
+            *pca_lines += usize::from(summary.space != Space::Full);
+            Some(Line {
+                label: label.clone(),
+                colour,
+                summary,
+            })
         })
         .collect();
     write_atomic(out, lines_svg(&lines, episodes).as_bytes())?;

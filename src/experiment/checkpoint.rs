@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 
 use crate::experiment::config::{TrialIdentity, hex};
-use crate::experiment::jobs::trial_seed;
+use crate::experiment::jobs::{jobs, trial_seed};
 use crate::experiment::outputs::{CONFIG, DERIVED};
 use crate::experiment::{EpisodeRecord, ExperimentConfig, Job, Space};
 use crate::files::write_atomic;
@@ -175,6 +175,23 @@ pub fn read_trial(path: &Path, key: TrialKey, job: &Job) -> Result<Vec<EpisodeRe
         );
     }
     Ok(records)
+}
+
+/// Call `each` with every finished trial of `config`'s run in `dir` (so also of a run
+/// under way), in job order, one trial in memory at a time.
+pub fn for_each_finished(
+    dir: &Path,
+    config: &ExperimentConfig,
+    mut each: impl FnMut(&Job, Vec<EpisodeRecord>),
+) -> Result<()> {
+    let key = TrialKey::of(config);
+    for job in jobs(config) {
+        let path = trial_path(dir, &job);
+        if path.exists() {
+            each(&job, read_trial(&path, key, &job)?);
+        }
+    }
+    Ok(())
 }
 
 /// Make `dir` a results folder of `config`, or check that it is one: every trial file in

@@ -215,9 +215,9 @@ pub fn claim_2(paired: &Paired) -> Verdict {
     }
 }
 
-/// Claim 3; `full_level` is the full state's mean over its last [`SPAN`] episodes.
-pub fn claim_3(paired: &Paired, full_level: f64) -> Verdict {
-    let margin = LIKE_FULL * full_level.abs();
+/// Claim 3, its margin from the full state's final level.
+pub fn claim_3(paired: &Paired) -> Verdict {
+    let margin = LIKE_FULL * paired.final_level.abs();
     let within = |i: &Interval| i.low >= -margin && i.high <= margin;
     let (mut rows, mut tests, mut like) = (Vec::new(), Vec::new(), Vec::new());
     for k in 6..=9 {
@@ -327,17 +327,10 @@ pub fn judge(
         };
         s.and_then(|s| rise_time(s, window, SPAN))
     };
-    let span = paired.span as usize;
-    let full_level = full
-        .trials
-        .iter()
-        .map(|(_, r)| r[r.len() - span..].iter().sum::<f64>() / span as f64)
-        .sum::<f64>()
-        / full.trials.len().max(1) as f64;
     [
         claim_1(paired, &rise),
         claim_2(paired),
-        claim_3(paired, full_level),
+        claim_3(paired),
         claim_4(loadings),
     ]
 }

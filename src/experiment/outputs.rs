@@ -8,11 +8,11 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use serde::Serialize;
 
-use crate::experiment::checkpoint::{TrialKey, read_trial, trial_path};
+use crate::experiment::checkpoint::{TrialKey, for_each_finished, read_trial};
 use crate::experiment::config::hex;
 use crate::experiment::jobs::jobs;
 use crate::experiment::sittings::Sitting;
-use crate::experiment::summary::{SpaceSummary, summarize, summary_csv, trial_windows};
+use crate::experiment::summary::{Means, SpaceSummary, summarize, summary_csv, trial_windows};
 use crate::experiment::svg::curves::curves_svg;
 use crate::experiment::{ExperimentConfig, Job};
 use crate::files::{AtomicFile, write_atomic};
@@ -79,23 +79,19 @@ pub fn curves_so_far(dir: &Path, config: &ExperimentConfig) -> Result<Option<Str
 
 /// The curves of [`curves_so_far`], as numbers: the spaces with a finished trial.
 pub fn summaries_so_far(dir: &Path, config: &ExperimentConfig) -> Result<Vec<SpaceSummary>> {
-    let key = TrialKey::of(config);
     let e = &config.experiment;
-    let all = jobs(config);
-    let mut summaries = Vec::new();
-    for &space in &e.spaces {
-        let mut windows = Vec::new();
-        for job in all.iter().filter(|j| j.space == space) {
-            let path = trial_path(dir, job);
-            if path.exists() {
-                windows.push(trial_windows(&read_trial(&path, key, job)?, e.window));
-            }
+    let mut windows: Vec<Vec<Vec<Means>>> = vec![Vec::new(); e.spaces.len()];
+    for_each_finished(dir, config, |job, records| {
+        if let Some(i) = e.spaces.iter().position(|&s| s == job.space) {
+            windows[i].push(trial_windows(&records, e.window));
         }
-        if !windows.is_empty() {
-            summaries.push(summarize(space, &windows, e.window, e.episodes));
-        }
-    }
-    Ok(summaries)
+    })?;
+    Ok(e.spaces
+        .iter()
+        .zip(&windows)
+        .filter(|(_, w)| !w.is_empty())
+        .map(|(&space, w)| summarize(space, w, e.window, e.episodes))
+        .collect())
 }
 
 /// `run.json`: what made the folder's outputs, and how long it took. The one output that

@@ -20,8 +20,7 @@ use anyhow::{Context, Result, bail};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::experiment::checkpoint::{TrialKey, read_trial, trial_path};
-use crate::experiment::jobs::jobs;
+use crate::experiment::checkpoint::for_each_finished;
 use crate::experiment::outputs::EPISODES;
 use crate::experiment::{ExperimentConfig, Space};
 use crate::files::write_atomic;
@@ -64,6 +63,8 @@ pub struct Paired {
     /// shorter run).
     pub episodes: u32,
     pub span: u32,
+    /// The baseline's final level: its mean over the last `span` episodes, over trials.
+    pub final_level: f64,
     /// 90 % of the baseline's final level; none when that level is not positive, where
     /// "90 % of it" would lie above it.
     pub target: Option<f64>,
@@ -81,27 +82,21 @@ pub struct SpaceRewards {
 /// The finished trials of `config`'s run in `dir`, read from its trial files (so also
 /// of a run still under way), per space in the configuration's order.
 pub fn read_trials(dir: &Path, config: &ExperimentConfig) -> Result<Vec<SpaceRewards>> {
-    let key = TrialKey::of(config);
-    let mut spaces: Vec<SpaceRewards> = Vec::new();
-    for job in jobs(config) {
-        if spaces.last().is_none_or(|s| s.k != job.space) {
-            spaces.push(SpaceRewards {
-                k: job.space,
-                trials: Vec::new(),
-            });
-        }
-        let path = trial_path(dir, &job);
-        if !path.exists() {
-            continue;
-        }
-        let records = read_trial(&path, key, &job)?;
+    let mut spaces: Vec<SpaceRewards> = config
+        .experiment
+        .spaces
+        .iter()
+        .map(|&k| SpaceRewards {
+            k,
+            trials: Vec::new(),
+        })
+        .collect();
+    for_each_finished(dir, config, |job, records| {
         let rewards = records.iter().map(|r| r.outcome.reward).collect();
-        spaces
-            .last_mut()
-            .expect("pushed")
-            .trials
-            .push((job.trial, rewards));
-    }
+        if let Some(s) = spaces.iter_mut().find(|s| s.k == job.space) {
+            s.trials.push((job.trial, rewards));
+        }
+    })?;
     Ok(spaces)
 }
 
@@ -263,6 +258,7 @@ pub fn compare_with(
         against,
         episodes: episodes as u32,
         span: span as u32,
+        final_level,
         target,
         rows,
     })

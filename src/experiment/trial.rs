@@ -1,6 +1,7 @@
 //! Where the learner plugs into the experiment: the trial function the CLI runs, and the
 //! PCA basis it draws as `loadings.svg`.
 
+use std::borrow::Cow;
 use std::sync::{Arc, Mutex};
 
 use anyhow::{Context, Result};
@@ -52,16 +53,13 @@ pub fn new_agent(config: &ExperimentConfig, job: &Job) -> Result<Agent> {
         Space::Full => agent::Space::Full,
         Space::Pca(_) => {
             let f = fitted(&config.pca)?;
-            match config.pca.projection {
-                Projection::Pca => job.space.build(&f.1, &f.0, config.learner.discretization),
+            let basis = match config.pca.projection {
+                Projection::Pca => Cow::Borrowed(&f.1),
                 // Drawn from the trial's seed: trial t has the same directions at every
                 // k, and each trial its own.
-                Projection::Random => job.space.build(
-                    &f.1.random_directions(&f.0.rows, job.seed),
-                    &f.0,
-                    config.learner.discretization,
-                ),
-            }
+                Projection::Random => Cow::Owned(f.1.random_directions(&f.0.rows, job.seed)),
+            };
+            job.space.build(&basis, &f.0, config.learner.discretization)
         }
     };
     Ok(Agent::new(

@@ -157,7 +157,8 @@ struct State {
     frozen: Option<Row>,
 }
 
-/// Most feature vectors [`Agent`] keeps the tiles of (about 5 MB).
+/// Most feature vectors [`Agent`] keeps the tiles of (up to about 17 MB: an entry holds
+/// room for 64 rows, `MAX_TILINGS`).
 const PROJECTED_CACHE: usize = 1 << 16;
 
 /// A saved agent, as it is written.

@@ -13,9 +13,13 @@ const PALETTE: [&str; 9] = [
     "#9c755f",
 ];
 
-/// The colour of the `i`-th line of a figure of chosen lines.
-pub fn nth_colour(i: usize) -> &'static str {
-    PALETTE[i % PALETTE.len()]
+/// The colour of the `i`-th PCA line of a figure of chosen lines; a full state keeps its
+/// reference colour.
+pub fn chosen_colour(space: Space, i: usize) -> &'static str {
+    match space {
+        Space::Full => colour(space),
+        Space::Pca(_) => PALETTE[i % PALETTE.len()],
+    }
 }
 
 /// A space's colour, the same in every figure whatever the list of spaces.
