@@ -262,7 +262,12 @@ fn a_run_stopped_part_way_resumes_to_the_same_results() {
         .iter()
         .map(|s| s["wall_seconds"].as_f64().unwrap())
         .sum();
-    assert_eq!(run["total_wall_seconds"].as_f64().unwrap(), total);
+    // serde_json's default float parsing may be one ulp off what was written.
+    let recorded = run["total_wall_seconds"].as_f64().unwrap();
+    assert!(
+        (recorded - total).abs() <= 1e-9 * total.max(1.0),
+        "{recorded} vs {total}"
+    );
 }
 
 #[test]
