@@ -252,30 +252,36 @@ impl QLambda {
             }
         }
         let step = p.alpha / s.rows().len() as f64 * delta;
-        for t in &self.traces {
-            self.table.row_mut(t.row)[t.action as usize] += step * t.e;
-        }
         match next {
-            // After a greedy action the traces fade; small ones are dropped.
+            // After a greedy action the traces fade; small ones are dropped. One pass
+            // updates and fades each trace. Every (row, action) has one trace, so the
+            // table's additions do not depend on the traces' order, and a dropped trace
+            // is replaced by the last one (two index writes, not a shift of all after it).
             Some(c) if c.greedy => {
                 let (decay, cutoff) = (p.gamma * p.lambda, p.cutoff);
-                let mut kept = 0;
-                for i in 0..self.traces.len() {
-                    let mut t = self.traces[i];
+                let mut i = 0;
+                while i < self.traces.len() {
+                    let t = &mut self.traces[i];
+                    self.table.row_mut(t.row)[t.action as usize] += step * t.e;
                     t.e *= decay;
-                    let slot = slot(t.row, t.action);
                     if t.e >= cutoff {
-                        self.traces[kept] = t;
-                        kept += 1;
-                        self.slots[slot] = kept as u32;
-                    } else {
-                        self.slots[slot] = 0;
+                        i += 1;
+                        continue;
+                    }
+                    let gone = self.traces.swap_remove(i);
+                    self.slots[slot(gone.row, gone.action)] = 0;
+                    if let Some(moved) = self.traces.get(i) {
+                        self.slots[slot(moved.row, moved.action)] = i as u32 + 1;
                     }
                 }
-                self.traces.truncate(kept);
             }
             // After an exploratory action (or the end) the past no longer leads here.
-            _ => self.clear_traces(),
+            _ => {
+                for t in &self.traces {
+                    self.table.row_mut(t.row)[t.action as usize] += step * t.e;
+                }
+                self.clear_traces();
+            }
         }
     }
 
