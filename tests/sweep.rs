@@ -174,3 +174,80 @@ fn a_bad_variant_is_named_with_its_line_and_nothing_runs() {
     assert!(!table.status.success());
     assert!(String::from_utf8_lossy(&table.stderr).contains("not a sweep folder"));
 }
+
+/// Each trial's mean reward per space, from a results folder's episodes.csv.
+fn trial_means(dir: &Path, k: &str) -> Vec<f64> {
+    let text = std::fs::read_to_string(dir.join("episodes.csv")).unwrap();
+    let mut sums: Vec<(f64, f64)> = Vec::new();
+    for line in text.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        if f[0] != k {
+            continue;
+        }
+        let t: usize = f[1].parse().unwrap();
+        if sums.len() <= t {
+            sums.resize(t + 1, (0.0, 0.0));
+        }
+        sums[t].0 += f[3].parse::<f64>().unwrap();
+        sums[t].1 += 1.0;
+    }
+    sums.iter().map(|(s, n)| s / n).collect()
+}
+
+#[test]
+fn spaces_of_different_variants_compare_on_paired_trials() {
+    let dir = tempfile::tempdir().unwrap();
+    let other = "\n[[variant]]\nname = \"longer\"\nepisode.time_limit = 150\n";
+    let file = write_sweep(dir.path(), &format!("{SWEEP}{other}"));
+    let out = dir.path().join("out");
+    run(&file, &out, &[]);
+    let csv = dir.path().join("compare.csv");
+    let compare = |against: &str, lines: &[&str]| {
+        let mut args = vec![
+            "sweep",
+            "compare",
+            out.to_str().unwrap(),
+            "--against",
+            against,
+        ];
+        for l in lines {
+            args.extend(["--line", l]);
+        }
+        args.extend(["--csv", csv.to_str().unwrap()]);
+        mario_pca(&args)
+    };
+    let (table, _) = ok(compare("tiles:2", &["grid:2", "tiles:1"]));
+    assert!(table.contains("paired differences from tiles:2"), "{table}");
+    assert!(table.contains(" grid:2       2   "), "{table}");
+
+    // The episodes are fewer than the span, so each difference is over whole trials:
+    // trial by trial, grid's mean reward minus tiles'.
+    let (grid, tiles) = (
+        trial_means(&out.join("grid"), "2"),
+        trial_means(&out.join("tiles"), "2"),
+    );
+    let want = (grid[0] - tiles[0] + grid[1] - tiles[1]) / 2.0;
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut rows = text.lines();
+    assert!(
+        rows.next()
+            .unwrap()
+            .starts_with("line,against,trials,span,first_diff,")
+    );
+    let row: Vec<&str> = rows.next().unwrap().split(',').collect();
+    assert_eq!(&row[..4], ["grid:2", "tiles:2", "2", "4"]);
+    let got: f64 = row[4].parse().unwrap();
+    assert!((got - want).abs() < 1e-9, "{got} against {want}");
+    assert!(rows.next().unwrap().starts_with("tiles:1,tiles:2,2,4,"));
+
+    // Trials of another episode setting play other levels: no pairing.
+    let bad = compare("tiles:2", &["longer:2"]);
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        err.contains("--line longer:2: its trials play other levels"),
+        "{err}"
+    );
+    let bad = compare("tiles:2", &["grid:full"]);
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("no finished trial of full in `grid`"));
+}

@@ -46,6 +46,23 @@ pub enum SweepCommand {
         #[arg(long, value_name = "FILE")]
         out: PathBuf,
     },
+    /// Compare chosen spaces of several variants with one of them on paired differences
+    /// (trial t of every variant plays the same levels), e.g. whether the iterative
+    /// schedule beats fixed k = 9: `--against authors:9 --line iterative:9`.
+    Compare {
+        /// A sweep folder.
+        #[arg(value_name = "DIR")]
+        dir: PathBuf,
+        /// The baseline, `NAME:K`.
+        #[arg(long, value_name = "NAME:K")]
+        against: String,
+        /// A variant's space to compare with it, `NAME:K`; in row order.
+        #[arg(long = "line", required = true, value_name = "NAME:K")]
+        lines: Vec<String>,
+        /// Also write the rows as CSV (the columns of `paired.csv`, the first named `line`).
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+    },
     /// Judge the paper's four claims on every variant of a sweep folder (finished trials
     /// only, so also while it runs): print the table, write claims.md and claims.csv.
     Table {
@@ -82,6 +99,12 @@ pub fn run(cmd: &SweepCommand) -> Result<()> {
         SweepCommand::Merge { dirs, out } => merge(dirs, out),
         SweepCommand::Table { dir } => table(dir),
         SweepCommand::Figure { dir, lines, out } => figure(dir, lines, out),
+        SweepCommand::Compare {
+            dir,
+            against,
+            lines,
+            csv,
+        } => compare(dir, against, lines, csv.as_deref()),
     }
 }
 
@@ -97,19 +120,26 @@ fn folder_sweep(dir: &Path) -> Result<Sweep> {
     Sweep::load(&dir.join(SWEEP_FILE))
 }
 
+/// The variant and space a `--FLAG NAME:K` names.
+fn line<'a>(sweep: &'a Sweep, flag: &str, spec: &str) -> Result<(&'a Variant, Space)> {
+    let bad = || format!("--{flag} {spec}: expected NAME:K, e.g. authors:4 or authors:full");
+    let (name, k) = spec.split_once(':').with_context(bad)?;
+    let space: Space = k
+        .parse()
+        .map_err(|e: String| anyhow::anyhow!("{}: {e}", bad()))?;
+    let Some(v) = sweep.variants.iter().find(|v| v.name == name) else {
+        bail!("--{flag} {spec}: the sweep has no variant `{name}`");
+    };
+    Ok((v, space))
+}
+
 fn figure(dir: &Path, specs: &[String], out: &Path) -> Result<()> {
     let sweep = folder_sweep(dir)?;
     let mut curves = Vec::new();
     let mut episodes = 0;
     for spec in specs {
-        let bad = || format!("--line {spec}: expected NAME:K, e.g. authors:4 or authors:full");
-        let (name, k) = spec.split_once(':').with_context(bad)?;
-        let space: Space = k
-            .parse()
-            .map_err(|e: String| anyhow::anyhow!("{}: {e}", bad()))?;
-        let Some(v) = sweep.variants.iter().find(|v| v.name == name) else {
-            bail!("--line {spec}: the sweep has no variant `{name}`");
-        };
+        let (v, space) = line(&sweep, "line", spec)?;
+        let name = &v.name;
         let summary = summaries_so_far(&dir.join(name), &v.config)?
             .into_iter()
             .find(|s| s.space == space)
@@ -135,6 +165,62 @@ fn figure(dir: &Path, specs: &[String], out: &Path) -> Result<()> {
         .collect();
     write_atomic(out, lines_svg(&lines, episodes).as_bytes())?;
     say!("wrote {}", out.display())?;
+    Ok(())
+}
+
+/// The finished trials of the space a `--FLAG NAME:K` names, and its variant.
+fn line_trials<'a>(
+    sweep: &'a Sweep,
+    dir: &Path,
+    flag: &str,
+    spec: &str,
+) -> Result<(&'a Variant, paired::SpaceRewards)> {
+    let (v, space) = line(sweep, flag, spec)?;
+    let trials = paired::read_trials(&dir.join(&v.name), &v.config)?
+        .into_iter()
+        .find(|s| s.k == space)
+        .filter(|s| !s.trials.is_empty())
+        .with_context(|| {
+            format!(
+                "--{flag} {spec}: no finished trial of {space} in `{}`",
+                v.name
+            )
+        })?;
+    Ok((v, trials))
+}
+
+fn compare(dir: &Path, against: &str, specs: &[String], csv: Option<&Path>) -> Result<()> {
+    let sweep = folder_sweep(dir)?;
+    let (base_variant, base) = line_trials(&sweep, dir, "against", against)?;
+    let window = base_variant.config.experiment.window;
+    // Every line against the same baseline: one set of spans, level and target.
+    let (mut first, mut rows) = (None, Vec::new());
+    for spec in specs {
+        let (v, trials) = line_trials(&sweep, dir, "line", spec)?;
+        if v.config.trial_hash() != base_variant.config.trial_hash() {
+            bail!(
+                "--line {spec}: its trials play other levels than {against}'s (the variants' \
+                 seeds or episode settings differ), so they cannot be paired"
+            );
+        }
+        let p = paired::compare_with(&[trials], &base, SPAN, window)
+            .with_context(|| format!("--line {spec} against {against}"))?;
+        let row = p.rows.first().cloned().with_context(|| {
+            format!("--line {spec}: no finished trial in common with {against}")
+        })?;
+        rows.push(row);
+        first.get_or_insert(p);
+    }
+    let mut p = first.expect("clap requires a --line");
+    p.rows = rows;
+    super::put(&paired::named_table(&p, "line", against, specs))?;
+    if let Some(file) = csv {
+        write_atomic(
+            file,
+            paired::named_csv(&p, "line", against, specs).as_bytes(),
+        )?;
+        say!("wrote {}", file.display())?;
+    }
     Ok(())
 }
 

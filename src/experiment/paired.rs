@@ -266,11 +266,26 @@ pub fn compare_with(
 
 /// The comparison as a table.
 pub fn table(p: &Paired) -> String {
+    named_table(p, "k", &p.against.to_string(), &space_names(p))
+}
+
+fn space_names(p: &Paired) -> Vec<String> {
+    p.rows.iter().map(|r| r.k.to_string()).collect()
+}
+
+/// [`table`] with the first column, the baseline and each row named by the caller (as a
+/// sweep names a variant's space, `NAME:K`).
+pub fn named_table(p: &Paired, column: &str, against: &str, names: &[String]) -> String {
     let span = p.span;
+    let width = names
+        .iter()
+        .map(|n| n.chars().count())
+        .max()
+        .unwrap_or(0)
+        .max(5);
     let mut out = format!(
-        "\npaired differences from {}: mean reward per episode, space minus {0}, over the trials\n\
-         both have, with a 95% interval (percentile bootstrap over trials, {RESAMPLES} resamples)\n",
-        p.against
+        "\npaired differences from {against}: mean reward per episode, space minus {against}, over\n\
+         the trials both have, with a 95% interval (percentile bootstrap over trials, {RESAMPLES} resamples)\n"
     );
     let target = match p.target {
         Some(t) => format!("episodes to {t:.1}"),
@@ -278,20 +293,19 @@ pub fn table(p: &Paired) -> String {
     };
     let _ = writeln!(
         out,
-        "    k  trials   {:<27}{:<27}{:<27}{target}",
+        "{column:>width$}  trials   {:<27}{:<27}{:<27}{target}",
         format!("first {span}"),
         format!("last {span}"),
         format!("whole run ({})", p.episodes)
     );
     let cell = |i: &Interval| format!("{:.1} [{:.1}, {:.1}]", i.mean, i.low, i.high);
-    for r in &p.rows {
+    for (r, name) in p.rows.iter().zip(names) {
         let reach = r
             .episodes_to_target
             .map_or_else(|| "never".to_string(), |e| e.to_string());
         let _ = writeln!(
             out,
-            "{:>5}  {:>6}   {:<27}{:<27}{:<27}{}",
-            r.k.to_string(),
+            "{name:>width$}  {:>6}   {:<27}{:<27}{:<27}{}",
             r.trials,
             cell(&r.first),
             cell(&r.last),
@@ -308,28 +322,32 @@ pub fn table(p: &Paired) -> String {
         "{}",
         match p.target {
             Some(_) => format!(
-                "the target is 90% of {}'s mean reward over its last {span} episodes; episodes = end of the first summary window whose mean reaches it",
-                p.against
+                "the target is 90% of {against}'s mean reward over its last {span} episodes; episodes = end of the first summary window whose mean reaches it"
             ),
-            None => format!(
-                "{}'s final level is not positive, so there is no 90% target",
-                p.against
-            ),
+            None => format!("{against}'s final level is not positive, so there is no 90% target"),
         }
     );
     out
 }
 
-/// The columns of `paired.csv`.
+/// The columns of `paired.csv` (a sweep's comparison names its first one `line`).
 pub const CSV_HEADER: &str = "k,against,trials,span,first_diff,first_low,first_high,\
      last_diff,last_low,last_high,whole_diff,whole_low,whole_high,target,episodes_to_target";
 
 /// The comparison as CSV; an empty field where there is no target or it is never reached.
 pub fn csv(p: &Paired) -> String {
-    let mut out = format!("{CSV_HEADER}\n");
+    named_csv(p, "k", &p.against.to_string(), &space_names(p))
+}
+
+/// [`csv`] with the first column, the baseline and each row named by the caller.
+pub fn named_csv(p: &Paired, column: &str, against: &str, names: &[String]) -> String {
+    let header = CSV_HEADER
+        .strip_prefix('k')
+        .expect("the header starts with k");
+    let mut out = format!("{column}{header}\n");
     let target = p.target.map_or(String::new(), |t| t.to_string());
-    for r in &p.rows {
-        let _ = write!(out, "{},{},{},{}", r.k, p.against, r.trials, p.span);
+    for (r, name) in p.rows.iter().zip(names) {
+        let _ = write!(out, "{name},{against},{},{}", r.trials, p.span);
         for i in [&r.first, &r.last, &r.whole] {
             let _ = write!(out, ",{},{},{}", i.mean, i.low, i.high);
         }
