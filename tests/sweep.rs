@@ -240,6 +240,20 @@ fn spaces_of_different_variants_compare_on_paired_trials() {
     assert!((got - want).abs() < 1e-9, "{got} against {want}");
     assert!(rows.next().unwrap().starts_with("tiles:1,tiles:2,2,4,"));
 
+    // `--against NAME`: each line against its own space in that variant.
+    let (table, _) = ok(compare("tiles", &["grid:1", "grid:2"]));
+    assert!(
+        table.contains("paired differences from its baseline"),
+        "{table}"
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    assert!(rows[0].starts_with("grid:1,tiles:1,2,4,"), "{text}");
+    assert!(
+        rows[1].starts_with(&format!("grid:2,tiles:2,2,4,{got},")),
+        "{text}"
+    );
+
     // Trials of another episode setting play other levels: no pairing.
     let bad = compare("tiles:2", &["longer:2"]);
     assert!(!bad.status.success());

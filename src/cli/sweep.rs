@@ -53,8 +53,9 @@ pub enum SweepCommand {
         /// A sweep folder.
         #[arg(value_name = "DIR")]
         dir: PathBuf,
-        /// The baseline, `NAME:K`.
-        #[arg(long, value_name = "NAME:K")]
+        /// The baseline, `NAME:K`; or `NAME`, each line against its own space in that
+        /// variant (`--against authors --line random:1 --line random:2`).
+        #[arg(long, value_name = "NAME[:K]")]
         against: String,
         /// A variant's space to compare with it, `NAME:K`; in row order.
         #[arg(long = "line", required = true, value_name = "NAME:K")]
@@ -191,34 +192,48 @@ fn line_trials<'a>(
 
 fn compare(dir: &Path, against: &str, specs: &[String], csv: Option<&Path>) -> Result<()> {
     let sweep = folder_sweep(dir)?;
-    let (base_variant, base) = line_trials(&sweep, dir, "against", against)?;
-    let window = base_variant.config.experiment.window;
-    // Every line against the same baseline: one set of spans, level and target.
-    let (mut first, mut rows) = (None, Vec::new());
+    let mut compared: Vec<(String, paired::Paired)> = Vec::new();
     for spec in specs {
         let (v, trials) = line_trials(&sweep, dir, "line", spec)?;
+        // `--against NAME`: the line's own space in that variant.
+        let base_spec = if against.contains(':') {
+            against.to_string()
+        } else {
+            format!("{against}:{}", trials.k)
+        };
+        let (base_variant, base) = line_trials(&sweep, dir, "against", &base_spec)?;
         if v.config.trial_hash() != base_variant.config.trial_hash() {
             bail!(
-                "--line {spec}: its trials play other levels than {against}'s (the variants' \
-                 seeds or episode settings differ), so they cannot be paired"
+                "--line {spec}: its trials play other levels than {base_spec}'s (the \
+                 variants' seeds or episode settings differ), so they cannot be paired"
             );
         }
+        let window = base_variant.config.experiment.window;
         let p = paired::compare_with(&[trials], &base, SPAN, window)
-            .with_context(|| format!("--line {spec} against {against}"))?;
-        let row = p.rows.first().cloned().with_context(|| {
-            format!("--line {spec}: no finished trial in common with {against}")
-        })?;
-        rows.push(row);
-        first.get_or_insert(p);
+            .with_context(|| format!("--line {spec} against {base_spec}"))?;
+        if p.rows.is_empty() {
+            bail!("--line {spec}: no finished trial in common with {base_spec}");
+        }
+        if let Some((_, first)) = compared.first()
+            && first.episodes != p.episodes
+        {
+            bail!("--line {spec}: its trials are not as long as the first line's");
+        }
+        compared.push((base_spec, p));
     }
-    let mut p = first.expect("clap requires a --line");
-    p.rows = rows;
-    super::put(&paired::named_table(&p, "line", against, specs))?;
+    let rows: Vec<paired::Shown> = specs
+        .iter()
+        .zip(&compared)
+        .map(|(spec, (base_spec, p))| paired::Shown {
+            name: spec.clone(),
+            against: base_spec.clone(),
+            paired: p,
+            row: &p.rows[0],
+        })
+        .collect();
+    super::put(&paired::shown_table("line", &rows))?;
     if let Some(file) = csv {
-        write_atomic(
-            file,
-            paired::named_csv(&p, "line", against, specs).as_bytes(),
-        )?;
+        write_atomic(file, paired::shown_csv("line", &rows).as_bytes())?;
         say!("wrote {}", file.display())?;
     }
     Ok(())

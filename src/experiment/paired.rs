@@ -264,63 +264,101 @@ pub fn compare_with(
     })
 }
 
+/// One row of a comparison as it is shown: named by the caller (a sweep names a
+/// variant's space `NAME:K`), with its baseline's name and the comparison it is from.
+pub struct Shown<'a> {
+    pub name: String,
+    pub against: String,
+    pub paired: &'a Paired,
+    pub row: &'a Comparison,
+}
+
+/// The rows of `p`, named by their spaces.
+fn shown(p: &Paired) -> Vec<Shown<'_>> {
+    p.rows
+        .iter()
+        .map(|row| Shown {
+            name: row.k.to_string(),
+            against: p.against.to_string(),
+            paired: p,
+            row,
+        })
+        .collect()
+}
+
 /// The comparison as a table.
 pub fn table(p: &Paired) -> String {
-    named_table(p, "k", &p.against.to_string(), &space_names(p))
+    shown_table("k", &shown(p))
 }
 
-fn space_names(p: &Paired) -> Vec<String> {
-    p.rows.iter().map(|r| r.k.to_string()).collect()
-}
-
-/// [`table`] with the first column, the baseline and each row named by the caller (as a
-/// sweep names a variant's space, `NAME:K`).
-pub fn named_table(p: &Paired, column: &str, against: &str, names: &[String]) -> String {
-    let span = p.span;
-    let width = names
+/// Rows of one or several comparisons as a table, its first column headed `column`.
+/// Rows with one baseline share its target in the header; rows against different
+/// baselines (each space of one variant against the same space of another) name theirs.
+pub fn shown_table(column: &str, rows: &[Shown]) -> String {
+    let Some(first) = rows.first() else {
+        return String::new();
+    };
+    let (span, episodes) = (first.paired.span, first.paired.episodes);
+    let one = rows.iter().all(|r| r.against == first.against);
+    let width = rows
         .iter()
-        .map(|n| n.chars().count())
+        .map(|r| r.name.chars().count())
         .max()
         .unwrap_or(0)
         .max(5);
+    let against = if one {
+        first.against.clone()
+    } else {
+        "its baseline".to_string()
+    };
     let mut out = format!(
         "\npaired differences from {against}: mean reward per episode, space minus {against}, over\n\
          the trials both have, with a 95% interval (percentile bootstrap over trials, {RESAMPLES} resamples)\n"
     );
-    let target = match p.target {
-        Some(t) => format!("episodes to {t:.1}"),
-        None => "episodes to 90%".to_string(),
+    let target = match first.paired.target {
+        Some(t) if one => format!("episodes to {t:.1}"),
+        _ => "episodes to 90%".to_string(),
+    };
+    let baseline = |name: &str| {
+        if one {
+            String::new()
+        } else {
+            format!("{name:<12}")
+        }
     };
     let _ = writeln!(
         out,
-        "{column:>width$}  trials   {:<27}{:<27}{:<27}{target}",
+        "{column:>width$}  {}trials   {:<27}{:<27}{:<27}{target}",
+        baseline("against"),
         format!("first {span}"),
         format!("last {span}"),
-        format!("whole run ({})", p.episodes)
+        format!("whole run ({episodes})")
     );
     let cell = |i: &Interval| format!("{:.1} [{:.1}, {:.1}]", i.mean, i.low, i.high);
-    for (r, name) in p.rows.iter().zip(names) {
-        let reach = r
-            .episodes_to_target
-            .map_or_else(|| "never".to_string(), |e| e.to_string());
+    for r in rows {
+        let reach = match (r.paired.target, r.row.episodes_to_target) {
+            (None, _) => "-".to_string(),
+            (Some(_), None) => "never".to_string(),
+            (Some(_), Some(e)) => e.to_string(),
+        };
         let _ = writeln!(
             out,
-            "{name:>width$}  {:>6}   {:<27}{:<27}{:<27}{}",
-            r.trials,
-            cell(&r.first),
-            cell(&r.last),
-            cell(&r.whole),
-            if p.target.is_some() {
-                reach
-            } else {
-                "-".into()
-            }
+            "{:>width$}  {}{:>6}   {:<27}{:<27}{:<27}{reach}",
+            r.name,
+            baseline(&r.against),
+            r.row.trials,
+            cell(&r.row.first),
+            cell(&r.row.last),
+            cell(&r.row.whole),
         );
     }
     let _ = writeln!(
         out,
         "{}",
-        match p.target {
+        match first.paired.target {
+            _ if !one => format!(
+                "the target is 90% of the line's baseline's mean reward over its last {span} episodes (- where that is not positive); episodes = end of the first summary window whose mean reaches it"
+            ),
             Some(_) => format!(
                 "the target is 90% of {against}'s mean reward over its last {span} episodes; episodes = end of the first summary window whose mean reaches it"
             ),
@@ -336,22 +374,23 @@ pub const CSV_HEADER: &str = "k,against,trials,span,first_diff,first_low,first_h
 
 /// The comparison as CSV; an empty field where there is no target or it is never reached.
 pub fn csv(p: &Paired) -> String {
-    named_csv(p, "k", &p.against.to_string(), &space_names(p))
+    shown_csv("k", &shown(p))
 }
 
-/// [`csv`] with the first column, the baseline and each row named by the caller.
-pub fn named_csv(p: &Paired, column: &str, against: &str, names: &[String]) -> String {
+/// Rows of one or several comparisons as CSV, the first column named `column`.
+pub fn shown_csv(column: &str, rows: &[Shown]) -> String {
     let header = CSV_HEADER
         .strip_prefix('k')
         .expect("the header starts with k");
     let mut out = format!("{column}{header}\n");
-    let target = p.target.map_or(String::new(), |t| t.to_string());
-    for (r, name) in p.rows.iter().zip(names) {
-        let _ = write!(out, "{name},{against},{},{}", r.trials, p.span);
-        for i in [&r.first, &r.last, &r.whole] {
+    for r in rows {
+        let (row, span) = (r.row, r.paired.span);
+        let _ = write!(out, "{},{},{},{span}", r.name, r.against, row.trials);
+        for i in [&row.first, &row.last, &row.whole] {
             let _ = write!(out, ",{},{},{}", i.mean, i.low, i.high);
         }
-        let reach = r
+        let target = r.paired.target.map_or(String::new(), |t| t.to_string());
+        let reach = row
             .episodes_to_target
             .map_or(String::new(), |e| e.to_string());
         let _ = writeln!(out, ",{target},{reach}");
