@@ -95,6 +95,17 @@ fn a_sweep_runs_each_variant_into_its_folder_resumes_and_is_judged() {
     assert!(csv.contains("\ngrid,1,"), "{csv}");
     let md = std::fs::read_to_string(out.join("claims.md")).unwrap();
     assert!(table.starts_with(&md), "claims.md is the table printed");
+    // What each variant took: two sittings played trials (the third found none to play).
+    for (name, trials) in [("tiles", "6"), ("grid", "4")] {
+        let row = md
+            .lines()
+            .find(|l| l.starts_with(&format!("| {name} | {trials} | ")))
+            .unwrap_or_else(|| panic!("no wall-time row of {name}: {md}"));
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        assert!(cells[3].ends_with(" h"), "{row}");
+        assert_eq!(cells[4], "2", "{row}");
+        assert!(cells[6].ends_with(" cores"), "{row}");
+    }
     assert!(out.join("figures/grid.svg").exists());
 
     // One figure of lines from both variants, named by variant and space.

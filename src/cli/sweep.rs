@@ -7,9 +7,12 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, Subcommand};
 
 use super::experiment::{Workers, run_in};
+use crate::experiment::checkpoint::trial_path;
 use crate::experiment::claims::{self, Verdict};
+use crate::experiment::jobs::jobs;
 use crate::experiment::outputs::{curves_so_far, summaries_so_far};
 use crate::experiment::paired::{self, SPAN};
+use crate::experiment::sittings::{Sitting, history};
 use crate::experiment::svg::chosen_colour;
 use crate::experiment::svg::curves::{Line, lines_svg};
 use crate::experiment::sweep::{SWEEP_FILE, Sweep, Variant};
@@ -351,6 +354,55 @@ fn judge(sweep: &Sweep, dir: &Path, i: usize) -> Judged {
     }
 }
 
+/// What each variant's runs took, from the sittings its `run.json` lists.
+fn wall_times(sweep: &Sweep, dir: &Path) -> String {
+    let mut md = String::from(
+        "\n| variant | trials played | wall time | sittings | threads | machine |\n\
+         | --- | ---: | ---: | ---: | --- | --- |\n",
+    );
+    for v in &sweep.variants {
+        let sittings: Vec<Sitting> = history(&dir.join(&v.name))
+            .into_iter()
+            .filter(|s| s.trials > 0)
+            .collect();
+        if sittings.is_empty() {
+            continue;
+        }
+        let distinct = |field: &dyn Fn(&Sitting) -> String| {
+            let mut seen: Vec<String> = Vec::new();
+            for s in &sittings {
+                let value = field(s);
+                if !seen.contains(&value) {
+                    seen.push(value);
+                }
+            }
+            seen.join("; ")
+        };
+        let trials: usize = sittings.iter().map(|s| s.trials).sum();
+        let finished = jobs(&v.config)
+            .iter()
+            .filter(|job| trial_path(&dir.join(&v.name), job).exists())
+            .count();
+        let trials = if trials < finished {
+            format!("{trials} of {finished}")
+        } else {
+            trials.to_string()
+        };
+        let seconds: f64 = sittings.iter().map(|s| s.wall_seconds).sum();
+        md += &format!(
+            "| {} | {trials} | {:.2} h | {} | {} | {} |\n",
+            v.name,
+            seconds / 3600.0,
+            sittings.len(),
+            distinct(&|s| s.threads.to_string()),
+            distinct(&|s| s.machine.clone()),
+        );
+    }
+    md + "\nWall time: the sittings that played trials (`run.json`'s history), added up; \
+          \"N of M\": M trials are in the folder, of which M − N were played before run.json \
+          kept a history.\n"
+}
+
 fn table(dir: &Path) -> Result<()> {
     let sweep = folder_sweep(dir)?;
     let mut md = String::from(
@@ -389,6 +441,7 @@ fn table(dir: &Path) -> Result<()> {
          even spread's third.\n",
         claims::LIKE_FULL * 100.0
     );
+    md += &wall_times(&sweep, dir);
     super::put(&md)?;
     write_atomic(&dir.join("claims.md"), md.as_bytes())?;
     write_atomic(&dir.join("claims.csv"), csv.as_bytes())?;
