@@ -1,6 +1,8 @@
 //! `mario-pca sweep`: run the variants of a sweep file into one folder, merge a sharded
 //! sweep, and judge the paper's claims on every variant.
 
+use std::collections::HashMap;
+use std::collections::hash_map::Entry;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
@@ -172,18 +174,25 @@ fn figure(dir: &Path, specs: &[String], out: &Path) -> Result<()> {
     Ok(())
 }
 
-/// The finished trials of the space a `--FLAG NAME:K` names, and its variant.
+/// The finished trials of the space a `--FLAG NAME:K` names, and its variant. `read`
+/// keeps each variant's trials once read: a comparison k by k reads a variant once, not
+/// once a line.
 fn line_trials<'a>(
     sweep: &'a Sweep,
     dir: &Path,
+    read: &mut HashMap<String, Vec<paired::SpaceRewards>>,
     flag: &str,
     spec: &str,
 ) -> Result<(&'a Variant, paired::SpaceRewards)> {
     let (v, space) = line(sweep, flag, spec)?;
-    let trials = paired::read_trials(&dir.join(&v.name), &v.config)?
-        .into_iter()
-        .find(|s| s.k == space)
-        .filter(|s| !s.trials.is_empty())
+    let spaces = match read.entry(v.name.clone()) {
+        Entry::Occupied(e) => e.into_mut(),
+        Entry::Vacant(e) => e.insert(paired::read_trials(&dir.join(&v.name), &v.config)?),
+    };
+    let trials = spaces
+        .iter()
+        .find(|s| s.k == space && !s.trials.is_empty())
+        .cloned()
         .with_context(|| {
             format!(
                 "--{flag} {spec}: no finished trial of {space} in `{}`",
@@ -196,15 +205,16 @@ fn line_trials<'a>(
 fn compare(dir: &Path, against: &str, specs: &[String], csv: Option<&Path>) -> Result<()> {
     let sweep = folder_sweep(dir)?;
     let mut compared: Vec<(String, paired::Paired)> = Vec::new();
+    let mut read = HashMap::new();
     for spec in specs {
-        let (v, trials) = line_trials(&sweep, dir, "line", spec)?;
+        let (v, trials) = line_trials(&sweep, dir, &mut read, "line", spec)?;
         // `--against NAME`: the line's own space in that variant.
         let base_spec = if against.contains(':') {
             against.to_string()
         } else {
             format!("{against}:{}", trials.k)
         };
-        let (base_variant, base) = line_trials(&sweep, dir, "against", &base_spec)?;
+        let (base_variant, base) = line_trials(&sweep, dir, &mut read, "against", &base_spec)?;
         if v.config.trial_hash() != base_variant.config.trial_hash() {
             bail!(
                 "--line {spec}: its trials play other levels than {base_spec}'s (the \
