@@ -9,12 +9,10 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, Subcommand};
 
 use super::experiment::{Workers, run_in};
-use crate::experiment::checkpoint::trial_path;
 use crate::experiment::claims::{self, Verdict};
-use crate::experiment::jobs::jobs;
 use crate::experiment::outputs::{curves_so_far, summaries_so_far};
 use crate::experiment::paired::{self, SPAN};
-use crate::experiment::sittings::{Sitting, history};
+use crate::experiment::sittings::{Sitting, recorded};
 use crate::experiment::svg::chosen_colour;
 use crate::experiment::svg::curves::{Line, lines_svg};
 use crate::experiment::sweep::{SWEEP_FILE, Sweep, Variant};
@@ -371,10 +369,8 @@ fn wall_times(sweep: &Sweep, dir: &Path) -> String {
          | --- | ---: | ---: | ---: | --- | --- |\n",
     );
     for v in &sweep.variants {
-        let sittings: Vec<Sitting> = history(&dir.join(&v.name))
-            .into_iter()
-            .filter(|s| s.trials > 0)
-            .collect();
+        let run = recorded(&dir.join(&v.name));
+        let sittings: Vec<Sitting> = run.history.into_iter().filter(|s| s.trials > 0).collect();
         if sittings.is_empty() {
             continue;
         }
@@ -389,12 +385,8 @@ fn wall_times(sweep: &Sweep, dir: &Path) -> String {
             seen.join("; ")
         };
         let trials: usize = sittings.iter().map(|s| s.trials).sum();
-        let finished = jobs(&v.config)
-            .iter()
-            .filter(|job| trial_path(&dir.join(&v.name), job).exists())
-            .count();
-        let trials = if trials < finished {
-            format!("{trials} of {finished}")
+        let trials = if trials < run.trials_in_folder {
+            format!("{trials} of {}", run.trials_in_folder)
         } else {
             trials.to_string()
         };

@@ -41,17 +41,27 @@ impl Sitting {
     }
 }
 
-/// The sittings `dir`'s `run.json` lists (none if it has none, or cannot be read).
-pub fn history(dir: &Path) -> Vec<Sitting> {
-    #[derive(Deserialize)]
-    struct Part {
-        #[serde(default)]
-        history: Vec<Sitting>,
-    }
+/// What `dir`'s `run.json` says of the folder's sittings (nothing if it has no run.json,
+/// or one that cannot be read).
+#[derive(Debug, Default, Deserialize)]
+pub struct Recorded {
+    #[serde(default)]
+    pub history: Vec<Sitting>,
+    /// Trials in the folder when it was last written.
+    #[serde(default)]
+    pub trials_in_folder: usize,
+}
+
+pub fn recorded(dir: &Path) -> Recorded {
     std::fs::read(dir.join(RUN_INFO))
         .ok()
-        .and_then(|bytes| serde_json::from_slice::<Part>(&bytes).ok())
-        .map_or_else(Vec::new, |p| p.history)
+        .and_then(|bytes| serde_json::from_slice(&bytes).ok())
+        .unwrap_or_default()
+}
+
+/// The sittings `dir`'s `run.json` lists.
+pub fn history(dir: &Path) -> Vec<Sitting> {
+    recorded(dir).history
 }
 
 /// E.g. `Intel(R) Xeon(R) Processor @ 2.60GHz, 2 cores`.
