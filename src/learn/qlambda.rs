@@ -252,30 +252,36 @@ impl QLambda {
             }
         }
         let step = p.alpha / s.rows().len() as f64 * delta;
-        // After a greedy action the traces fade and small ones are dropped; after an
-        // exploratory action (or the end) the past no longer leads here, and all go.
-        let fade = matches!(next, Some(c) if c.greedy);
-        let (decay, cutoff) = (p.gamma * p.lambda, p.cutoff);
-        // One pass updates and fades each trace. Every (row, action) has one trace, so
-        // the table's additions do not depend on the traces' order, and a dropped trace
-        // is replaced by the last one (two index writes, not a shift of all after it).
-        let mut i = 0;
-        while i < self.traces.len() {
-            let t = &mut self.traces[i];
-            self.table.row_mut(t.row)[t.action as usize] += step * t.e;
-            t.e *= decay;
-            if !fade || t.e >= cutoff {
-                i += 1;
-                continue;
+        match next {
+            // After a greedy action the traces fade; small ones are dropped. One pass
+            // updates and fades each trace. Every (row, action) has one trace, so the
+            // table's additions do not depend on the traces' order, and a dropped trace
+            // is replaced by the last one (two index writes, not a shift of all after it).
+            Some(c) if c.greedy => {
+                let (decay, cutoff) = (p.gamma * p.lambda, p.cutoff);
+                let mut i = 0;
+                while i < self.traces.len() {
+                    let t = &mut self.traces[i];
+                    self.table.row_mut(t.row)[t.action as usize] += step * t.e;
+                    t.e *= decay;
+                    if t.e >= cutoff {
+                        i += 1;
+                        continue;
+                    }
+                    let gone = self.traces.swap_remove(i);
+                    self.slots[slot(gone.row, gone.action)] = 0;
+                    if let Some(moved) = self.traces.get(i) {
+                        self.slots[slot(moved.row, moved.action)] = i as u32 + 1;
+                    }
+                }
             }
-            let gone = self.traces.swap_remove(i);
-            self.slots[slot(gone.row, gone.action)] = 0;
-            if let Some(moved) = self.traces.get(i) {
-                self.slots[slot(moved.row, moved.action)] = i as u32 + 1;
+            // After an exploratory action (or the end) the past no longer leads here.
+            _ => {
+                for t in &self.traces {
+                    self.table.row_mut(t.row)[t.action as usize] += step * t.e;
+                }
+                self.clear_traces();
             }
-        }
-        if !fade {
-            self.clear_traces();
         }
     }
 
