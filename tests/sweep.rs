@@ -106,6 +106,15 @@ fn a_sweep_runs_each_variant_into_its_folder_resumes_and_is_judged() {
         assert_eq!(cells[4], "2", "{row}");
         assert!(cells[6].ends_with(" cores"), "{row}");
     }
+    // A folder whose first sitting predates run.json's history: its trials are counted
+    // apart from those the history accounts for.
+    let run_json = out.join("grid/run.json");
+    let mut run: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&run_json).unwrap()).unwrap();
+    run["history"].as_array_mut().unwrap().remove(0);
+    std::fs::write(&run_json, run.to_string()).unwrap();
+    let (table, _) = ok(mario_pca(&["sweep", "table", out.to_str().unwrap()]));
+    assert!(table.contains("| grid | 2 of 4 | "), "{table}");
     assert!(out.join("figures/grid.svg").exists());
 
     // One figure of lines from both variants, named by variant and space.
