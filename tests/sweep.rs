@@ -195,8 +195,9 @@ fn a_bad_variant_is_named_with_its_line_and_nothing_runs() {
     assert!(String::from_utf8_lossy(&table.stderr).contains("not a sweep folder"));
 }
 
-/// Each trial's mean reward per space, from a results folder's episodes.csv.
-fn trial_means(dir: &Path, k: &str) -> Vec<f64> {
+/// Each trial's mean of one column (3: reward, 5: distance) of a space, from a results
+/// folder's episodes.csv.
+fn trial_means(dir: &Path, k: &str, column: usize) -> Vec<f64> {
     let text = std::fs::read_to_string(dir.join("episodes.csv")).unwrap();
     let mut sums: Vec<(f64, f64)> = Vec::new();
     for line in text.lines().skip(1) {
@@ -208,7 +209,7 @@ fn trial_means(dir: &Path, k: &str) -> Vec<f64> {
         if sums.len() <= t {
             sums.resize(t + 1, (0.0, 0.0));
         }
-        sums[t].0 += f[3].parse::<f64>().unwrap();
+        sums[t].0 += f[column].parse::<f64>().unwrap();
         sums[t].1 += 1.0;
     }
     sums.iter().map(|(s, n)| s / n).collect()
@@ -217,12 +218,13 @@ fn trial_means(dir: &Path, k: &str) -> Vec<f64> {
 #[test]
 fn spaces_of_different_variants_compare_on_paired_trials() {
     let dir = tempfile::tempdir().unwrap();
-    let other = "\n[[variant]]\nname = \"longer\"\nepisode.time_limit = 150\n";
+    let other = "\n[[variant]]\nname = \"longer\"\nepisode.time_limit = 150\n\
+                 \n[[variant]]\nname = \"kills\"\nepisode.reward.reading = \"kills\"\n";
     let file = write_sweep(dir.path(), &format!("{SWEEP}{other}"));
     let out = dir.path().join("out");
     run(&file, &out, &[]);
     let csv = dir.path().join("compare.csv");
-    let compare = |against: &str, lines: &[&str]| {
+    let compare_on = |measure: &str, against: &str, lines: &[&str]| {
         let mut args = vec![
             "sweep",
             "compare",
@@ -233,20 +235,24 @@ fn spaces_of_different_variants_compare_on_paired_trials() {
         for l in lines {
             args.extend(["--line", l]);
         }
-        args.extend(["--csv", csv.to_str().unwrap()]);
+        args.extend(["--csv", csv.to_str().unwrap(), "--measure", measure]);
         mario_pca(&args)
     };
+    let compare = |against: &str, lines: &[&str]| compare_on("reward", against, lines);
     let (table, _) = ok(compare("tiles:2", &["grid:2", "tiles:1"]));
     assert!(table.contains("paired differences from tiles:2"), "{table}");
     assert!(table.contains(" grid:2       2   "), "{table}");
 
     // The episodes are fewer than the span, so each difference is over whole trials:
     // trial by trial, grid's mean reward minus tiles'.
-    let (grid, tiles) = (
-        trial_means(&out.join("grid"), "2"),
-        trial_means(&out.join("tiles"), "2"),
-    );
-    let want = (grid[0] - tiles[0] + grid[1] - tiles[1]) / 2.0;
+    let paired_mean = |column: usize| {
+        let (grid, tiles) = (
+            trial_means(&out.join("grid"), "2", column),
+            trial_means(&out.join("tiles"), "2", column),
+        );
+        (grid[0] - tiles[0] + grid[1] - tiles[1]) / 2.0
+    };
+    let want = paired_mean(3);
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut rows = text.lines();
     assert!(
@@ -273,6 +279,25 @@ fn spaces_of_different_variants_compare_on_paired_trials() {
         rows[1].starts_with(&format!("grid:2,tiles:2,2,4,{got},")),
         "{text}"
     );
+
+    // Another reading of the reward pays for other things, so those variants compare on
+    // what does not depend on it: the distance reached (or the levels won).
+    let (table, _) = ok(compare_on("distance", "tiles:2", &["grid:2", "kills:2"]));
+    assert!(
+        table.contains("mean distance reached per episode (pixels), space minus tiles:2"),
+        "{table}"
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<&str> = text.lines().collect();
+    assert!(rows[0].ends_with(",episodes_to_target,measure"), "{text}");
+    let row: Vec<&str> = rows[1].split(',').collect();
+    let got: f64 = row[4].parse().unwrap();
+    // Distances are f32: printed to their shortest form, read back as f64.
+    assert!((got - paired_mean(5)).abs() < 1e-3, "{got}");
+    assert_eq!(row.last(), Some(&"distance"));
+    assert!(rows[2].starts_with("kills:2,tiles:2,2,4,"), "{text}");
+    let bad = compare_on("score", "tiles:2", &["grid:2"]);
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("`score` is not a measure"));
 
     // Trials of another episode setting play other levels: no pairing.
     let bad = compare("tiles:2", &["longer:2"]);

@@ -11,7 +11,7 @@ use clap::{Args, Subcommand};
 use super::experiment::{Workers, run_in};
 use crate::experiment::claims::{self, Verdict};
 use crate::experiment::outputs::{curves_so_far, summaries_so_far};
-use crate::experiment::paired::{self, SPAN};
+use crate::experiment::paired::{self, Measure, SPAN};
 use crate::experiment::sittings::{Sitting, recorded};
 use crate::experiment::svg::chosen_colour;
 use crate::experiment::svg::curves::{Line, lines_svg};
@@ -66,6 +66,10 @@ pub enum SweepCommand {
         /// Also write the rows as CSV (the columns of `paired.csv`, the first named `line`).
         #[arg(long, value_name = "FILE")]
         csv: Option<PathBuf>,
+        /// What to compare: reward, wins (per cent of episodes won) or distance (pixels).
+        /// Variants that learn from different rewards compare on wins or distance.
+        #[arg(long, default_value = "reward", value_name = "MEASURE")]
+        measure: Measure,
     },
     /// Judge the paper's four claims on every variant of a sweep folder (finished trials
     /// only, so also while it runs): print the table, write claims.md and claims.csv.
@@ -108,7 +112,8 @@ pub fn run(cmd: &SweepCommand) -> Result<()> {
             against,
             lines,
             csv,
-        } => compare(dir, against, lines, csv.as_deref()),
+            measure,
+        } => compare(dir, against, lines, csv.as_deref(), *measure),
     }
 }
 
@@ -178,14 +183,15 @@ fn figure(dir: &Path, specs: &[String], out: &Path) -> Result<()> {
 fn line_trials<'a>(
     sweep: &'a Sweep,
     dir: &Path,
-    read: &mut HashMap<String, Vec<paired::SpaceRewards>>,
+    read: &mut HashMap<String, Vec<paired::SpaceValues>>,
+    measure: Measure,
     flag: &str,
     spec: &str,
-) -> Result<(&'a Variant, paired::SpaceRewards)> {
+) -> Result<(&'a Variant, paired::SpaceValues)> {
     let (v, space) = line(sweep, flag, spec)?;
     let spaces = match read.entry(v.name.clone()) {
         Entry::Occupied(e) => e.into_mut(),
-        Entry::Vacant(e) => e.insert(paired::read_trials(&dir.join(&v.name), &v.config)?),
+        Entry::Vacant(e) => e.insert(paired::read_trials(&dir.join(&v.name), &v.config, measure)?),
     };
     let trials = spaces
         .iter()
@@ -200,19 +206,26 @@ fn line_trials<'a>(
     Ok((v, trials))
 }
 
-fn compare(dir: &Path, against: &str, specs: &[String], csv: Option<&Path>) -> Result<()> {
+fn compare(
+    dir: &Path,
+    against: &str,
+    specs: &[String],
+    csv: Option<&Path>,
+    measure: Measure,
+) -> Result<()> {
     let sweep = folder_sweep(dir)?;
     let mut compared: Vec<(String, paired::Paired)> = Vec::new();
     let mut read = HashMap::new();
     for spec in specs {
-        let (v, trials) = line_trials(&sweep, dir, &mut read, "line", spec)?;
+        let (v, trials) = line_trials(&sweep, dir, &mut read, measure, "line", spec)?;
         // `--against NAME`: the line's own space in that variant.
         let base_spec = if against.contains(':') {
             against.to_string()
         } else {
             format!("{against}:{}", trials.k)
         };
-        let (base_variant, base) = line_trials(&sweep, dir, &mut read, "against", &base_spec)?;
+        let (base_variant, base) =
+            line_trials(&sweep, dir, &mut read, measure, "against", &base_spec)?;
         if v.config.trial_hash() != base_variant.config.trial_hash() {
             bail!(
                 "--line {spec}: its trials play other levels than {base_spec}'s (the \
@@ -220,7 +233,7 @@ fn compare(dir: &Path, against: &str, specs: &[String], csv: Option<&Path>) -> R
             );
         }
         let window = base_variant.config.experiment.window;
-        let p = paired::compare_with(&[trials], &base, SPAN, window)
+        let p = paired::compare_with(&[trials], &base, measure, SPAN, window)
             .with_context(|| format!("--line {spec} against {base_spec}"))?;
         if p.rows.is_empty() {
             bail!("--line {spec}: no finished trial in common with {base_spec}");
@@ -323,7 +336,7 @@ struct Judged {
 
 fn judge(sweep: &Sweep, dir: &Path, i: usize) -> Judged {
     let v = &sweep.variants[i];
-    let spaces = paired::read_trials(&dir.join(&v.name), &v.config);
+    let spaces = paired::read_trials(&dir.join(&v.name), &v.config, Measure::Reward);
     let trials = spaces.as_ref().map_or(0, |s| {
         s.iter()
             .filter(|s| s.k != Space::Full)
@@ -339,13 +352,13 @@ fn judge(sweep: &Sweep, dir: &Path, i: usize) -> Judged {
             bail!("no variant has the full state for its trials");
         };
         let base = &sweep.variants[b];
-        let full = paired::read_trials(&dir.join(&base.name), &base.config)?
+        let full = paired::read_trials(&dir.join(&base.name), &base.config, Measure::Reward)?
             .into_iter()
             .find(|s| s.k == Space::Full)
             .filter(|s| !s.trials.is_empty())
             .with_context(|| format!("no finished full-state trial in `{}`", base.name))?;
         let window = v.config.experiment.window;
-        let compared = paired::compare_with(&spaces, &full, SPAN, window)?;
+        let compared = paired::compare_with(&spaces, &full, Measure::Reward, SPAN, window)?;
         let loadings = trial::loadings(&v.config)?;
         Ok(claims::judge(
             &compared,

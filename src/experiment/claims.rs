@@ -24,7 +24,7 @@
 use std::fmt::Write;
 
 use crate::experiment::Space;
-use crate::experiment::paired::{Comparison, Interval, Paired, SPAN, SpaceRewards};
+use crate::experiment::paired::{Comparison, Interval, Paired, SPAN, SpaceValues};
 use crate::experiment::svg::loadings::Loadings;
 
 /// The equivalence margin of claim 3, as a share of the full state's final level.
@@ -82,7 +82,7 @@ pub struct Row {
 /// The episodes until a space's mean curve (means over trials of `window`-episode
 /// windows) first reaches 90 % of its rise from the first window to the mean of the last
 /// `span` episodes; `None` if it never rises.
-pub fn rise_time(space: &SpaceRewards, window: u32, span: u32) -> Option<u32> {
+pub fn rise_time(space: &SpaceValues, window: u32, span: u32) -> Option<u32> {
     let episodes = space.trials.first()?.1.len();
     let (window, span) = (window.max(1) as usize, (span.max(1) as usize).min(episodes));
     let level = |range: std::ops::Range<usize>| {
@@ -314,8 +314,8 @@ pub fn claim_4(loadings: Option<&Loadings>) -> Verdict {
 /// `full`; `spaces` the run's own.
 pub fn judge(
     paired: &Paired,
-    spaces: &[SpaceRewards],
-    full: &SpaceRewards,
+    spaces: &[SpaceValues],
+    full: &SpaceValues,
     window: u32,
     loadings: Option<&Loadings>,
 ) -> [Verdict; 4] {
@@ -361,11 +361,11 @@ pub fn csv_rows(out: &mut String, variant: &str, verdicts: &[Verdict; 4]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::experiment::paired::compare_with;
+    use crate::experiment::paired::{Measure, compare_with};
 
     /// `trials` trials of 1000 episodes whose reward is `curve(episode) + trial`.
-    fn space(k: Space, trials: u32, curve: impl Fn(usize) -> f64) -> SpaceRewards {
-        SpaceRewards {
+    fn space(k: Space, trials: u32, curve: impl Fn(usize) -> f64) -> SpaceValues {
+        SpaceValues {
             k,
             trials: (0..trials)
                 .map(|t| (t, (0..1000).map(|e| curve(e) + f64::from(t)).collect()))
@@ -401,7 +401,7 @@ mod tests {
         for k in 6..=9 {
             spaces.push(space(Space::Pca(k), 5, ramp(-500.0, 500.0, 900)));
         }
-        let paired = compare_with(&spaces, &full, 100, 50).unwrap();
+        let paired = compare_with(&spaces, &full, Measure::Reward, 100, 50).unwrap();
         let v = judge(&paired, &spaces, &full, 50, None);
         let holds: Vec<Holds> = v.iter().map(|v| v.holds).collect();
         assert_eq!(holds, [Holds::Yes, Holds::Yes, Holds::Yes, Holds::Untested]);
@@ -419,7 +419,7 @@ mod tests {
         spaces.push(space(Space::Pca(4), 5, ramp(-500.0, 300.0, 900)));
         spaces.push(space(Space::Pca(6), 5, ramp(-500.0, 500.0, 900)));
         spaces.push(space(Space::Pca(7), 5, ramp(-600.0, 900.0, 900)));
-        let paired = compare_with(&spaces, &full, 100, 50).unwrap();
+        let paired = compare_with(&spaces, &full, Measure::Reward, 100, 50).unwrap();
         let v = judge(&paired, &spaces, &full, 50, None);
         let holds: Vec<Holds> = v.iter().map(|v| v.holds).collect();
         assert_eq!(

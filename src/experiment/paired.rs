@@ -2,7 +2,8 @@
 //! levels and starting modes in every space (its seed never depends on the space), so
 //! the difference of two spaces' rewards in trial t is free of the level-to-level noise
 //! that both share. Read from `episodes.csv`; written as `paired.csv` by
-//! `mario-pca experiment report`.
+//! `mario-pca experiment report`. A sweep's comparison may measure the levels won or
+//! the distance reached instead of the reward ([`Measure`]).
 //!
 //! Per space and trial, the mean reward over the first [`SPAN`] episodes, the last
 //! [`SPAN`] and the whole run; its difference from the baseline's in the same trial; the
@@ -24,6 +25,7 @@ use crate::experiment::checkpoint::for_each_finished;
 use crate::experiment::outputs::EPISODES;
 use crate::experiment::{ExperimentConfig, Space};
 use crate::files::write_atomic;
+use crate::learn::agent::EpisodeOutcome;
 
 /// Episodes in the first and the last span compared.
 pub const SPAN: u32 = 500;
@@ -33,6 +35,67 @@ pub const RESAMPLES: usize = 10_000;
 pub const BOOTSTRAP_SEED: u64 = 0;
 /// The file written in the results folder.
 pub const PAIRED: &str = "paired.csv";
+
+/// What is compared, episode by episode. The reward is what the agents learn from, so
+/// it means another thing under another reading of the reward; the levels won and the
+/// distance reached do not, and compare variants that learn from different rewards.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub enum Measure {
+    #[default]
+    Reward,
+    /// Per cent of episodes won.
+    Wins,
+    /// The furthest x reached, in pixels (16 a cell).
+    Distance,
+}
+
+impl Measure {
+    pub const ALL: [Measure; 3] = [Measure::Reward, Measure::Wins, Measure::Distance];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Measure::Reward => "reward",
+            Measure::Wins => "wins",
+            Measure::Distance => "distance",
+        }
+    }
+
+    /// What a table's numbers are, in words.
+    pub fn per_episode(self) -> &'static str {
+        match self {
+            Measure::Reward => "mean reward per episode",
+            Measure::Wins => "per cent of episodes won",
+            Measure::Distance => "mean distance reached per episode (pixels)",
+        }
+    }
+
+    /// The baseline's level it is, in the target's sentence.
+    fn level(self) -> &'static str {
+        match self {
+            Measure::Reward => "mean reward",
+            Measure::Wins => "share of episodes won",
+            Measure::Distance => "mean distance",
+        }
+    }
+
+    fn of(self, o: &EpisodeOutcome) -> f64 {
+        match self {
+            Measure::Reward => o.reward,
+            Measure::Wins => 100.0 * f64::from(u8::from(o.win)),
+            Measure::Distance => f64::from(o.distance),
+        }
+    }
+}
+
+impl std::str::FromStr for Measure {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Measure, String> {
+        Measure::ALL
+            .into_iter()
+            .find(|m| m.name() == s)
+            .ok_or_else(|| format!("`{s}` is not a measure: reward, wins or distance"))
+    }
+}
 
 /// A mean paired difference and its 95 % interval.
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -59,6 +122,7 @@ pub struct Comparison {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Paired {
     pub against: Space,
+    pub measure: Measure,
     /// Episodes per trial, and in the first and last spans (fewer than `SPAN` in a
     /// shorter run).
     pub episodes: u32,
@@ -71,44 +135,49 @@ pub struct Paired {
     pub rows: Vec<Comparison>,
 }
 
-/// Each trial's rewards, episode by episode, for one space.
+/// Each trial's values of one measure (the reward unless said), episode by episode, for
+/// one space.
 #[derive(Clone, Debug, PartialEq)]
-pub struct SpaceRewards {
+pub struct SpaceValues {
     pub k: Space,
-    /// (trial, rewards), in the order read.
+    /// (trial, values), in the order read.
     pub trials: Vec<(u32, Vec<f64>)>,
 }
 
 /// The finished trials of `config`'s run in `dir`, read from its trial files (so also
-/// of a run still under way), per space in the configuration's order.
-pub fn read_trials(dir: &Path, config: &ExperimentConfig) -> Result<Vec<SpaceRewards>> {
-    let mut spaces: Vec<SpaceRewards> = config
+/// of a run still under way), per space in the configuration's order, as `measure`.
+pub fn read_trials(
+    dir: &Path,
+    config: &ExperimentConfig,
+    measure: Measure,
+) -> Result<Vec<SpaceValues>> {
+    let mut spaces: Vec<SpaceValues> = config
         .experiment
         .spaces
         .iter()
-        .map(|&k| SpaceRewards {
+        .map(|&k| SpaceValues {
             k,
             trials: Vec::new(),
         })
         .collect();
     for_each_finished(dir, config, |job, records| {
-        let rewards = records.iter().map(|r| r.outcome.reward).collect();
+        let values = records.iter().map(|r| measure.of(&r.outcome)).collect();
         if let Some(s) = spaces.iter_mut().find(|s| s.k == job.space) {
-            s.trials.push((job.trial, rewards));
+            s.trials.push((job.trial, values));
         }
     })?;
     Ok(spaces)
 }
 
 /// Read `episodes.csv`'s space, trial and reward columns, in the file's order.
-fn read_rewards(path: &Path) -> Result<Vec<SpaceRewards>> {
+fn read_rewards(path: &Path) -> Result<Vec<SpaceValues>> {
     let file = std::fs::File::open(path).with_context(|| {
         format!(
             "{}: cannot read it (is the run finished or merged?)",
             path.display()
         )
     })?;
-    let mut spaces: Vec<SpaceRewards> = Vec::new();
+    let mut spaces: Vec<SpaceValues> = Vec::new();
     for (i, line) in BufReader::new(file).lines().enumerate() {
         let line = line.with_context(|| path.display().to_string())?;
         if i == 0 {
@@ -129,7 +198,7 @@ fn read_rewards(path: &Path) -> Result<Vec<SpaceRewards>> {
             .with_context(|| bad("bad episode"))?;
         let reward: f64 = next("reward")?.parse().with_context(|| bad("bad reward"))?;
         if spaces.last().is_none_or(|s| s.k != k) {
-            spaces.push(SpaceRewards {
+            spaces.push(SpaceValues {
                 k,
                 trials: Vec::new(),
             });
@@ -175,14 +244,16 @@ pub fn compare(dir: &Path, against: Space, span: u32, window: u32) -> Result<Pai
     let Some(base) = spaces.iter().find(|s| s.k == against) else {
         bail!("{}: the run has no space {against}", path.display());
     };
-    compare_with(&spaces, base, span, window).with_context(|| path.display().to_string())
+    compare_with(&spaces, base, Measure::Reward, span, window)
+        .with_context(|| path.display().to_string())
 }
 
 /// [`compare`] of `spaces` with `base`, which may come from another run of the same
-/// trials (a sweep's variant and the full state of another).
+/// trials (a sweep's variant and the full state of another), both read as `measure`.
 pub fn compare_with(
-    spaces: &[SpaceRewards],
-    base: &SpaceRewards,
+    spaces: &[SpaceValues],
+    base: &SpaceValues,
+    measure: Measure,
     span: u32,
     window: u32,
 ) -> Result<Paired> {
@@ -256,6 +327,7 @@ pub fn compare_with(
         .collect();
     Ok(Paired {
         against,
+        measure,
         episodes: episodes as u32,
         span: span as u32,
         final_level,
@@ -311,8 +383,9 @@ pub fn shown_table(column: &str, rows: &[Shown]) -> String {
     } else {
         "its baseline".to_string()
     };
+    let (measure, what) = (first.paired.measure, first.paired.measure.per_episode());
     let mut out = format!(
-        "\npaired differences from {against}: mean reward per episode, space minus {against}, over\n\
+        "\npaired differences from {against}: {what}, space minus {against}, over\n\
          the trials both have, with a 95% interval (percentile bootstrap over trials, {RESAMPLES} resamples)\n"
     );
     let target = match first.paired.target {
@@ -357,10 +430,12 @@ pub fn shown_table(column: &str, rows: &[Shown]) -> String {
         "{}",
         match first.paired.target {
             _ if !one => format!(
-                "the target is 90% of the line's baseline's mean reward over its last {span} episodes (- where that is not positive); episodes = end of the first summary window whose mean reaches it"
+                "the target is 90% of the line's baseline's {} over its last {span} episodes (- where that is not positive); episodes = end of the first summary window whose mean reaches it",
+                measure.level()
             ),
             Some(_) => format!(
-                "the target is 90% of {against}'s mean reward over its last {span} episodes; episodes = end of the first summary window whose mean reaches it"
+                "the target is 90% of {against}'s {} over its last {span} episodes; episodes = end of the first summary window whose mean reaches it",
+                measure.level()
             ),
             None => format!("{against}'s final level is not positive, so there is no 90% target"),
         }
@@ -370,7 +445,7 @@ pub fn shown_table(column: &str, rows: &[Shown]) -> String {
 
 /// The columns of `paired.csv` (a sweep's comparison names its first one `line`).
 pub const CSV_HEADER: &str = "k,against,trials,span,first_diff,first_low,first_high,\
-     last_diff,last_low,last_high,whole_diff,whole_low,whole_high,target,episodes_to_target";
+     last_diff,last_low,last_high,whole_diff,whole_low,whole_high,target,episodes_to_target,measure";
 
 /// The comparison as CSV; an empty field where there is no target or it is never reached.
 pub fn csv(p: &Paired) -> String {
@@ -393,7 +468,7 @@ pub fn shown_csv(column: &str, rows: &[Shown]) -> String {
         let reach = row
             .episodes_to_target
             .map_or(String::new(), |e| e.to_string());
-        let _ = writeln!(out, ",{target},{reach}");
+        let _ = writeln!(out, ",{target},{reach},{}", r.paired.measure.name());
     }
     out
 }
@@ -476,7 +551,7 @@ mod tests {
         let csv = csv(&p);
         assert!(csv.starts_with(CSV_HEADER));
         assert!(
-            csv.ends_with("\nfull,full,3,2,0,0,0,0,0,0,0,0,0,18,3\n"),
+            csv.ends_with("\nfull,full,3,2,0,0,0,0,0,0,0,0,0,18,3,reward\n"),
             "{csv}"
         );
         assert!(table(&p).contains("episodes to 18.0"));
@@ -494,6 +569,6 @@ mod tests {
         assert_eq!((p.span, p.target), (4, None));
         assert_eq!(p.rows[0].whole.mean, 500.0);
         assert!(p.rows.iter().all(|r| r.episodes_to_target.is_none()));
-        assert!(csv(&p).ends_with("\nfull,full,3,4,0,0,0,0,0,0,0,0,0,,\n"));
+        assert!(csv(&p).ends_with("\nfull,full,3,4,0,0,0,0,0,0,0,0,0,,,reward\n"));
     }
 }
