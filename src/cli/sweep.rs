@@ -336,43 +336,44 @@ struct Judged {
 
 fn judge(sweep: &Sweep, dir: &Path, i: usize) -> Judged {
     let v = &sweep.variants[i];
-    let spaces = paired::read_trials(&dir.join(&v.name), &v.config, Measure::Reward);
-    let trials = spaces.as_ref().map_or(0, |s| {
-        s.iter()
-            .filter(|s| s.k != Space::Full)
-            .map(|s| s.trials.len())
-            .min()
-            .unwrap_or(0)
-    });
-    let verdicts = spaces.and_then(|spaces| {
-        if trials == 0 {
-            bail!("no trial finished in every space yet");
-        }
-        let Some(b) = sweep.baseline(i) else {
-            bail!("no variant has the full state for its trials");
-        };
-        let base = &sweep.variants[b];
-        let full = paired::read_trials(&dir.join(&base.name), &base.config, Measure::Reward)?
-            .into_iter()
-            .find(|s| s.k == Space::Full)
-            .filter(|s| !s.trials.is_empty())
-            .with_context(|| format!("no finished full-state trial in `{}`", base.name))?;
-        let window = v.config.experiment.window;
-        let compared = paired::compare_with(&spaces, &full, Measure::Reward, SPAN, window)?;
-        let loadings = trial::loadings(&v.config)?;
-        Ok(claims::judge(
-            &compared,
-            &spaces,
-            &full,
-            window,
-            loadings.as_ref(),
-        ))
-    });
+    let judged = verdicts(sweep, dir, i);
     Judged {
-        trials,
+        trials: judged.as_ref().map_or(0, |(trials, _)| *trials),
         planned: v.config.experiment.trials,
-        verdicts,
+        verdicts: judged.map(|(_, verdicts)| verdicts),
     }
+}
+
+/// Variant `i`'s verdicts, and the trials they are judged on: those finished in every
+/// space, the full state's included. One set of trials for every statistic: a variant
+/// judged against another's full state may have fewer trials than that one, and the
+/// full state's rise time and final level are then over the variant's trials alone.
+fn verdicts(sweep: &Sweep, dir: &Path, i: usize) -> Result<(usize, [Verdict; 4])> {
+    let v = &sweep.variants[i];
+    let mut spaces = paired::read_trials(&dir.join(&v.name), &v.config, Measure::Reward)?;
+    let Some(b) = sweep.baseline(i) else {
+        bail!("no variant has the full state for its trials");
+    };
+    let base = &sweep.variants[b];
+    let mut full = paired::read_trials(&dir.join(&base.name), &base.config, Measure::Reward)?
+        .into_iter()
+        .find(|s| s.k == Space::Full)
+        .unwrap_or(paired::SpaceValues {
+            k: Space::Full,
+            trials: Vec::new(),
+        });
+    if full.trials.is_empty() {
+        bail!("no finished full-state trial in `{}` yet", base.name);
+    }
+    let trials = paired::keep_common_trials(&mut spaces, &mut full);
+    if trials == 0 {
+        bail!("no trial finished in every space yet");
+    }
+    let window = v.config.experiment.window;
+    let compared = paired::compare_with(&spaces, &full, Measure::Reward, SPAN, window)?;
+    let loadings = trial::loadings(&v.config)?;
+    let verdicts = claims::judge(&compared, &spaces, &full, window, loadings.as_ref());
+    Ok((trials, verdicts))
 }
 
 /// What each variant's runs took, from the sittings its `run.json` lists.

@@ -216,6 +216,21 @@ fn read_rewards(path: &Path) -> Result<Vec<SpaceValues>> {
     Ok(spaces)
 }
 
+/// Keep in `spaces` and `base` only the trials all of them have; how many those are.
+pub fn keep_common_trials(spaces: &mut [SpaceValues], base: &mut SpaceValues) -> usize {
+    let has = |s: &SpaceValues, t: u32| s.trials.iter().any(|(st, _)| *st == t);
+    let common: Vec<u32> = base
+        .trials
+        .iter()
+        .map(|(t, _)| *t)
+        .filter(|&t| spaces.iter().all(|s| has(s, t)))
+        .collect();
+    for s in spaces.iter_mut().chain([base]) {
+        s.trials.retain(|(t, _)| common.contains(t));
+    }
+    common.len()
+}
+
 fn mean(xs: &[f64]) -> f64 {
     xs.iter().sum::<f64>() / xs.len() as f64
 }
@@ -559,6 +574,27 @@ mod tests {
             compare(dir.path(), Space::Pca(3), 2, 1).is_err(),
             "no such space"
         );
+    }
+
+    #[test]
+    fn only_the_trials_every_space_has_are_kept() {
+        let space = |k, trials: &[u32]| SpaceValues {
+            k,
+            trials: trials.iter().map(|&t| (t, vec![f64::from(t)])).collect(),
+        };
+        let mut spaces = [
+            space(Space::Pca(1), &[0, 1, 3]),
+            space(Space::Pca(2), &[1, 0]),
+        ];
+        let mut full = space(Space::Full, &[0, 1, 2, 3]);
+        assert_eq!(keep_common_trials(&mut spaces, &mut full), 2);
+        let ids = |s: &SpaceValues| s.trials.iter().map(|t| t.0).collect::<Vec<_>>();
+        assert_eq!(ids(&full), [0, 1]);
+        assert_eq!(ids(&spaces[0]), [0, 1]);
+        assert_eq!(ids(&spaces[1]), [1, 0], "each space keeps its order");
+        // With the full state's level over trials 0 and 1 only, its final level is 0.5.
+        let p = compare_with(&spaces, &full, Measure::Reward, 1, 1).unwrap();
+        assert_eq!(p.final_level, 0.5);
     }
 
     #[test]
