@@ -310,3 +310,35 @@ fn spaces_of_different_variants_compare_on_paired_trials() {
     let bad = compare("tiles:2", &["grid:full"]);
     assert!(String::from_utf8_lossy(&bad.stderr).contains("no finished trial of full in `grid`"));
 }
+
+#[test]
+fn a_line_is_compared_on_the_trials_it_shares_with_a_longer_baseline() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write_sweep(dir.path(), SWEEP);
+    let out = dir.path().join("out");
+    run(&file, &out, &["--trials", "1"]);
+    run(&file, &out, &["--only", "tiles"]);
+    let csv = dir.path().join("compare.csv");
+    ok(mario_pca(&[
+        "sweep",
+        "compare",
+        out.to_str().unwrap(),
+        "--against",
+        "tiles:2",
+        "--line",
+        "grid:2",
+        "--measure",
+        "distance",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let row: Vec<&str> = text.lines().nth(1).unwrap().split(',').collect();
+    assert_eq!(&row[..3], ["grid:2", "tiles:2", "1"], "{text}");
+    // The target is 90 % of the baseline's level in trial 0, the one grid has, not over
+    // both of the baseline's trials (an episode is shorter than the span: the whole trial).
+    let tiles = trial_means(&out.join("tiles"), "2", 5);
+    assert_eq!(tiles.len(), 2);
+    let target: f64 = row[13].parse().unwrap();
+    assert!((target - 0.9 * tiles[0]).abs() < 1e-3, "{target} {tiles:?}");
+}

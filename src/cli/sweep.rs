@@ -232,12 +232,14 @@ fn compare(
                  variants' seeds or episode settings differ), so they cannot be paired"
             );
         }
+        // The baseline's final level, and so the target, over the paired trials too.
+        let (mut trials, mut base) = (trials, base);
+        if paired::keep_common_trials(std::slice::from_mut(&mut trials), &mut base) == 0 {
+            bail!("--line {spec}: no finished trial in common with {base_spec}");
+        }
         let window = base_variant.config.experiment.window;
         let p = paired::compare_with(&[trials], &base, measure, SPAN, window)
             .with_context(|| format!("--line {spec} against {base_spec}"))?;
-        if p.rows.is_empty() {
-            bail!("--line {spec}: no finished trial in common with {base_spec}");
-        }
         if let Some((_, first)) = compared.first()
             && first.episodes != p.episodes
         {

@@ -445,11 +445,11 @@ pub fn shown_table(column: &str, rows: &[Shown]) -> String {
         "{}",
         match first.paired.target {
             _ if !one => format!(
-                "the target is 90% of the line's baseline's {} over its last {span} episodes (- where that is not positive); episodes = end of the first summary window whose mean reaches it",
+                "the target is 90% of the line's baseline's {} over its last {span} episodes in the same trials (- where that is not positive); episodes = end of the first summary window whose mean reaches it",
                 measure.level()
             ),
             Some(_) => format!(
-                "the target is 90% of {against}'s {} over its last {span} episodes; episodes = end of the first summary window whose mean reaches it",
+                "the target is 90% of {against}'s {} over its last {span} episodes in the same trials; episodes = end of the first summary window whose mean reaches it",
                 measure.level()
             ),
             None => format!("{against}'s final level is not positive, so there is no 90% target"),
