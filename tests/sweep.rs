@@ -72,6 +72,17 @@ fn a_sweep_runs_each_variant_into_its_folder_resumes_and_is_judged() {
     }
     let again = run(&file, &out, &[]);
     assert_eq!(again.matches("played 0 trials").count(), 2, "{again}");
+    // A first pass again, after the full run: the folders keep their outputs of both trials.
+    let episodes = std::fs::read(out.join("grid/episodes.csv")).unwrap();
+    let capped = run(&file, &out, &["--trials", "1"]);
+    assert_eq!(
+        capped
+            .matches("its first 1 trials are finished; left as it is")
+            .count(),
+        2,
+        "{capped}"
+    );
+    assert!(std::fs::read(out.join("grid/episodes.csv")).unwrap() == episodes);
 
     // Trial 0 of both variants has the same seed: the same levels, paired.
     let seed = |name: &str| {

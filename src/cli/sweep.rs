@@ -9,7 +9,9 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, Subcommand};
 
 use super::experiment::{Workers, run_in};
+use crate::experiment::checkpoint::trial_path;
 use crate::experiment::claims::{self, Verdict};
+use crate::experiment::jobs::jobs;
 use crate::experiment::outputs::{curves_so_far, summaries_so_far};
 use crate::experiment::paired::{self, Measure, SPAN};
 use crate::experiment::sittings::{Sitting, recorded};
@@ -285,10 +287,6 @@ fn run_sweep(args: &SweepRunArgs) -> Result<()> {
         .filter(|v| args.only.is_empty() || args.only.contains(&v.name))
         .collect();
     for (i, v) in chosen.iter().enumerate() {
-        let mut config = v.config.clone();
-        if let Some(cap) = args.trials {
-            config.experiment.trials = config.experiment.trials.min(cap);
-        }
         eprintln!(
             "\nvariant {} of {}: {} — {}",
             i + 1,
@@ -296,7 +294,18 @@ fn run_sweep(args: &SweepRunArgs) -> Result<()> {
             v.name,
             v.note
         );
-        run_in(&config, &out.join(&v.name), &args.workers)?;
+        let dir = out.join(&v.name);
+        let mut config = v.config.clone();
+        if let Some(cap) = args.trials.filter(|&cap| cap < config.experiment.trials) {
+            config.experiment.trials = cap;
+            // A folder already past the cap keeps its outputs of all its trials: a capped
+            // run would rewrite them over its first `cap` alone.
+            if jobs(&config).iter().all(|j| trial_path(&dir, j).exists()) {
+                eprintln!("its first {cap} trials are finished; left as it is");
+                continue;
+            }
+        }
+        run_in(&config, &dir, &args.workers)?;
     }
     eprintln!(
         "\nthe claims, on the trials finished so far: mario-pca sweep table {}",
