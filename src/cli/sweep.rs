@@ -234,11 +234,6 @@ fn compare(
                  variants' seeds or episode settings differ), so they cannot be paired"
             );
         }
-        // The baseline's final level, and so the target, over the paired trials too.
-        let (mut trials, mut base) = (trials, base);
-        if paired::keep_common_trials(std::slice::from_mut(&mut trials), &mut base) == 0 {
-            bail!("--line {spec}: no finished trial in common with {base_spec}");
-        }
         let window = base_variant.config.experiment.window;
         let p = paired::compare_with(&[trials], &base, measure, SPAN, window)
             .with_context(|| format!("--line {spec} against {base_spec}"))?;
@@ -368,14 +363,8 @@ fn verdicts(sweep: &Sweep, dir: &Path, i: usize) -> Result<(usize, [Verdict; 4])
     let base = &sweep.variants[b];
     let mut full = paired::read_trials(&dir.join(&base.name), &base.config, Measure::Reward)?
         .into_iter()
-        .find(|s| s.k == Space::Full)
-        .unwrap_or(paired::SpaceValues {
-            k: Space::Full,
-            trials: Vec::new(),
-        });
-    if full.trials.is_empty() {
-        bail!("no finished full-state trial in `{}` yet", base.name);
-    }
+        .find(|s| s.k == Space::Full && !s.trials.is_empty())
+        .with_context(|| format!("no finished full-state trial in `{}` yet", base.name))?;
     let trials = paired::keep_common_trials(&mut spaces, &mut full);
     if trials == 0 {
         bail!("no trial finished in every space yet");

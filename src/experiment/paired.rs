@@ -216,15 +216,21 @@ fn read_rewards(path: &Path) -> Result<Vec<SpaceValues>> {
     Ok(spaces)
 }
 
-/// Keep in `spaces` and `base` only the trials all of them have; how many those are.
-pub fn keep_common_trials(spaces: &mut [SpaceValues], base: &mut SpaceValues) -> usize {
+/// The trials of `base` that every one of `spaces` has too.
+fn common_trials(spaces: &[SpaceValues], base: &SpaceValues) -> Vec<u32> {
     let has = |s: &SpaceValues, t: u32| s.trials.iter().any(|(st, _)| *st == t);
-    let common: Vec<u32> = base
-        .trials
+    base.trials
         .iter()
         .map(|(t, _)| *t)
         .filter(|&t| spaces.iter().all(|s| has(s, t)))
-        .collect();
+        .collect()
+}
+
+/// Keep in `spaces` and `base` only the trials all of them have; how many those are.
+/// [`compare_with`] compares over those alone; this is for what else reads the spaces
+/// (the claims' rise times).
+pub fn keep_common_trials(spaces: &mut [SpaceValues], base: &mut SpaceValues) -> usize {
+    let common = common_trials(spaces, base);
     for s in spaces.iter_mut().chain([base]) {
         s.trials.retain(|(t, _)| common.contains(t));
     }
@@ -265,6 +271,8 @@ pub fn compare(dir: &Path, against: Space, span: u32, window: u32) -> Result<Pai
 
 /// [`compare`] of `spaces` with `base`, which may come from another run of the same
 /// trials (a sweep's variant and the full state of another), both read as `measure`.
+/// Every statistic is over the trials all of them have: the differences, the baseline's
+/// final level and target, and the episodes each space takes to reach it.
 pub fn compare_with(
     spaces: &[SpaceValues],
     base: &SpaceValues,
@@ -286,12 +294,20 @@ pub fn compare_with(
     if episodes == 0 {
         bail!("no finished trial of space {against}");
     }
+    let common = common_trials(spaces, base);
+    if common.is_empty() {
+        bail!("no finished trial in common with space {against}");
+    }
+    fn shared<'a>(
+        s: &'a SpaceValues,
+        common: &'a [u32],
+    ) -> impl Iterator<Item = &'a (u32, Vec<f64>)> {
+        s.trials.iter().filter(|(t, _)| common.contains(t))
+    }
     let span = (span.max(1) as usize).min(episodes);
     let spans = [0..span, episodes - span..episodes, 0..episodes];
     let final_level = mean(
-        &base
-            .trials
-            .iter()
+        &shared(base, &common)
             .map(|t| mean(&t.1[spans[1].clone()]))
             .collect::<Vec<_>>(),
     );
@@ -299,18 +315,13 @@ pub fn compare_with(
     let window = (window as usize).clamp(1, episodes);
     let rows = spaces
         .iter()
-        .filter_map(|s| {
-            let pairs: Vec<(&[f64], &[f64])> = s
-                .trials
-                .iter()
+        .map(|s| {
+            let pairs: Vec<(&[f64], &[f64])> = shared(s, &common)
                 .filter_map(|(t, r)| {
                     let b = base.trials.iter().find(|(bt, _)| bt == t)?;
                     Some((&r[..], &b.1[..]))
                 })
                 .collect();
-            if pairs.is_empty() {
-                return None;
-            }
             let [first, last, whole] = spans.clone().map(|span| {
                 let d: Vec<f64> = pairs
                     .iter()
@@ -322,22 +333,21 @@ pub fn compare_with(
                 (0..episodes.div_ceil(window)).find_map(|w| {
                     let end = ((w + 1) * window).min(episodes);
                     let level = mean(
-                        &s.trials
-                            .iter()
+                        &shared(s, &common)
                             .map(|(_, r)| mean(&r[w * window..end]))
                             .collect::<Vec<_>>(),
                     );
                     (level >= target).then_some(end as u32)
                 })
             });
-            Some(Comparison {
+            Comparison {
                 k: s.k,
                 trials: pairs.len(),
                 first,
                 last,
                 whole,
                 episodes_to_target,
-            })
+            }
         })
         .collect();
     Ok(Paired {
@@ -587,14 +597,18 @@ mod tests {
             space(Space::Pca(2), &[1, 0]),
         ];
         let mut full = space(Space::Full, &[0, 1, 2, 3]);
+        // compare_with pairs over the common trials by itself: the full state's final
+        // level is over trials 0 and 1, (0 + 1) / 2.
+        let p = compare_with(&spaces, &full, Measure::Reward, 1, 1).unwrap();
+        assert_eq!(p.final_level, 0.5);
+        assert!(p.rows.iter().all(|r| r.trials == 2));
         assert_eq!(keep_common_trials(&mut spaces, &mut full), 2);
         let ids = |s: &SpaceValues| s.trials.iter().map(|t| t.0).collect::<Vec<_>>();
         assert_eq!(ids(&full), [0, 1]);
         assert_eq!(ids(&spaces[0]), [0, 1]);
         assert_eq!(ids(&spaces[1]), [1, 0], "each space keeps its order");
-        // With the full state's level over trials 0 and 1 only, its final level is 0.5.
-        let p = compare_with(&spaces, &full, Measure::Reward, 1, 1).unwrap();
-        assert_eq!(p.final_level, 0.5);
+        let none = space(Space::Pca(3), &[2]);
+        assert!(compare_with(&[none], &full, Measure::Reward, 1, 1).is_err());
     }
 
     #[test]
