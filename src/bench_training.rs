@@ -1,6 +1,6 @@
-//! Learner workloads timed by `mario-pca bench` and by `benches/training.rs`: one
-//! training step is an engine tick, the features, the projection, the discretization and
-//! the Q(λ) update.
+//! Learner workloads timed by `mario-pca bench` and by the criterion benchmarks of
+//! `benches/training.rs`: one training step is an engine tick, the features, the
+//! projection, the discretization and the Q(λ) update.
 
 use std::hint::black_box;
 use std::time::Duration;
@@ -31,7 +31,7 @@ pub struct TrainingFigures {
 }
 
 /// A trainer for `space` as the experiment of `config` would start trial 0.
-fn trainer(config: &ExperimentConfig, space: Space) -> Trainer {
+pub fn trainer(config: &ExperimentConfig, space: Space) -> Trainer {
     let job = Job {
         space,
         trial: 0,

@@ -34,7 +34,7 @@ pub enum FileError {
         supported: u16,
     },
     #[error(
-        "{path}: {what} format version {found} is older than this program reads ({supported}); \
+        "{path}: {what} format version {found} is older than this program reads ({supported} or later); \
          it was written by {made_by}: make it again with this one"
     )]
     Older {
@@ -196,6 +196,20 @@ pub fn decode<T: DeserializeOwned>(
     bytes: &[u8],
     path: &Path,
 ) -> Result<(Header, T), FileError> {
+    decode_versions(kind, kind.version, bytes, path, |_, body| {
+        postcard::from_bytes(body)
+    })
+}
+
+/// [`decode`] for a kind whose formats from `oldest` on are still read: `read` decodes
+/// a body of the version the header names.
+pub fn decode_versions<T>(
+    kind: Kind,
+    oldest: u16,
+    bytes: &[u8],
+    path: &Path,
+    read: impl FnOnce(u16, &[u8]) -> Result<T, postcard::Error>,
+) -> Result<(Header, T), FileError> {
     let path_buf = || path.to_path_buf();
     let truncated = |detail: &str| FileError::Truncated {
         path: path_buf(),
@@ -226,13 +240,13 @@ pub fn decode<T: DeserializeOwned>(
     }
     let made_by_len = u16::from_le_bytes(take(2, "writer")?.try_into().unwrap()) as usize;
     let made_by = String::from_utf8_lossy(take(made_by_len, "writer")?).into_owned();
-    // Each format is read in its newest version only: an older body would not decode.
-    if version < kind.version {
+    // Older bodies than `oldest` would not decode.
+    if version < oldest {
         return Err(FileError::Older {
             path: path_buf(),
             what: kind.name,
             found: version,
-            supported: kind.version,
+            supported: oldest,
             made_by,
         });
     }
@@ -251,7 +265,7 @@ pub fn decode<T: DeserializeOwned>(
             detail: "its checksum does not match".into(),
         });
     }
-    let value = postcard::from_bytes(body).map_err(|e| FileError::Corrupted {
+    let value = read(version, body).map_err(|e| FileError::Corrupted {
         path: path_buf(),
         detail: format!("the body does not decode: {e}"),
     })?;
@@ -260,11 +274,25 @@ pub fn decode<T: DeserializeOwned>(
 
 /// Load a file of `kind` from `path`.
 pub fn load<T: DeserializeOwned>(path: &Path, kind: Kind) -> Result<(Header, T), FileError> {
-    let bytes = fs::read(path).map_err(|error| FileError::Io {
+    decode(kind, &read(path)?, path)
+}
+
+/// Load a file of `kind` from `path`, reading its formats from `oldest` on
+/// ([`decode_versions`]).
+pub fn load_versions<T>(
+    path: &Path,
+    kind: Kind,
+    oldest: u16,
+    read_body: impl FnOnce(u16, &[u8]) -> Result<T, postcard::Error>,
+) -> Result<(Header, T), FileError> {
+    decode_versions(kind, oldest, &read(path)?, path, read_body)
+}
+
+fn read(path: &Path) -> Result<Vec<u8>, FileError> {
+    fs::read(path).map_err(|error| FileError::Io {
         path: path.to_path_buf(),
         error,
-    })?;
-    decode(kind, &bytes, path)
+    })
 }
 
 #[cfg(test)]
@@ -340,7 +368,7 @@ mod tests {
         let older = Kind { version: 1, ..KIND };
         let e = err(&encode(older, &body(), p).unwrap());
         assert!(
-            e.contains("version 1 is older than this program reads (2)"),
+            e.contains("version 1 is older than this program reads (2 or later)"),
             "{e}"
         );
         assert!(e.contains("written by mario-pca "), "{e}");

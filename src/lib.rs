@@ -20,5 +20,7 @@ pub mod learn;
 /// 2: generated levels played as the benchmark's (creatures inside tiles, passable inside
 /// corners, the original wave goomba and bump generator), the reward paid per stomp, and
 /// the learner in f64. 3: trial seeds drawn from the episodes' settings only, so that
-/// variants of the learner and the PCA play the same trials.
-pub const RULES_VERSION: u32 = 3;
+/// variants of the learner and the PCA play the same trials. 4: eligibility traces kept
+/// per step and written lazily (`learn::qlambda`): each visit's part of a trace is dropped
+/// below the cut-off on its own, and a state's values are summed in another order.
+pub const RULES_VERSION: u32 = 4;

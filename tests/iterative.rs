@@ -41,7 +41,7 @@ fn an_iterative_agent_moves_up_a_component_at_the_rule_s_switch_and_freezes_the_
             .frozen
             .first()
         {
-            None => one_component = Some(trainer.agent.learner.table.len()),
+            None => one_component = Some(trainer.agent.learner.table().len()),
             Some(frozen) if frozen_at_switch.is_none() => frozen_at_switch = Some(frozen.clone()),
             Some(_) => {}
         }
@@ -57,7 +57,7 @@ fn an_iterative_agent_moves_up_a_component_at_the_rule_s_switch_and_freezes_the_
     assert_eq!(stages.frozen.len(), 1);
     assert!(stages.frozen[0] == frozen_at_switch.unwrap());
     assert!(stages.frozen[0].len() >= one_component.unwrap());
-    assert!(!trainer.agent.learner.table.is_empty());
+    assert!(!trainer.agent.learner.table().is_empty());
     assert_eq!(trainer.agent.dims(), 2);
 
     // Saved and loaded, it goes on as if it had never stopped.

@@ -29,14 +29,19 @@ fn mean(v: &[f32]) -> f64 {
     v.iter().map(|&r| r as f64).sum::<f64>() / v.len() as f64
 }
 
-/// On a short run the last 100 episodes pay better than the first 100.
+/// On a short run the last 100 episodes pay better than the first 100, on average over
+/// three seeds (one seed's 1000 episodes are too few to tell every time).
 fn learns(choice: SpaceChoice, episodes: usize) {
-    let mut t = Trainer::new(agent(choice, 11)).unwrap();
-    for _ in 0..episodes {
-        t.train_episode();
+    let (mut first, mut last) = (0.0, 0.0);
+    for seed in [11, 12, 13] {
+        let mut t = Trainer::new(agent(choice, seed)).unwrap();
+        for _ in 0..episodes {
+            t.train_episode();
+        }
+        let curve = &t.agent.curve;
+        first += mean(&curve[..100]) / 3.0;
+        last += mean(&curve[episodes - 100..]) / 3.0;
     }
-    let curve = &t.agent.curve;
-    let (first, last) = (mean(&curve[..100]), mean(&curve[episodes - 100..]));
     assert!(
         last > first + 50.0,
         "k={}: first 100 episodes {first:.1}, last 100 {last:.1}",
@@ -46,14 +51,14 @@ fn learns(choice: SpaceChoice, episodes: usize) {
 
 #[test]
 fn an_agent_in_four_components_learns() {
-    // Under the benchmark's reward and levels, at seed 11: −481 over the first 100
-    // episodes, −205 over the last 100 of 1000 (300 episodes were too few to tell).
+    // Under the benchmark's reward and levels, seeds 11–13: −357 over the first 100
+    // episodes, −249 over the last 100 of 1000 (300 episodes were too few to tell).
     learns(SpaceChoice::Pca(4), 1000);
 }
 
 #[test]
 fn an_agent_in_the_full_state_learns() {
-    // At seed 11: −433 over the first 100 episodes, −258 over the last 100 of 1000.
+    // Seeds 11–13: −466 over the first 100 episodes, −296 over the last 100 of 1000.
     learns(SpaceChoice::Full, 1000);
 }
 
@@ -68,7 +73,7 @@ fn a_saved_agent_loads_back_and_trains_on_exactly_as_before() {
     a.agent.save(&path).unwrap();
     let loaded = Agent::load(&path).unwrap();
     assert_eq!(loaded.curve, a.agent.curve);
-    assert_eq!(loaded.learner.table, a.agent.learner.table);
+    assert_eq!(loaded.learner.table(), a.agent.learner.table());
     assert!(matches!(loaded.space, Space::Pca { k: 3, .. }));
     // Both go on the same way: the file holds the exploration stream too, and the
     // episode stream restarts from the number of episodes done.
@@ -78,11 +83,11 @@ fn a_saved_agent_loads_back_and_trains_on_exactly_as_before() {
         assert_eq!(a2.train_episode(), b.train_episode());
     }
     // Evaluation learns nothing and is repeatable.
-    let before = b.agent.learner.table.clone();
+    let before = b.agent.learner.table().clone();
     let e1 = evaluate(&b.agent, 3, 77).unwrap();
     let e2 = evaluate(&b.agent, 3, 77).unwrap();
     assert_eq!(e1, e2);
-    assert_eq!(b.agent.learner.table, before);
+    assert_eq!(b.agent.learner.table(), &before);
 }
 
 #[test]

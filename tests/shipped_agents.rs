@@ -20,7 +20,7 @@ use ratatui::crossterm::event::KeyCode;
 const SHIPPED: [(&str, usize); 3] = [
     ("k2-100ep-s1.agent", 100),
     ("k2-3000ep-s1.agent", 3000),
-    ("k4-5000ep-s3.agent", 5000),
+    ("k4-5000ep-s1.agent", 5000),
 ];
 
 fn root() -> &'static Path {

@@ -9,6 +9,7 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, Subcommand};
 
 use super::experiment::{Workers, run_in};
+use crate::experiment::checkpoint::recorded_rules;
 use crate::experiment::checkpoint::trial_path;
 use crate::experiment::claims::{self, Verdict};
 use crate::experiment::jobs::jobs;
@@ -241,6 +242,18 @@ fn compare(
             && first.episodes != p.episodes
         {
             bail!("--line {spec}: its trials are not as long as the first line's");
+        }
+        let (line_rules, base_rules) = (
+            recorded_rules(&dir.join(&v.name)),
+            recorded_rules(&dir.join(&base_variant.name)),
+        );
+        if line_rules != base_rules {
+            eprintln!(
+                "note: {spec} was played under rules version {}, {base_spec} under {}: \
+                 the same trials, learned by builds of other rules",
+                line_rules.unwrap_or(crate::RULES_VERSION),
+                base_rules.unwrap_or(crate::RULES_VERSION)
+            );
         }
         compared.push((base_spec, p));
     }

@@ -165,7 +165,7 @@ impl TrainArgs {
                 out.push(format!("{flag} (the agent's: {saved})"));
             }
         };
-        let p = agent.learner.params;
+        let p = *agent.learner.params();
         for (name, given, saved) in [
             ("alpha", self.alpha, p.alpha),
             ("gamma", self.gamma, p.gamma),
@@ -346,7 +346,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
                 args.episodes,
                 a.recent_mean(100),
                 a.wins,
-                a.learner.table.len(),
+                a.learner.table().len(),
                 stage(a).map_or_else(String::new, |s| format!("  {s}")),
                 e as f64 / secs,
                 ticks as f64 / secs,

@@ -177,14 +177,38 @@ pub fn read_trial(path: &Path, key: TrialKey, job: &Job) -> Result<Vec<EpisodeRe
     Ok(records)
 }
 
+/// The rules version the trials in `dir` were played under, from the first trial file
+/// found; `None` if it holds none.
+pub fn recorded_rules(dir: &Path) -> Option<u32> {
+    let entries = fs::read_dir(dir.join(TRIALS)).ok()?;
+    let mut names: Vec<_> = entries.filter_map(|e| e.ok()).map(|e| e.path()).collect();
+    names.sort();
+    names.iter().find_map(|path| {
+        let text = fs::read_to_string(path).ok()?;
+        Some(parse_header(text.lines().next()?)?.key.identity.rules)
+    })
+}
+
 /// Call `each` with every finished trial of `config`'s run in `dir` (so also of a run
 /// under way), in job order, one trial in memory at a time.
 pub fn for_each_finished(
     dir: &Path,
     config: &ExperimentConfig,
+    each: impl FnMut(&Job, Vec<EpisodeRecord>),
+) -> Result<()> {
+    for_each_finished_under(dir, config, crate::RULES_VERSION, each)
+}
+
+/// [`for_each_finished`] for trials played under the rules version `rules`, which may
+/// be another build's: results are read to be compared, never resumed.
+pub fn for_each_finished_under(
+    dir: &Path,
+    config: &ExperimentConfig,
+    rules: u32,
     mut each: impl FnMut(&Job, Vec<EpisodeRecord>),
 ) -> Result<()> {
-    let key = TrialKey::of(config);
+    let mut key = TrialKey::of(config);
+    key.identity.rules = rules;
     for job in jobs(config) {
         let path = trial_path(dir, &job);
         if path.exists() {

@@ -307,14 +307,15 @@ impl ExperimentConfig {
             .as_deref()
             .and_then(|path| std::fs::read(path).ok())
             .map(|b| content_hash(&b));
-        json_hash(&(
-            crate::RULES_VERSION,
-            self.experiment.seed,
-            &episode,
-            contents,
-        ))
+        json_hash(&(TRIAL_SEEDS, self.experiment.seed, &episode, contents))
     }
 }
+
+/// The rules version that trial seeds are drawn with: the one they were drawn with
+/// until it was fixed, at rules 3, so that builds of other rules play the same trials and
+/// can be compared pair by pair (`sweep compare`); a trial file still records the rules
+/// that played it, and a run is never resumed or merged across them.
+const TRIAL_SEEDS: u32 = 3;
 
 /// What a trial's results depend on, in parts, so that a folder of other trials can
 /// say what changed.

@@ -21,7 +21,7 @@ use anyhow::{Context, Result, bail};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::experiment::checkpoint::for_each_finished;
+use crate::experiment::checkpoint::{for_each_finished_under, recorded_rules};
 use crate::experiment::outputs::EPISODES;
 use crate::experiment::{ExperimentConfig, Space};
 use crate::files::write_atomic;
@@ -145,7 +145,8 @@ pub struct SpaceValues {
 }
 
 /// The finished trials of `config`'s run in `dir`, read from its trial files (so also
-/// of a run still under way), per space in the configuration's order, as `measure`.
+/// of a run still under way), per space in the configuration's order, as `measure`;
+/// trials played under other rules (an older build's) are read as they are.
 pub fn read_trials(
     dir: &Path,
     config: &ExperimentConfig,
@@ -160,7 +161,8 @@ pub fn read_trials(
             trials: Vec::new(),
         })
         .collect();
-    for_each_finished(dir, config, |job, records| {
+    let rules = recorded_rules(dir).unwrap_or(crate::RULES_VERSION);
+    for_each_finished_under(dir, config, rules, |job, records| {
         let values = records.iter().map(|r| measure.of(&r.outcome)).collect();
         if let Some(s) = spaces.iter_mut().find(|s| s.k == job.space) {
             s.trials.push((job.trial, values));

@@ -6,23 +6,25 @@ use std::path::Path;
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rustc_hash::FxHashMap;
 
 use super::actions::N_ACTIONS;
+use super::agent_v5;
 use super::discretize::{Discretization, Encoder};
 use super::env::{EpisodeConfig, Step};
 use super::features::{Features, N_FEATURES};
 use super::iterative::{Schedule, Stages, StagesData};
 use super::pca::Pca;
-use super::qlambda::{Choice, MAX_TILINGS, QLambda, QLambdaParams, Tiles, choose};
+use super::qlambda::{Choice, MAX_TILINGS, QLambda, QLambdaParams, UNSEEN, choose};
 use super::qtable::{QTable, QTableData, Row};
+use super::state_cache::{StateCache, StateId};
 use crate::files::{self, FileError, Kind};
 
 const KIND: Kind = Kind {
     tag: *b"AGNT",
     // 2: the reward's reading; 3: the episode stream; 4: action values in f64 (and all
-    // three: two lines of work numbered 2 and 3 differently); 5: the iterative schedule.
-    version: 5,
+    // three: two lines of work numbered 2 and 3 differently); 5: the iterative schedule;
+    // 6: no visit counts in the tables (format 5 still loads: `agent_v5`).
+    version: 6,
     name: "saved agent",
 };
 
@@ -114,7 +116,6 @@ pub struct Thought {
     pub values: Row,
     /// Whether every tile of this state was seen in training.
     pub visited: bool,
-    pub greedy: usize,
 }
 
 /// A learning agent.
@@ -134,52 +135,37 @@ pub struct Agent {
     pub(crate) episode_stream: ChaCha8Rng,
     encoder: Encoder,
     rng: ChaCha8Rng,
-    /// The last state looked up: features often stay the same from one tick to the next.
-    last: Option<(Features, Tiles)>,
-    /// The tiles of every feature vector met so far in a projected space, so that the
-    /// projection and binning run once per distinct vector rather than once per tick.
-    /// Rows are never removed from the table, so an entry stays true.
-    projected: FxHashMap<u64, Tiles>,
+    /// The states met in training: rows are never removed from the table, and frozen
+    /// tables never change, so an entry stays true for the stage.
+    states: StateCache,
     /// Under the iterative schedule (`None`: fixed), the frozen tables and the switch
     /// rule; the learner's own table is the current stage's.
     pub stages: Option<Stages>,
-    /// The encoders of the frozen tables, and what those tables say of each feature
-    /// vector met in this stage (they never change, so neither does that).
+    /// The encoders of the frozen tables.
     frozen_encoders: Vec<Encoder>,
-    frozen_values: FxHashMap<u64, Row>,
 }
-
-/// A state as the learner sees it: its tiles in the current table and, under the
-/// iterative schedule, the frozen tables' values there.
-#[derive(Copy, Clone)]
-struct State {
-    tiles: Tiles,
-    frozen: Option<Row>,
-}
-
-/// Most feature vectors [`Agent`] keeps the tiles of (up to about 17 MB: an entry holds
-/// room for 64 rows, `MAX_TILINGS`).
-const PROJECTED_CACHE: usize = 1 << 16;
 
 /// A saved agent, as it is written.
 #[derive(serde::Serialize, serde::Deserialize)]
-struct AgentFile {
-    space: Space,
-    episode: EpisodeConfig,
-    params: QLambdaParams,
-    table: QTableData,
-    seed: u64,
-    curve: Vec<f32>,
-    wins: u32,
-    rng: ChaCha8Rng,
-    episode_stream: ChaCha8Rng,
-    stages: Option<StagesData>,
+pub(super) struct AgentFile {
+    pub space: Space,
+    pub episode: EpisodeConfig,
+    pub params: QLambdaParams,
+    pub table: QTableData,
+    pub seed: u64,
+    pub curve: Vec<f32>,
+    pub wins: u32,
+    pub rng: ChaCha8Rng,
+    pub episode_stream: ChaCha8Rng,
+    pub stages: Option<StagesData>,
 }
 
 impl Agent {
     pub fn new(space: Space, params: QLambdaParams, episode: EpisodeConfig, seed: u64) -> Agent {
+        let encoder = space.encoder(N_FEATURES);
         Agent {
-            encoder: space.encoder(N_FEATURES),
+            states: StateCache::new(encoder.tilings()),
+            encoder,
             space,
             episode,
             learner: QLambda::new(params, QTable::new()),
@@ -188,11 +174,8 @@ impl Agent {
             wins: 0,
             episode_stream: ChaCha8Rng::seed_from_u64(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15)),
             rng: ChaCha8Rng::seed_from_u64(seed ^ 0x5eed_a9e7),
-            last: None,
-            projected: FxHashMap::default(),
             stages: None,
             frozen_encoders: Vec::new(),
-            frozen_values: FxHashMap::default(),
         }
     }
 
@@ -203,6 +186,7 @@ impl Agent {
         if schedule == Schedule::Iterative && matches!(self.space, Space::Pca { .. }) {
             self.stages = Some(Stages::default());
             self.encoder = self.space.encoder(1);
+            self.states.clear(self.encoder.tilings());
         }
         self
     }
@@ -226,86 +210,40 @@ impl Agent {
         }
     }
 
-    /// The state of `f`, creating rows for tiles seen for the first time.
+    /// The state of `f` in training, creating rows for tiles seen for the first time.
     #[inline]
-    fn visit(&mut self, f: &Features) -> Tiles {
-        if let Some((last, tiles)) = self.last
-            && last == *f
-        {
-            return self.revisit(tiles);
-        }
-        let tiles = if matches!(self.encoder, Encoder::Projected(_)) {
-            match self.projected.get(&f.key()) {
-                Some(&tiles) => self.revisit(tiles),
-                None => {
-                    let tiles = self.visit_keys(f);
-                    // Bounded, so that a long run's memory stays flat: emptied when full
-                    // (its capacity kept). Only speed depends on it: a vector looked up
-                    // again visits the same rows.
-                    if self.projected.len() >= PROJECTED_CACHE {
-                        self.projected.clear();
-                    }
-                    self.projected.insert(f.key(), tiles);
-                    tiles
-                }
+    fn state(&mut self, f: &Features) -> StateId {
+        let (encoder, learner) = (&self.encoder, &mut self.learner);
+        let frozen = self
+            .stages
+            .as_ref()
+            .map(|stages| (&self.frozen_encoders, stages));
+        self.states.get_or_make(f, |rows| {
+            let mut keys = [0u64; MAX_TILINGS];
+            let n = encoder.keys(f, &mut keys);
+            debug_assert_eq!(n, rows.len());
+            for (r, &k) in rows.iter_mut().zip(&keys[..n]) {
+                *r = learner.row_of(k);
             }
-        } else {
-            self.visit_keys(f)
-        };
-        self.last = Some((*f, tiles));
-        tiles
-    }
-
-    /// Count another visit of tiles already in the table.
-    #[inline(always)]
-    fn revisit(&mut self, tiles: Tiles) -> Tiles {
-        for &row in tiles.rows() {
-            self.learner.table.revisit(row);
-        }
-        tiles
-    }
-
-    /// Look up (and count a visit of) each tile of `f`.
-    fn visit_keys(&mut self, f: &Features) -> Tiles {
-        let mut keys = [0u64; MAX_TILINGS];
-        let n = self.encoder.keys(f, &mut keys);
-        let mut rows = [0u32; MAX_TILINGS];
-        for (r, &k) in rows.iter_mut().zip(&keys[..n]) {
-            *r = self.learner.table.visit(k);
-        }
-        Tiles::from_rows(&rows[..n])
+            frozen.map(|(encoders, stages)| frozen_values(encoders, &stages.frozen, f))
+        })
     }
 
     /// The action values of `f` without learning: tiles never seen count as zero (and
     /// under the iterative schedule, the frozen tables' values are added).
     pub fn values(&self, f: &Features) -> (Row, bool) {
-        let mut q = self.frozen(f).unwrap_or([0.0; N_ACTIONS]);
-        let visited = add_values(&self.encoder, &self.learner.table, f, &mut q);
-        (q, visited)
-    }
-
-    /// What the frozen tables say of `f`; `None` under the fixed schedule.
-    fn frozen(&self, f: &Features) -> Option<Row> {
-        let stages = self.stages.as_ref()?;
-        let mut q = [0.0; N_ACTIONS];
-        for (encoder, table) in self.frozen_encoders.iter().zip(&stages.frozen) {
-            add_values(encoder, table, f, &mut q);
+        let mut keys = [0u64; MAX_TILINGS];
+        let n = self.encoder.keys(f, &mut keys);
+        let mut rows = [UNSEEN; MAX_TILINGS];
+        for (r, &k) in rows.iter_mut().zip(&keys[..n]) {
+            *r = self.learner.table().find(k).unwrap_or(UNSEEN);
         }
-        Some(q)
-    }
-
-    /// [`Agent::frozen`], remembered for the stage.
-    fn frozen_cached(&mut self, f: &Features) -> Option<Row> {
-        self.stages.as_ref()?;
-        if let Some(q) = self.frozen_values.get(&f.key()) {
-            return Some(*q);
-        }
-        let q = self.frozen(f)?;
-        if self.frozen_values.len() >= PROJECTED_CACHE {
-            self.frozen_values.clear();
-        }
-        self.frozen_values.insert(f.key(), q);
-        Some(q)
+        let frozen = self
+            .stages
+            .as_ref()
+            .map(|stages| frozen_values(&self.frozen_encoders, &stages.frozen, f));
+        let q = with_frozen(self.learner.values(&rows[..n]), frozen.as_ref());
+        (q, rows[..n].iter().all(|&r| r != UNSEEN))
     }
 
     /// The greedy action for `f` (ties broken by the agent's stream).
@@ -317,8 +255,6 @@ impl Agent {
     /// Everything the agent makes of `f`, for display.
     pub fn think(&self, f: &Features) -> Thought {
         let (values, visited) = self.values(f);
-        let best = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        let greedy = values.iter().position(|&v| v == best).unwrap_or(0);
         let projected = match &self.space {
             Space::Full => Vec::new(),
             Space::Pca { pca, .. } => {
@@ -332,7 +268,6 @@ impl Agent {
             cell: self.encoder.cell(f),
             values,
             visited,
-            greedy,
         }
     }
 
@@ -361,7 +296,7 @@ impl Agent {
             kills: info.kills,
             coins: info.coins,
             ticks: info.ticks,
-            states: self.learner.table.len() as u32,
+            states: self.learner.table().len() as u32,
             dims: self.dims() as u8,
         };
         if learn {
@@ -383,62 +318,53 @@ impl Agent {
         let Some(stages) = &mut self.stages else {
             return;
         };
-        stages.frozen.push(std::mem::take(&mut self.learner.table));
+        stages.frozen.push(self.learner.take_table());
         stages.switches.push(self.curve.len() as u32);
         let dims = stages.dim();
         let encoder = std::mem::replace(&mut self.encoder, self.space.encoder(dims));
         self.frozen_encoders.push(encoder);
-        // Both caches name rows of the old table, or its values.
-        self.projected.clear();
-        self.frozen_values.clear();
-        self.last = None;
+        // The states name rows of the old table, and the frozen values changed.
+        self.states.clear(self.encoder.tilings());
     }
 
     fn learn_episode(&mut self, env: &mut super::env::Env, f: Features) -> Step {
-        let epsilon = self.learner.params.epsilon;
+        let epsilon = self.learner.params().epsilon;
+        self.states.trim();
         let mut s = self.state(&f);
-        let mut a = choose(&self.q(&s), epsilon, &mut self.rng).action;
+        let mut a = choose(&self.q(s), epsilon, &mut self.rng).action;
         loop {
             let step = env.step(a);
             if step.done() {
-                self.learn(&s, a, step.reward, None);
+                self.learn(s, a, step.reward, None);
                 self.learner.end_episode();
                 return step;
             }
             let next = self.state(&step.features);
-            let choice: Choice = choose(&self.q(&next), epsilon, &mut self.rng);
-            self.learn(&s, a, step.reward, Some(choice));
+            let choice: Choice = choose(&self.q(next), epsilon, &mut self.rng);
+            self.learn(s, a, step.reward, Some(choice));
             s = next;
             a = choice.action;
         }
     }
 
-    fn state(&mut self, f: &Features) -> State {
-        State {
-            tiles: self.visit(f),
-            frozen: self.frozen_cached(f),
-        }
-    }
-
+    /// A training state's action values, summed as [`Agent::values`] sums them.
     #[inline]
-    fn q(&self, s: &State) -> Row {
-        let mut q = self.learner.values(&s.tiles);
-        if let Some(frozen) = &s.frozen {
-            for (v, w) in q.iter_mut().zip(frozen) {
-                *v += w;
-            }
-        }
-        q
+    fn q(&self, s: StateId) -> Row {
+        with_frozen(
+            self.learner.values(self.states.rows(s)),
+            self.states.frozen(s),
+        )
     }
 
     /// The update, and under the iterative schedule its count for the switch rule:
     /// whether the greedy action of `s` is the same after it.
-    fn learn(&mut self, s: &State, a: usize, r: f64, next: Option<Choice>) {
-        let Some(frozen) = s.frozen else {
-            return self.learner.update(&s.tiles, a, r, next);
+    fn learn(&mut self, s: StateId, a: usize, r: f64, next: Option<Choice>) {
+        let Some(&frozen) = self.states.frozen(s) else {
+            return self.learner.update(self.states.rows(s), 0.0, a, r, next);
         };
         let before = first_best(&self.q(s));
-        self.learner.update_with(&s.tiles, frozen[a], a, r, next);
+        self.learner
+            .update(self.states.rows(s), frozen[a], a, r, next);
         let unchanged = first_best(&self.q(s)) == before;
         if let Some(stages) = &mut self.stages {
             stages.rule.count(unchanged);
@@ -449,8 +375,8 @@ impl Agent {
         let file = AgentFile {
             space: self.space.clone(),
             episode: self.episode.clone(),
-            params: self.learner.params,
-            table: self.learner.table.to_data(),
+            params: *self.learner.params(),
+            table: self.learner.table().to_data(),
             seed: self.seed,
             curve: self.curve.clone(),
             wins: self.wins,
@@ -462,7 +388,13 @@ impl Agent {
     }
 
     pub fn load(path: &Path) -> Result<Agent, FileError> {
-        let (_, file): (_, AgentFile) = files::load(path, KIND)?;
+        let (_, file) = files::load_versions(path, KIND, agent_v5::VERSION, |version, body| {
+            if version == agent_v5::VERSION {
+                postcard::from_bytes::<agent_v5::AgentFileV5>(body).map(AgentFile::from)
+            } else {
+                postcard::from_bytes::<AgentFile>(body)
+            }
+        })?;
         let corrupted = |detail: &str| FileError::Corrupted {
             path: path.to_path_buf(),
             detail: detail.into(),
@@ -496,10 +428,11 @@ impl Agent {
             }
         };
         let dims = stages.as_ref().map_or(N_FEATURES, Stages::dim);
+        let encoder = file.space.encoder(dims);
         Ok(Agent {
-            encoder: file.space.encoder(dims),
+            states: StateCache::new(encoder.tilings()),
+            encoder,
             frozen_encoders: (1..dims).map(|d| file.space.encoder(d)).collect(),
-            frozen_values: FxHashMap::default(),
             stages,
             space: file.space,
             episode: file.episode,
@@ -509,31 +442,103 @@ impl Agent {
             wins: file.wins,
             rng: file.rng,
             episode_stream: file.episode_stream,
-            last: None,
-            projected: FxHashMap::default(),
         })
     }
 }
 
-/// Add to `q` the values `table` holds for `f`'s tiles; whether every tile was there.
-fn add_values(encoder: &Encoder, table: &QTable, f: &Features, q: &mut Row) -> bool {
+/// What the frozen tables (with their encoders) say of `f`: each one's tiles summed in
+/// tiling order, table after table; tiles never seen count as zero.
+fn frozen_values(encoders: &[Encoder], tables: &[QTable], f: &Features) -> Row {
+    let mut q = [0.0; N_ACTIONS];
     let mut keys = [0u64; MAX_TILINGS];
-    let n = encoder.keys(f, &mut keys);
-    let mut visited = true;
-    for k in &keys[..n] {
-        match table.find(*k) {
-            Some(row) => {
-                for (v, w) in q.iter_mut().zip(table.row(row)) {
-                    *v += w;
-                }
+    for (encoder, table) in encoders.iter().zip(tables) {
+        let n = encoder.keys(f, &mut keys);
+        for row in keys[..n].iter().filter_map(|&k| table.find(k)) {
+            for (v, w) in q.iter_mut().zip(table.row(row)) {
+                *v += w;
             }
-            None => visited = false,
         }
     }
-    visited
+    q
+}
+
+/// A state's action values: the current table's, plus the frozen tables' under the
+/// iterative schedule. The one way they are added, for learning and for play alike.
+#[inline(always)]
+fn with_frozen(mut q: Row, frozen: Option<&Row>) -> Row {
+    if let Some(frozen) = frozen {
+        for (v, w) in q.iter_mut().zip(frozen) {
+            *v += w;
+        }
+    }
+    q
 }
 
 /// The first of the best actions (as Curran's rule compares them).
 fn first_best(q: &Row) -> usize {
     (1..N_ACTIONS).fold(0, |best, a| if q[a] > q[best] { a } else { best })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::learn::env::Env;
+    use crate::learn::iterative::Schedule;
+    use crate::learn::pca::Scaling;
+    use rand::RngExt;
+
+    /// Samples spread over every feature's range, for a PCA to fit on.
+    fn samples() -> Vec<[f64; N_FEATURES]> {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        (0..400)
+            .map(|_| crate::learn::features::FEATURE_MAX.map(|m| rng.random_range(0..=m) as f64))
+            .collect()
+    }
+
+    /// Under the iterative schedule the values training acts on and those greedy play
+    /// acts on are one sum: in a near-tie both pick the same action.
+    #[test]
+    fn training_and_play_add_the_frozen_tables_in_one_order() {
+        let rows = samples();
+        let pca = Pca::fit(&rows, Scaling::Standard).unwrap();
+        let space = Space::pca(pca, 3, &rows, Discretization::AUTHORS);
+        let mut agent = Agent::new(space, QLambdaParams::default(), EpisodeConfig::default(), 1)
+            .with_schedule(Schedule::Iterative);
+        let mut env = Env::new(agent.episode.clone()).unwrap();
+        for _ in 0..3 {
+            agent.run_episode(&mut env, true);
+        }
+        agent.move_up();
+        agent.run_episode(&mut env, true);
+        assert_eq!(agent.dims(), 2);
+        let (mut f, _) = env.reset(None);
+        for _ in 0..200 {
+            let id = agent.state(&f);
+            let trained = agent.q(id);
+            let (played, _) = agent.values(&f);
+            assert_eq!(trained.map(f64::to_bits), played.map(f64::to_bits));
+            let step = env.step(first_best(&played));
+            if step.done() {
+                break;
+            }
+            f = step.features;
+        }
+    }
+
+    /// An agent saved in format 5 (its tables counted visits) still loads and plays.
+    #[test]
+    fn a_format_5_agent_loads() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/fixtures/agents/format5-k2-100ep-s1.agent");
+        let agent = Agent::load(&path).unwrap();
+        assert_eq!((agent.episodes(), agent.space.label()), (100, "2".into()));
+        assert!(!agent.learner.table().is_empty());
+        let played = crate::learn::train::evaluate(&agent, 1, 5).unwrap();
+        assert!(played[0].ticks > 0);
+        let dir = tempfile::tempdir().unwrap();
+        let again = dir.path().join("again.agent");
+        agent.save(&again).unwrap();
+        let back = Agent::load(&again).unwrap();
+        assert_eq!(back.learner.table(), agent.learner.table());
+    }
 }

@@ -3,6 +3,7 @@
 
 pub mod actions;
 pub mod agent;
+mod agent_v5;
 pub mod demo;
 pub mod demonstrators;
 pub mod discretize;
@@ -11,9 +12,11 @@ pub mod expert;
 pub mod features;
 pub mod iterative;
 pub mod pca;
+mod prefetch;
 pub mod qlambda;
 pub mod qtable;
 pub mod reward;
 pub mod setup;
 pub mod space_choice;
+pub mod state_cache;
 pub mod train;

@@ -4,9 +4,12 @@
 //! table, one per tiling with tile coding, where a state's value is the sum over its tiles
 //! and each tile learns at α/N.
 
+use std::collections::VecDeque;
+
 use rand::{Rng, RngExt};
 
 use super::actions::N_ACTIONS;
+use super::prefetch::prefetch;
 use super::qtable::{QTable, Row};
 
 /// The most tilings a state can have: Curran's own tile-coded learners used 8 to 64.
@@ -75,36 +78,6 @@ impl Default for QLambdaParams {
     }
 }
 
-/// A state's active rows.
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
-pub struct Tiles {
-    rows: [u32; MAX_TILINGS],
-    n: u8,
-}
-
-impl Tiles {
-    pub fn one(row: u32) -> Tiles {
-        let mut rows = [0; MAX_TILINGS];
-        rows[0] = row;
-        Tiles { rows, n: 1 }
-    }
-
-    pub fn from_rows(rows_in: &[u32]) -> Tiles {
-        assert!(!rows_in.is_empty() && rows_in.len() <= MAX_TILINGS);
-        let mut rows = [0; MAX_TILINGS];
-        rows[..rows_in.len()].copy_from_slice(rows_in);
-        Tiles {
-            rows,
-            n: rows_in.len() as u8,
-        }
-    }
-
-    #[inline(always)]
-    pub fn rows(&self) -> &[u32] {
-        &self.rows[..self.n as usize]
-    }
-}
-
 /// An action chosen in a state, whether it was a greedy one, and the state's best value.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Choice {
@@ -152,29 +125,55 @@ pub fn choose(q: &Row, epsilon: f64, rng: &mut impl Rng) -> Choice {
     }
 }
 
-/// One eligibility trace: a row, an action, its weight.
-#[derive(Copy, Clone, Debug, PartialEq)]
-struct Trace {
-    row: u32,
+/// A tile of a state that is not in the table (greedy play looks states up without
+/// adding them): it adds nothing to the state's values.
+pub const UNSEEN: u32 = u32::MAX;
+
+/// A tile of a step whose trace was replaced by a later visit's (replacing traces).
+const GONE: u32 = u32::MAX - 1;
+
+/// The traces one step left: the tiles of the state it acted in and its action, their
+/// common eligibility `e`, and what the TD errors since have added to each of those
+/// tiles' values, not yet written into the table.
+#[derive(Clone, Debug)]
+struct StepTrace {
+    rows: [u32; MAX_TILINGS],
+    n: u8,
     action: u8,
     e: f64,
+    pending: f64,
 }
 
-#[inline(always)]
-fn slot(row: u32, action: u8) -> usize {
-    row as usize * N_ACTIONS + action as usize
+impl StepTrace {
+    /// How many of `rows` (a state's tiles, tiling by tiling) are this step's: rows of
+    /// different tilings never coincide, so the tilings are compared lane by lane.
+    #[inline(always)]
+    fn shared(&self, rows: &[u32]) -> usize {
+        self.rows[..rows.len()]
+            .iter()
+            .zip(rows)
+            .filter(|(a, b)| a == b)
+            .count()
+    }
 }
 
 /// The learner: its table and its traces.
+///
+/// A trace is kept per step, not per (tile, action): every tile of a step starts at
+/// e = 1 and fades by γλ with the rest, so one number is the eligibility of them all, and
+/// one more, `pending`, what they have learned since. An update touches each live step
+/// once instead of each of its tiles; a step's tiles are written into the table when its
+/// trace fades below the cut-off or is cut, and reading a state's values adds the pending
+/// part of the steps that share its tiles. Accumulating traces are the sum of the steps
+/// that visited a (tile, action); each step's part is dropped below the cut-off on its
+/// own (after ⌈log(cutoff)/log(γλ)⌉ updates: 6 at the paper's settings).
 #[derive(Clone, Debug)]
 pub struct QLambda {
-    pub params: QLambdaParams,
-    pub table: QTable,
-    traces: Vec<Trace>,
-    /// Where the trace of (row, action) is in `traces`, plus one (0: none), at
-    /// `row · N_ACTIONS + action`: with many tilings a state has many traces, and finding
-    /// each of its tiles' by a scan of all of them would cost tilings² a step.
-    slots: Vec<u32>,
+    params: QLambdaParams,
+    table: QTable,
+    /// Live steps, oldest first: all fade at one rate, so they fall below the cut-off in
+    /// the order they were made.
+    steps: VecDeque<StepTrace>,
 }
 
 impl QLambda {
@@ -182,123 +181,172 @@ impl QLambda {
         QLambda {
             params,
             table,
-            traces: Vec::with_capacity(64),
-            slots: Vec::new(),
+            steps: VecDeque::with_capacity(16),
         }
     }
 
-    /// A state's action values: the sum over its tiles.
+    pub fn params(&self) -> &QLambdaParams {
+        &self.params
+    }
+
+    /// The table. Between episodes it holds everything learned; during one, the live
+    /// traces' pending part is not in it yet (`values` adds it).
+    pub fn table(&self) -> &QTable {
+        &self.table
+    }
+
+    /// The row of a tile's key, created on first sight.
     #[inline]
-    pub fn values(&self, s: &Tiles) -> Row {
-        let rows = s.rows();
-        let mut q = *self.table.row(rows[0]);
-        for &r in &rows[1..] {
-            for (v, w) in q.iter_mut().zip(self.table.row(r)) {
-                *v += w;
+    pub fn row_of(&mut self, key: u64) -> u32 {
+        self.table.row_of(key)
+    }
+
+    /// The table with every trace written into it, leaving this learner an empty one.
+    pub fn take_table(&mut self) -> QTable {
+        self.write_all();
+        std::mem::take(&mut self.table)
+    }
+
+    /// A state's action values: the sum over its tiles (in tiling order; `UNSEEN` tiles
+    /// add nothing), then the pending part of each live step, oldest first.
+    #[inline]
+    pub fn values(&self, rows: &[u32]) -> Row {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has AVX2.
+            return unsafe { self.values_avx2(rows) };
+        }
+        self.values_in_order(rows)
+    }
+
+    /// [`QLambda::values`] in 4-wide vectors: the same additions in the same order,
+    /// element by element, so the same bits (Rust never fuses a multiply and an add).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn values_avx2(&self, rows: &[u32]) -> Row {
+        self.values_in_order(rows)
+    }
+
+    #[inline(always)]
+    fn values_in_order(&self, rows: &[u32]) -> Row {
+        // The rows are scattered over megabytes: ask for all of them before adding any.
+        for &r in rows {
+            if let Some(w) = self.table.get(r) {
+                prefetch(w, size_of::<Row>());
+            }
+        }
+        let mut q = [0.0; N_ACTIONS];
+        for &r in rows {
+            if let Some(w) = self.table.get(r) {
+                for (v, w) in q.iter_mut().zip(w) {
+                    *v += w;
+                }
+            }
+        }
+        for st in &self.steps {
+            let shared = st.shared(rows);
+            if shared > 0 {
+                q[st.action as usize] += st.pending * shared as f64;
             }
         }
         q
     }
 
-    /// Q(s, a) alone: the same sum as `values(s)[a]`, in the same order, without the
-    /// other eleven (with 32 tilings, 32 additions instead of 384).
+    /// `values(rows)[a]`, the same sums in the same order, without the other eleven.
     #[inline]
-    fn value(&self, s: &Tiles, a: usize) -> f64 {
-        let rows = s.rows();
-        let mut v = self.table.row(rows[0])[a];
-        for &r in &rows[1..] {
-            v += self.table.row(r)[a];
+    fn value(&self, rows: &[u32], a: usize) -> f64 {
+        let mut v = 0.0;
+        for &r in rows {
+            if let Some(w) = self.table.get(r) {
+                v += w[a];
+            }
+        }
+        for st in self.steps.iter().filter(|st| st.action as usize == a) {
+            let shared = st.shared(rows);
+            if shared > 0 {
+                v += st.pending * shared as f64;
+            }
         }
         v
     }
 
-    /// Learn from taking `a` in `s` for reward `r`. `next` is the next state and the
-    /// action chosen there, or `None` when the episode ended (nothing to bootstrap from).
-    pub fn update(&mut self, s: &Tiles, a: usize, r: f64, next: Option<Choice>) {
-        self.update_from(s, self.value(s, a), a, r, next);
-    }
-
-    /// [`QLambda::update`] where part of Q(s, a) lies outside this table: `frozen` is
-    /// what other (frozen) tables add to it, as `next.best` includes theirs.
-    pub fn update_with(&mut self, s: &Tiles, frozen: f64, a: usize, r: f64, next: Option<Choice>) {
-        self.update_from(s, frozen + self.value(s, a), a, r, next);
-    }
-
-    fn update_from(&mut self, s: &Tiles, q_sa: f64, a: usize, r: f64, next: Option<Choice>) {
+    /// Learn from taking `a` in the state of tiles `rows` for reward `r`. `outside` is what
+    /// other (frozen) tables add to Q(s, a), as `next.best` includes theirs (0 without
+    /// them). `next` is the action chosen in the next state, or `None` when the episode
+    /// ended (nothing to bootstrap from).
+    pub fn update(&mut self, rows: &[u32], outside: f64, a: usize, r: f64, next: Option<Choice>) {
+        debug_assert!(!rows.is_empty() && rows.len() <= MAX_TILINGS);
         let p = self.params;
-        let target = r + next.map_or(0.0, |c| p.gamma * c.best);
-        let delta = target - q_sa;
-        if self.slots.len() < self.table.len() * N_ACTIONS {
-            self.slots.resize(self.table.len() * N_ACTIONS, 0);
+        let q_sa = outside + self.value(rows, a);
+        let delta = r + next.map_or(0.0, |c| p.gamma * c.best) - q_sa;
+        if p.traces == TraceKind::Replacing {
+            self.replace(rows, a);
         }
-        for &row in s.rows() {
-            let slot = slot(row, a as u8);
-            match self.slots[slot] {
-                0 => {
-                    self.traces.push(Trace {
-                        row,
-                        action: a as u8,
-                        e: 1.0,
-                    });
-                    self.slots[slot] = self.traces.len() as u32;
-                }
-                i => {
-                    let t = &mut self.traces[i as usize - 1];
-                    t.e = match p.traces {
-                        TraceKind::Accumulating => t.e + 1.0,
-                        TraceKind::Replacing => 1.0,
-                    }
-                }
-            }
+        let mut st = StepTrace {
+            rows: [GONE; MAX_TILINGS],
+            n: rows.len() as u8,
+            action: a as u8,
+            e: 1.0,
+            pending: 0.0,
+        };
+        st.rows[..rows.len()].copy_from_slice(rows);
+        self.steps.push_back(st);
+        // Each tile learns α/N of the error, N its state's tiles.
+        let per_tile = p.alpha / rows.len() as f64 * delta;
+        let decay = p.gamma * p.lambda;
+        for st in &mut self.steps {
+            st.pending += per_tile * st.e;
+            st.e *= decay;
         }
-        let step = p.alpha / s.rows().len() as f64 * delta;
         match next {
-            // After a greedy action the traces fade; small ones are dropped. One pass
-            // updates and fades each trace. Every (row, action) has one trace, so the
-            // table's additions do not depend on the traces' order, and a dropped trace
-            // is replaced by the last one (two index writes, not a shift of all after it).
+            // After a greedy action the traces fade; faded ones are written and dropped.
             Some(c) if c.greedy => {
-                let (decay, cutoff) = (p.gamma * p.lambda, p.cutoff);
-                let mut i = 0;
-                while i < self.traces.len() {
-                    let t = &mut self.traces[i];
-                    self.table.row_mut(t.row)[t.action as usize] += step * t.e;
-                    t.e *= decay;
-                    if t.e >= cutoff {
-                        i += 1;
-                        continue;
-                    }
-                    let gone = self.traces.swap_remove(i);
-                    self.slots[slot(gone.row, gone.action)] = 0;
-                    if let Some(moved) = self.traces.get(i) {
-                        self.slots[slot(moved.row, moved.action)] = i as u32 + 1;
-                    }
+                while self.steps.front().is_some_and(|st| st.e < p.cutoff) {
+                    let st = self.steps.pop_front().expect("a front step");
+                    self.write(&st);
                 }
             }
             // After an exploratory action (or the end) the past no longer leads here.
-            _ => {
-                for t in &self.traces {
-                    self.table.row_mut(t.row)[t.action as usize] += step * t.e;
+            _ => self.write_all(),
+        }
+    }
+
+    /// Replacing traces: a (tile, action) visited again starts over at e = 1, so what
+    /// older steps hold of it is written now and they let go of it.
+    fn replace(&mut self, rows: &[u32], a: usize) {
+        for st in self.steps.iter_mut().filter(|st| st.action as usize == a) {
+            for (mine, &row) in st.rows.iter_mut().zip(rows) {
+                if *mine == row {
+                    self.table.row_mut(row)[a] += st.pending;
+                    *mine = GONE;
                 }
-                self.clear_traces();
             }
         }
     }
 
-    fn clear_traces(&mut self) {
-        for t in &self.traces {
-            self.slots[slot(t.row, t.action)] = 0;
+    /// Write a step's pending part into its tiles.
+    fn write(&mut self, st: &StepTrace) {
+        for &row in &st.rows[..st.n as usize] {
+            if row != GONE {
+                self.table.row_mut(row)[st.action as usize] += st.pending;
+            }
         }
-        self.traces.clear();
     }
 
+    fn write_all(&mut self) {
+        while let Some(st) = self.steps.pop_front() {
+            self.write(&st);
+        }
+    }
+
+    /// The episode is over: its traces are written and cleared.
     pub fn end_episode(&mut self) {
-        self.clear_traces();
+        self.write_all();
     }
 
-    /// Traces alive now.
-    pub fn active_traces(&self) -> usize {
-        self.traces.len()
+    /// Steps whose traces are alive now.
+    pub fn live_steps(&self) -> usize {
+        self.steps.len()
     }
 }
 
@@ -308,19 +356,22 @@ mod tests {
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
 
-    fn learner(traces: TraceKind) -> QLambda {
-        let params = QLambdaParams {
+    fn params(traces: TraceKind) -> QLambdaParams {
+        QLambdaParams {
             alpha: 0.5,
             gamma: 0.9,
             lambda: 0.5,
             epsilon: 0.0,
             traces,
             cutoff: 0.01,
-        };
-        QLambda::new(params, QTable::new())
+        }
     }
 
-    fn greedy(q: &QLambda, s: &Tiles) -> Choice {
+    fn learner(traces: TraceKind) -> QLambda {
+        QLambda::new(params(traces), QTable::new())
+    }
+
+    fn greedy(q: &QLambda, s: &[u32]) -> Choice {
         let v = q.values(s);
         Choice {
             action: 2,
@@ -333,40 +384,40 @@ mod tests {
     #[test]
     fn q_lambda_matches_hand_computed_values_on_a_chain() {
         let mut q = learner(TraceKind::Accumulating);
-        let a_row = q.table.visit(100);
-        let b_row = q.table.visit(200);
-        let (sa, sb) = (Tiles::one(a_row), Tiles::one(b_row));
+        let sa = [q.row_of(100)];
+        let sb = [q.row_of(200)];
         // Episode 1. δ₁ = 0; then δ₂ = 1 reaches A through e = γλ = 0.45.
         let c = greedy(&q, &sb);
-        q.update(&sa, 2, 0.0, Some(c));
-        q.update(&sb, 2, 1.0, None);
+        q.update(&sa, 0.0, 2, 0.0, Some(c));
+        q.update(&sb, 0.0, 2, 1.0, None);
         assert!((q.values(&sa)[2] - 0.225).abs() < 1e-7);
         assert!((q.values(&sb)[2] - 0.5).abs() < 1e-7);
-        assert_eq!(q.active_traces(), 0, "traces end with the episode");
+        assert_eq!(q.live_steps(), 0, "traces end with the episode");
         // Episode 2. δ₁ = 0.9·0.5 − 0.225 = 0.225 → Q(A) = 0.3375;
         // δ₂ = 1 − 0.5 = 0.5 → Q(A) += 0.5·0.5·0.45, Q(B) += 0.25.
         let c = greedy(&q, &sb);
-        q.update(&sa, 2, 0.0, Some(c));
+        q.update(&sa, 0.0, 2, 0.0, Some(c));
         assert!((q.values(&sa)[2] - 0.3375).abs() < 1e-7);
-        q.update(&sb, 2, 1.0, None);
+        q.update(&sb, 0.0, 2, 1.0, None);
         assert!((q.values(&sa)[2] - 0.45).abs() < 1e-7);
         assert!((q.values(&sb)[2] - 0.75).abs() < 1e-7);
-        // The other actions never moved.
+        // The other actions never moved, and the table holds it all between episodes.
         assert_eq!(q.values(&sa)[0], 0.0);
+        assert_eq!(q.table().row(sa[0])[2], q.values(&sa)[2]);
     }
 
     #[test]
     fn an_exploratory_action_cuts_the_traces() {
         let mut q = learner(TraceKind::Accumulating);
-        let (sa, sb) = (Tiles::one(q.table.visit(1)), Tiles::one(q.table.visit(2)));
+        let (sa, sb) = ([q.row_of(1)], [q.row_of(2)]);
         let explore = Choice {
             action: 5,
             greedy: false,
             best: 0.0,
         };
-        q.update(&sa, 2, 0.0, Some(explore));
-        assert_eq!(q.active_traces(), 0);
-        q.update(&sb, 5, 1.0, None);
+        q.update(&sa, 0.0, 2, 0.0, Some(explore));
+        assert_eq!(q.live_steps(), 0);
+        q.update(&sb, 0.0, 5, 1.0, None);
         assert_eq!(
             q.values(&sa)[2],
             0.0,
@@ -379,7 +430,7 @@ mod tests {
     fn accumulating_traces_add_up_and_replacing_ones_reset() {
         for (kind, want) in [(TraceKind::Accumulating, 1.45), (TraceKind::Replacing, 1.0)] {
             let mut q = learner(kind);
-            let s = Tiles::one(q.table.visit(1));
+            let s = [q.row_of(1)];
             let stay = Choice {
                 action: 0,
                 greedy: true,
@@ -387,9 +438,9 @@ mod tests {
             };
             // Taking action 0 twice in the same state with no reward leaves e at
             // 1·γλ + 1 (accumulating) or 1 (replacing); a reward of 1 then shows e.
-            q.update(&s, 0, 0.0, Some(stay));
+            q.update(&s, 0.0, 0, 0.0, Some(stay));
             let before = q.values(&s)[0];
-            q.update(&s, 0, 1.0 - before, None);
+            q.update(&s, 0.0, 0, 1.0 - before, None);
             let got = q.values(&s)[0] - before;
             assert!((got - 0.5 * 1.0 * want).abs() < 1e-6, "{kind:?}: {got}");
         }
@@ -398,30 +449,116 @@ mod tests {
     #[test]
     fn traces_fade_below_the_cutoff_and_tiles_share_the_step() {
         let mut q = learner(TraceKind::Accumulating);
-        let states: Vec<Tiles> = (0..10).map(|k| Tiles::one(q.table.visit(k))).collect();
+        let states: Vec<[u32; 1]> = (0..10).map(|k| [q.row_of(k)]).collect();
         let go = Choice {
             action: 1,
             greedy: true,
             best: 0.0,
         };
         for s in &states {
-            q.update(s, 1, 0.0, Some(go));
+            q.update(s, 0.0, 1, 0.0, Some(go));
         }
-        // Each update decays every trace by γλ = 0.45 once; 0.45ⁿ ≥ 0.01 only for n ≤ 5.
-        assert_eq!(q.active_traces(), 5);
+        // Each update fades every trace by γλ = 0.45 once; 0.45ⁿ ≥ 0.01 only for n ≤ 5.
+        assert_eq!(q.live_steps(), 5);
 
         let mut q = learner(TraceKind::Accumulating);
-        let rows = [
-            q.table.visit(1),
-            q.table.visit(2),
-            q.table.visit(3),
-            q.table.visit(4),
-        ];
-        let s = Tiles::from_rows(&rows);
-        q.update(&s, 3, 1.0, None);
+        let s = [q.row_of(1), q.row_of(2), q.row_of(3), q.row_of(4)];
+        q.update(&s, 0.0, 3, 1.0, None);
         // Each of 4 tiles moves α/4·δ = 0.125; the state's value moves by α·δ.
         assert!((q.values(&s)[3] - 0.5).abs() < 1e-7);
-        assert_eq!(q.table.row(rows[0])[3], 0.125);
+        assert_eq!(q.table().row(s[0])[3], 0.125);
+    }
+
+    /// Q(λ) as written in the textbook, one trace per (tile, action) applied at once,
+    /// but with each visit's part of a trace dropped on its own below the cut-off, as
+    /// the lazy learner does. It must agree with the lazy learner to rounding.
+    struct Direct {
+        p: QLambdaParams,
+        q: FxHashMap<(u32, usize), f64>,
+        /// (tile, action, e) per visit.
+        traces: Vec<(u32, usize, f64)>,
+    }
+
+    impl Direct {
+        fn value(&self, rows: &[u32], a: usize) -> f64 {
+            rows.iter()
+                .map(|&r| self.q.get(&(r, a)).copied().unwrap_or(0.0))
+                .sum()
+        }
+
+        fn update(&mut self, rows: &[u32], a: usize, r: f64, next: Option<Choice>) {
+            let p = self.p;
+            let delta = r + next.map_or(0.0, |c| p.gamma * c.best) - self.value(rows, a);
+            if p.traces == TraceKind::Replacing {
+                self.traces
+                    .retain(|&(t, b, _)| !(b == a && rows.contains(&t)));
+            }
+            self.traces.extend(rows.iter().map(|&t| (t, a, 1.0)));
+            let per_tile = p.alpha / rows.len() as f64 * delta;
+            for (t, b, e) in &mut self.traces {
+                *self.q.entry((*t, *b)).or_default() += per_tile * *e;
+                *e *= p.gamma * p.lambda;
+            }
+            match next {
+                Some(c) if c.greedy => self.traces.retain(|&(_, _, e)| e >= p.cutoff),
+                _ => self.traces.clear(),
+            }
+        }
+    }
+
+    use rustc_hash::FxHashMap;
+
+    #[test]
+    fn lazy_traces_learn_what_traces_applied_at_once_learn() {
+        for kind in [TraceKind::Accumulating, TraceKind::Replacing] {
+            let mut rng = ChaCha8Rng::seed_from_u64(7);
+            let p = QLambdaParams {
+                alpha: 0.1,
+                epsilon: 0.2,
+                ..params(kind)
+            };
+            let mut lazy = QLambda::new(p, QTable::new());
+            let mut direct = Direct {
+                p,
+                q: FxHashMap::default(),
+                traces: Vec::new(),
+            };
+            // States of 4 tilings over 3 cells per tiling: neighbouring states share
+            // tiles, and states and actions repeat, as in play.
+            let state = |lazy: &mut QLambda, c: usize| -> Vec<u32> {
+                (0..4)
+                    .map(|t| lazy.row_of((t * 10 + (c + t) / 2 % 3) as u64))
+                    .collect()
+            };
+            let mut s = state(&mut lazy, 0);
+            let mut a = 0;
+            for step in 0..3000 {
+                let end = step % 97 == 96;
+                let next_s = state(&mut lazy, rng.random_range(0..6));
+                let choice = choose(&lazy.values(&next_s), p.epsilon, &mut rng);
+                let r = rng.random_range(-1.0..1.0);
+                let next = (!end).then_some(choice);
+                lazy.update(&s, 0.0, a, r, next);
+                direct.update(&s, a, r, next);
+                for b in 0..N_ACTIONS {
+                    let (x, y) = (lazy.values(&s)[b], direct.value(&s, b));
+                    assert!((x - y).abs() < 1e-9, "{kind:?} step {step}: {x} vs {y}");
+                }
+                if end {
+                    lazy.end_episode();
+                }
+                (s, a) = (next_s, choice.action);
+            }
+        }
+    }
+
+    #[test]
+    fn unseen_tiles_add_nothing() {
+        let mut q = learner(TraceKind::Accumulating);
+        let s = [q.row_of(1), q.row_of(2)];
+        q.update(&s, 0.0, 4, 1.0, None);
+        let v = q.values(&[s[0], UNSEEN]);
+        assert_eq!(v[4], q.table().row(s[0])[4]);
     }
 
     #[test]

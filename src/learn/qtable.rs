@@ -13,10 +13,15 @@ pub type Row = [f64; N_ACTIONS];
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct QTable {
     keys: Vec<u64>,
-    rows: Vec<Row>,
-    visits: Vec<u32>,
+    rows: Vec<Aligned>,
     index: FxHashMap<u64, u32>,
 }
+
+/// A row on a 32-byte boundary: its 96 bytes then always lie in two cache lines, never
+/// three, and a state's value reads 32 or 64 rows at scattered places.
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+#[repr(C, align(32))]
+struct Aligned(Row);
 
 /// The table's contents in a form that serializes without a map: keys and rows in
 /// insertion order.
@@ -24,7 +29,6 @@ pub struct QTable {
 pub struct QTableData {
     pub keys: Vec<u64>,
     pub rows: Vec<Row>,
-    pub visits: Vec<u32>,
 }
 
 impl QTable {
@@ -32,24 +36,16 @@ impl QTable {
         QTable::default()
     }
 
-    /// The row of `key`, created (all zeros) on first sight; counts a visit.
+    /// The row of `key`, created (all zeros) on first sight.
     #[inline]
-    pub fn visit(&mut self, key: u64) -> u32 {
+    pub fn row_of(&mut self, key: u64) -> u32 {
         let next = self.rows.len() as u32;
         let row = *self.index.entry(key).or_insert(next);
         if row == next {
             self.keys.push(key);
-            self.rows.push([0.0; N_ACTIONS]);
-            self.visits.push(0);
+            self.rows.push(Aligned([0.0; N_ACTIONS]));
         }
-        self.visits[row as usize] = self.visits[row as usize].saturating_add(1);
         row
-    }
-
-    /// Count another visit of a row already found.
-    #[inline(always)]
-    pub fn revisit(&mut self, row: u32) {
-        self.visits[row as usize] = self.visits[row as usize].saturating_add(1);
     }
 
     /// The row of `key` if the state was ever visited.
@@ -58,19 +54,20 @@ impl QTable {
         self.index.get(&key).copied()
     }
 
+    /// The row at `row`, if there is one (`None` for a row number past the end).
+    #[inline(always)]
+    pub fn get(&self, row: u32) -> Option<&Row> {
+        self.rows.get(row as usize).map(|r| &r.0)
+    }
+
     #[inline(always)]
     pub fn row(&self, row: u32) -> &Row {
-        &self.rows[row as usize]
+        &self.rows[row as usize].0
     }
 
     #[inline(always)]
     pub fn row_mut(&mut self, row: u32) -> &mut Row {
-        &mut self.rows[row as usize]
-    }
-
-    /// Times the state of `row` was visited.
-    pub fn visits(&self, row: u32) -> u32 {
-        self.visits[row as usize]
+        &mut self.rows[row as usize].0
     }
 
     /// Distinct states (or tiles) seen.
@@ -82,25 +79,16 @@ impl QTable {
         self.rows.is_empty()
     }
 
-    /// Heap bytes the table holds, roughly.
-    pub fn memory(&self) -> usize {
-        self.rows.capacity() * std::mem::size_of::<Row>()
-            + (self.keys.capacity() + self.index.capacity()) * 8
-            + self.visits.capacity() * 4
-            + self.index.capacity() * 4
-    }
-
     pub fn to_data(&self) -> QTableData {
         QTableData {
             keys: self.keys.clone(),
-            rows: self.rows.clone(),
-            visits: self.visits.clone(),
+            rows: self.rows.iter().map(|r| r.0).collect(),
         }
     }
 
     /// Rebuild from saved data; `None` if its parts disagree (a damaged file).
     pub fn from_data(data: QTableData) -> Option<QTable> {
-        if data.keys.len() != data.rows.len() || data.keys.len() != data.visits.len() {
+        if data.keys.len() != data.rows.len() {
             return None;
         }
         let mut index = FxHashMap::default();
@@ -112,8 +100,7 @@ impl QTable {
         }
         Some(QTable {
             keys: data.keys,
-            rows: data.rows,
-            visits: data.visits,
+            rows: data.rows.into_iter().map(Aligned).collect(),
             index,
         })
     }
@@ -124,12 +111,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn rows_are_made_on_first_visit_and_kept_in_order() {
+    fn rows_are_made_on_first_sight_and_kept_in_order() {
         let mut t = QTable::new();
-        assert_eq!(t.visit(42), 0);
-        assert_eq!(t.visit(7), 1);
-        assert_eq!(t.visit(42), 0);
-        assert_eq!(t.visits(0), 2);
+        assert_eq!(t.row_of(42), 0);
+        assert_eq!(t.row_of(7), 1);
+        assert_eq!(t.row_of(42), 0);
+        assert_eq!(t.len(), 2);
         assert_eq!(t.find(7), Some(1));
         assert_eq!(t.find(8), None);
         t.row_mut(1)[3] = 1.5;
