@@ -59,28 +59,33 @@ fn episodes_of(set: &Path) -> Vec<Episode> {
                 .find(|s| s["id"] == id && s["agent"] == agent)
                 .unwrap()["script"]
                 .clone();
-            let theme = match o["type"].as_str() {
-                "overground" => Theme::Overground,
-                "underground" => Theme::Underground,
-                _ => Theme::Castle,
-            };
-            let params = GenParams {
-                seed: o["seed"].parse().unwrap(),
-                difficulty: o["difficulty"].parse().unwrap(),
-                theme,
-                length: 256,
-                height: 15,
-            };
             Episode {
                 set: set.to_owned(),
                 id,
                 agent,
-                params,
+                params: params_of(&o),
                 outcome: o,
                 keys,
             }
         })
         .collect()
+}
+
+/// The generator's parameters for a row naming a recorded level's seed, difficulty and
+/// type (the original's levels are 256 × 15).
+fn params_of(row: &Row) -> GenParams {
+    let theme = match row["type"].as_str() {
+        "overground" => Theme::Overground,
+        "underground" => Theme::Underground,
+        _ => Theme::Castle,
+    };
+    GenParams {
+        seed: row["seed"].parse().unwrap(),
+        difficulty: row["difficulty"].parse().unwrap(),
+        theme,
+        length: 256,
+        height: 15,
+    }
 }
 
 fn java_text(e: &Episode) -> String {
@@ -126,6 +131,44 @@ fn generated_levels_hold_the_originals_creatures_and_passable_corners() {
         // And the text reads back as the same level.
         assert_eq!(parse(java_text(e).as_bytes(), &e.id).unwrap(), level);
     }
+}
+
+/// The levels of `tests/fixtures/java-levels/` (its README says how they were found): the
+/// original writes no `F` on them, because its exit is the one the parser infers from the
+/// text, while the ground under the exit holds an inside corner, which stops nothing in
+/// play but is the `X` of the text. `no_f.csv` lists all of them, with the original's
+/// exit; four are in `levels/` in full.
+#[test]
+fn levels_with_an_inside_corner_under_the_exit_print_no_f_as_the_original() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/java-levels");
+    let rows = read_csv(&dir.join("no_f.csv"));
+    assert!(rows.len() >= 80);
+    let mut in_full = 0;
+    for row in &rows {
+        let id = row["id"].as_str();
+        let level = generate(&params_of(row));
+        let (ex, ey) = (
+            row["exit_x"].parse().unwrap(),
+            row["exit_y"].parse().unwrap(),
+        );
+        assert_eq!(level.exit(), (ex, ey), "{id}");
+        let corner =
+            (ey + 1..level.height() as i32).any(|y| level.tile(ex, y) == Tile::GroundCorner);
+        assert!(corner, "{id}: no inside corner under the exit");
+        let text = print(&level);
+        assert!(
+            !text.contains('F'),
+            "{id}: an `F` the original does not write"
+        );
+        assert_eq!(parse(text.as_bytes(), id).unwrap(), level, "{id}");
+        let recorded = dir.join("levels").join(format!("{id}.txt"));
+        if recorded.exists() {
+            let java = std::fs::read_to_string(&recorded).unwrap();
+            assert!(text == java, "{id}: the level differs");
+            in_full += 1;
+        }
+    }
+    assert_eq!(in_full, 4);
 }
 
 /// What an episode came to, in the terms of the original's outcome file.

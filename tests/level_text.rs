@@ -156,6 +156,21 @@ fn m_and_f_are_omitted_from_the_print_where_they_are_inferred() {
 }
 
 #[test]
+fn an_inside_corner_counts_as_the_ground_it_prints_as_where_the_exit_is_inferred() {
+    // The X at column 2, row 3 is an inside corner, which stops nothing in play; the
+    // parser, reading an X, puts the exit on top of the ground, so the print needs no F.
+    let text = "---\n---\n--X\n-XX\nXXX\n";
+    let l = level(text);
+    assert_eq!(l.tile(2, 3), Tile::GroundCorner);
+    assert_eq!(l.exit(), (2, 1));
+    assert_eq!(print(&l), text);
+    // An exit elsewhere still gets its F.
+    let text = "--F\n---\n--X\n-XX\nXXX\n";
+    assert_eq!(level(text).exit(), (2, 0));
+    assert_eq!(print(&level(text)), text);
+}
+
+#[test]
 fn ragged_rows_crlf_and_blank_lines() {
     let l = level("\r\n--\r\n\r\n-X-\r\nX\r\n\r\n\r\n;theme underground\r\n\r\n");
     assert_eq!((l.width(), l.height()), (3, 5));

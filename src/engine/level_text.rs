@@ -71,7 +71,8 @@
 //!
 //! [`print()`] writes the canonical form: `<>[]` for pipes with `T` on a pipe top holding a
 //! flower, `B`/`b` for cannons, `?`, `Q`, `g`, never the aliases `@ ! E * t`; `M` and `F` only
-//! where the start or exit differ from what the parser infers; `;theme` unless overground,
+//! where the start or exit differ from what the parser infers from the printed map (where an
+//! inside corner of the ground is the `X` it prints as, solid); `;theme` unless overground,
 //! then one `;coins` line per multi-coin block, then one `;creature` line per creature in a
 //! cell that holds a tile (creatures in empty cells are letters in the map), each sorted by
 //! column, then row; `\n` line ends.
@@ -415,9 +416,13 @@ impl Map {
     }
 }
 
-/// Whether Mario can stand on a tile: it stops a body moving down.
+/// Whether Mario can stand on a tile as the text reads it: it stops a body moving down.
+/// An inside corner of the ground stops nothing in play, but it prints as `X` and the
+/// parser infers the start and exit before corners are told apart, so it counts: the
+/// printer then agrees with the parser (and with the original's texts) on where no `F` is
+/// needed.
 fn floor_tile(t: Tile) -> bool {
-    t.blocks(1.0)
+    t.blocks(1.0) || t.is_ground()
 }
 
 /// The framework's "first floor" of one column (top to bottom), if it has one.
