@@ -109,7 +109,7 @@ fn random_directions_are_each_trial_s_own_and_the_same_at_every_k() {
     );
     assert_ne!(directions(2, 7), pca);
     assert!(
-        trial::loadings(&c).unwrap().is_none(),
+        trial::Fits::default().loadings(&c).unwrap().is_none(),
         "no one basis to draw"
     );
 }

@@ -8,7 +8,8 @@ use clap::{Args, Subcommand};
 
 use super::config::{Overrides, effective_config};
 use crate::experiment::config::hex;
-use crate::experiment::{self, ExperimentConfig, RunOptions, Shard, Space, paired, trial};
+use crate::experiment::trial::Fits;
+use crate::experiment::{self, ExperimentConfig, RunOptions, Shard, Space, paired};
 
 #[derive(Args, Debug)]
 #[command(args_conflicts_with_subcommands = true)]
@@ -101,15 +102,17 @@ fn run_experiment(args: &RunArgs) -> Result<()> {
         Some(dir) => dir.clone(),
         None => default_out(args.config.as_deref(), &config),
     };
-    run_in(&config, &out, &args.workers)?;
+    run_in(&config, &out, &args.workers, &Fits::default())?;
     Ok(())
 }
 
-/// Run (or resume) `config`'s experiment into `out`, saying what it does on stderr.
+/// Run (or resume) `config`'s experiment into `out`, saying what it does on stderr; its
+/// PCA is fitted into `fits`, or found there.
 pub(super) fn run_in(
     config: &ExperimentConfig,
     out: &Path,
     workers: &Workers,
+    fits: &Fits,
 ) -> Result<experiment::RunReport> {
     let (threads, shard) = (workers.threads, workers.shard);
     let e = &config.experiment;
@@ -135,12 +138,14 @@ pub(super) fn run_in(
         shard,
         progress: true,
     };
-    if let Some((name, states)) = trial::demonstrations(config)? {
+    if let Some((name, states)) = fits.demonstrations(config)? {
         eprintln!("PCA is fitted on {name} ({states} states)");
     }
-    let loadings = trial::loadings(config)?;
+    let loadings = fits.loadings(config)?;
     let report =
-        experiment::run_experiment(config, out, &options, loadings.as_ref(), trial::run_trial)?;
+        experiment::run_experiment(config, out, &options, loadings.as_ref(), |c, j, on| {
+            fits.run_trial(c, j, on)
+        })?;
     eprintln!(
         "played {} trials in {:.0} s; {} of {} are in {}",
         report.trials_this_time,

@@ -10,15 +10,15 @@ use clap::{Args, Subcommand};
 
 use super::experiment::{Workers, run_in};
 use crate::experiment::checkpoint::trial_path;
-use crate::experiment::claims::{self, Verdict};
+use crate::experiment::claims_report::claims_report;
 use crate::experiment::jobs::jobs;
 use crate::experiment::outputs::{curves_so_far, summaries_so_far};
 use crate::experiment::paired::{self, Measure, SPAN};
-use crate::experiment::sittings::{Sitting, recorded};
 use crate::experiment::svg::chosen_colour;
 use crate::experiment::svg::curves::{Line, lines_svg};
 use crate::experiment::sweep::{SWEEP_FILE, Sweep, Variant};
-use crate::experiment::{self, Space, trial};
+use crate::experiment::trial::Fits;
+use crate::experiment::{self, Space};
 use crate::files::write_atomic;
 
 /// Where `sweep table` draws each variant's learning curves.
@@ -276,6 +276,8 @@ fn run_sweep(args: &SweepRunArgs) -> Result<()> {
     std::fs::create_dir_all(&out).with_context(|| out.display().to_string())?;
     let text = std::fs::read(&args.file).with_context(|| args.file.display().to_string())?;
     write_atomic(&out.join(SWEEP_FILE), &text)?;
+    // One cache of PCA fits for the whole sweep: variants that share a `[pca]` fit it once.
+    let fits = Fits::default();
     let chosen: Vec<&Variant> = sweep
         .variants
         .iter()
@@ -300,7 +302,7 @@ fn run_sweep(args: &SweepRunArgs) -> Result<()> {
                 continue;
             }
         }
-        run_in(&config, &dir, &args.workers)?;
+        run_in(&config, &dir, &args.workers, &fits)?;
     }
     eprintln!(
         "\nthe claims, on the trials finished so far: mario-pca sweep table {}",
@@ -333,134 +335,12 @@ fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
     Ok(())
 }
 
-/// One variant's verdicts, or why it has none yet.
-struct Judged {
-    trials: usize,
-    planned: u32,
-    verdicts: Result<[Verdict; 4]>,
-}
-
-fn judge(sweep: &Sweep, dir: &Path, i: usize) -> Judged {
-    let v = &sweep.variants[i];
-    let judged = verdicts(sweep, dir, i);
-    Judged {
-        trials: judged.as_ref().map_or(0, |(trials, _)| *trials),
-        planned: v.config.experiment.trials,
-        verdicts: judged.map(|(_, verdicts)| verdicts),
-    }
-}
-
-/// Variant `i`'s verdicts, and the trials they are judged on: those finished in every
-/// space, the full state's included. One set of trials for every statistic: a variant
-/// judged against another's full state may have fewer trials than that one, and the
-/// full state's rise time and final level are then over the variant's trials alone.
-fn verdicts(sweep: &Sweep, dir: &Path, i: usize) -> Result<(usize, [Verdict; 4])> {
-    let v = &sweep.variants[i];
-    let mut spaces = paired::read_trials(&dir.join(&v.name), &v.config, Measure::Reward)?;
-    let Some(b) = sweep.baseline(i) else {
-        bail!("no variant has the full state for its trials");
-    };
-    let base = &sweep.variants[b];
-    let mut full = paired::read_trials(&dir.join(&base.name), &base.config, Measure::Reward)?
-        .into_iter()
-        .find(|s| s.k == Space::Full && !s.trials.is_empty())
-        .with_context(|| format!("no finished full-state trial in `{}` yet", base.name))?;
-    let trials = paired::keep_common_trials(&mut spaces, &mut full);
-    if trials == 0 {
-        bail!("no trial finished in every space yet");
-    }
-    let window = v.config.experiment.window;
-    let compared = paired::compare_with(&spaces, &full, Measure::Reward, SPAN, window)?;
-    let loadings = trial::loadings(&v.config)?;
-    let verdicts = claims::judge(&compared, &spaces, &full, window, loadings.as_ref());
-    Ok((trials, verdicts))
-}
-
-/// What each variant's runs took, from the sittings its `run.json` lists.
-fn wall_times(sweep: &Sweep, dir: &Path) -> String {
-    let mut md = String::from(
-        "\n| variant | trials played | wall time | sittings | threads | machine |\n\
-         | --- | ---: | ---: | ---: | --- | --- |\n",
-    );
-    for v in &sweep.variants {
-        let run = recorded(&dir.join(&v.name));
-        let sittings: Vec<Sitting> = run.history.into_iter().filter(|s| s.trials > 0).collect();
-        if sittings.is_empty() {
-            continue;
-        }
-        let distinct = |field: &dyn Fn(&Sitting) -> String| {
-            let mut seen: Vec<String> = Vec::new();
-            for s in &sittings {
-                let value = field(s);
-                if !seen.contains(&value) {
-                    seen.push(value);
-                }
-            }
-            seen.join("; ")
-        };
-        let trials: usize = sittings.iter().map(|s| s.trials).sum();
-        let trials = if trials < run.trials_in_folder {
-            format!("{trials} of {}", run.trials_in_folder)
-        } else {
-            trials.to_string()
-        };
-        let seconds: f64 = sittings.iter().map(|s| s.wall_seconds).sum();
-        md += &format!(
-            "| {} | {trials} | {:.2} h | {} | {} | {} |\n",
-            v.name,
-            seconds / 3600.0,
-            sittings.len(),
-            distinct(&|s| s.threads.to_string()),
-            distinct(&|s| s.machine.clone()),
-        );
-    }
-    md + "\nWall time: the sittings that played trials (`run.json`'s history), added up; \
-          \"N of M\": M trials are in the folder, of which M − N were played before run.json \
-          kept a history.\n"
-}
-
 fn table(dir: &Path) -> Result<()> {
     let sweep = folder_sweep(dir)?;
-    let mut md = String::from(
-        "| variant | trials | 1. below 4: fast, to poor | 2. from 4: better, faster | \
-         3. above 5: like full | 4. loadings |\n| --- | ---: | --- | --- | --- | --- |\n",
-    );
-    let mut csv = format!("{}\n", claims::CSV_HEADER);
-    for i in 0..sweep.variants.len() {
-        let name = &sweep.variants[i].name;
-        let j = judge(&sweep, dir, i);
-        let trials = if j.trials as u32 >= j.planned {
-            j.trials.to_string()
-        } else {
-            format!("{} of {}", j.trials, j.planned)
-        };
-        match &j.verdicts {
-            Ok(verdicts) => {
-                let cells: Vec<String> = verdicts
-                    .iter()
-                    .map(|v| format!("**{}**: {}", v.holds.word(), v.detail))
-                    .collect();
-                md += &format!("| {name} | {trials} | {} |\n", cells.join(" | "));
-                claims::csv_rows(&mut csv, name, verdicts);
-            }
-            Err(e) => {
-                md += &format!("| {name} | {trials} | not judged: {e:#} | | | |\n");
-            }
-        }
-    }
-    md += &format!(
-        "\nPaired differences (space − full state) of the mean reward per episode over the \
-         first and last {SPAN} episodes, with 95% percentile-bootstrap intervals over trials; \
-         \"90% in\": episodes until the mean curve reaches 90% of its rise; claim 3's margin \
-         is ±{:.0}% of the full state's final level; claim 4 weighs the share of each \
-         feature's squared loadings in components 1–3 (7–9 for enemies close) against an \
-         even spread's third.\n",
-        claims::LIKE_FULL * 100.0
-    );
-    md += &wall_times(&sweep, dir);
-    super::put(&md)?;
-    write_atomic(&dir.join("claims.md"), md.as_bytes())?;
-    write_atomic(&dir.join("claims.csv"), csv.as_bytes())?;
+    let report = claims_report(&sweep, dir, &Fits::default());
+    super::put(&report.markdown)?;
+    write_atomic(&dir.join("claims.md"), report.markdown.as_bytes())?;
+    write_atomic(&dir.join("claims.csv"), report.csv.as_bytes())?;
     let figures = dir.join(FIGURES);
     for v in &sweep.variants {
         if let Some(svg) = curves_so_far(&dir.join(&v.name), &v.config)? {

@@ -14,7 +14,7 @@ use crate::learn::discretize::Discretization;
 use crate::learn::env::EpisodeConfig;
 use crate::learn::iterative::Schedule;
 use crate::learn::pca::{Projection, Scaling};
-use crate::learn::qlambda::TraceKind;
+use crate::learn::qlambda::{QLambdaParams, TraceKind};
 use crate::learn::setup::{DemoChoice, DemoSource};
 
 /// The whole configuration.
@@ -84,17 +84,35 @@ pub struct LearnerConfig {
     pub discretization: Discretization,
 }
 
+/// The learner's own defaults (`QLambdaParams::default()`, the paper's), the authors'
+/// discretization and the fixed schedule.
 impl Default for LearnerConfig {
     fn default() -> Self {
+        let p = QLambdaParams::default();
         LearnerConfig {
-            alpha: 0.01,
-            gamma: 0.9,
-            lambda: 0.5,
-            epsilon: 0.05,
-            traces: TraceKind::Accumulating,
-            trace_cutoff: 0.01,
+            alpha: p.alpha,
+            gamma: p.gamma,
+            lambda: p.lambda,
+            epsilon: p.epsilon,
+            traces: p.traces,
+            trace_cutoff: p.cutoff,
             schedule: Schedule::Fixed,
             discretization: Discretization::AUTHORS,
+        }
+    }
+}
+
+impl LearnerConfig {
+    /// The learner's parameters this section sets: the one conversion from the
+    /// configuration to the learner.
+    pub fn params(&self) -> QLambdaParams {
+        QLambdaParams {
+            alpha: self.alpha,
+            gamma: self.gamma,
+            lambda: self.lambda,
+            epsilon: self.epsilon,
+            traces: self.traces,
+            cutoff: self.trace_cutoff,
         }
     }
 }
@@ -494,6 +512,17 @@ mod tests {
             assert!(text.contains(doc), "the comment of {key} is printed");
         }
         assert_eq!(ExperimentConfig::from_toml("", "empty").unwrap(), default);
+    }
+
+    #[test]
+    fn the_learner_defaults_are_the_learners_own() {
+        let l = LearnerConfig::default();
+        assert_eq!(l.params(), QLambdaParams::default());
+        let mut changed = l.clone();
+        changed.alpha = 0.5;
+        changed.trace_cutoff = 0.2;
+        let p = changed.params();
+        assert_eq!((p.alpha, p.cutoff), (0.5, 0.2));
     }
 
     #[test]

@@ -19,7 +19,7 @@ use std::time::Duration;
 use anyhow::{Context, Result};
 
 use crate::experiment::jobs::jobs;
-use crate::experiment::trial::new_agent;
+use crate::experiment::trial::Fits;
 use crate::experiment::{ExperimentConfig, Job, Space};
 use crate::files::FileError;
 use crate::learn::agent::{Agent, EpisodeOutcome};
@@ -60,6 +60,8 @@ struct Shared {
     config: ExperimentConfig,
     jobs: Vec<Job>,
     slots: Vec<Slot>,
+    /// The session's PCA fit, made once for all its jobs.
+    fits: Fits,
     paused: AtomicBool,
     stopped: AtomicBool,
 }
@@ -105,6 +107,7 @@ impl LiveSession {
             config: config.clone(),
             jobs,
             slots,
+            fits: Fits::default(),
             paused: AtomicBool::new(false),
             stopped: AtomicBool::new(false),
         });
@@ -256,7 +259,9 @@ fn work(shared: &Shared, tx: &Sender<Report>) {
         // other jobs go on.
         let played = panic::catch_unwind(AssertUnwindSafe(|| -> Result<EpisodeOutcome> {
             if trainer.is_none() {
-                *trainer = Some(Trainer::new(new_agent(&shared.config, &shared.jobs[i])?)?);
+                *trainer = Some(Trainer::new(
+                    shared.fits.new_agent(&shared.config, &shared.jobs[i])?,
+                )?);
             }
             Ok(trainer.as_mut().expect("built above").train_episode())
         }));

@@ -1,8 +1,11 @@
 //! The paper's experiment, headless: every state space × trial × episode, run on a rayon
 //! pool, checkpointed trial by trial, summarised as CSV and drawn as SVG (Figures 2 and 3).
 //!
-//! The layer is generic over the function that plays one trial (a `TrialFn`), so it knows
-//! nothing of the learner; `trial::run_trial` is the one the CLI plugs in.
+//! The runner, the checkpoints and the outputs are generic over the function that plays
+//! one trial (a `TrialFn`), so they can be tested with a stand-in learner; the rest of the
+//! layer uses the learner: `trial` builds a trial's agent from the configuration (the one
+//! place that does) and plays it, `live` trains the same trials for the app, and the
+//! configuration, statistics and figures speak of its settings and outcomes.
 //!
 //! A results folder holds `trials/` (one CSV per finished trial: the checkpoint),
 //! `config.toml`, and, once every trial is there, `episodes.csv`, `summary.csv`,
@@ -13,6 +16,7 @@
 
 pub mod checkpoint;
 pub mod claims;
+pub mod claims_report;
 pub mod config;
 pub mod jobs;
 pub mod live;

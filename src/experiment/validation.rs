@@ -75,7 +75,7 @@ pub fn problems(config: &ExperimentConfig) -> Vec<Problem> {
     }
 
     let l = &config.learner;
-    for (name, message) in crate::experiment::trial::params(l).problems() {
+    for (name, message) in l.params().problems() {
         check(false, &format!("learner.{name}"), message);
     }
     let discretization = l.discretization.problem();
