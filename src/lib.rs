@@ -2,7 +2,11 @@
 //!
 //! Layers, each using only those below it: `engine` (the game), then the agent and
 //! experiment layers, then the terminal front end. See ARCHITECTURE.md.
+//!
+//! The terminal front end (`app`, the only code that uses ratatui and crossterm) is the
+//! `tui` feature, on by default; everything else builds without it.
 
+#[cfg(feature = "tui")]
 pub mod app;
 pub mod bench;
 pub mod bench_training;

@@ -241,3 +241,74 @@ fn a_schedule_that_is_not_one_or_has_no_components_to_add_is_refused() {
     );
     assert!(!dir.path().join("saves").exists(), "nothing was trained");
 }
+
+/// The demonstrations shipped with the repository, as a `--config` file names them.
+fn shipped_demos() -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("saves/demos/expert.demo");
+    format!("{:?}", path.display().to_string())
+}
+
+#[test]
+fn a_config_file_trains_the_agent_its_flags_would_and_flags_given_override_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let config = "[episode]\ndifficulty = 1\n[learner]\nalpha = 0.5\nepsilon = 0.2\n";
+    std::fs::write(d.join("c.toml"), config).unwrap();
+    let trained = |extra: &[&str], out: &str| {
+        let base = [
+            "train",
+            "--headless",
+            "--full",
+            "--episodes",
+            "3",
+            "--out",
+            out,
+        ];
+        ok(d, &[&base[..], extra].concat());
+        std::fs::read(d.join(out)).unwrap()
+    };
+    let from_file = trained(&["--config", "c.toml"], "file.agent");
+    let flags = ["--difficulty", "1", "--alpha", "0.5", "--epsilon", "0.2"];
+    assert!(
+        from_file == trained(&flags, "flags.agent"),
+        "the file's settings are the flags'"
+    );
+    let over = trained(&["--config", "c.toml", "--alpha", "0.3"], "over.agent");
+    let flags = ["--difficulty", "1", "--alpha", "0.3", "--epsilon", "0.2"];
+    assert!(over == trained(&flags, "flags2.agent"), "a flag overrides");
+    assert!(over != from_file);
+    // A bad file is refused, naming itself and the line.
+    std::fs::write(d.join("bad.toml"), "[learner]\nalpha = 2\n").unwrap();
+    let out = run(
+        d,
+        &["train", "--headless", "--full", "--config", "bad.toml"],
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        stderr.contains("bad.toml") && stderr.contains("alpha"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_config_file_gives_train_what_a_trial_has_random_directions_included() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let pca = format!("[pca]\nsource = \"files\"\ndemos = [{}]\n", shipped_demos());
+    std::fs::write(d.join("pca.toml"), &pca).unwrap();
+    let random = format!("{pca}projection = \"random\"\n");
+    std::fs::write(d.join("random.toml"), random).unwrap();
+    let components = |file: &str, out: &str| {
+        let args = ["train", "--headless", "--k", "2", "--episodes", "1"];
+        ok(d, &[&args[..], &["--config", file, "--out", out]].concat());
+        match Agent::load(&d.join(out)).unwrap().space {
+            mario_pca::learn::agent::Space::Pca { pca, .. } => pca.components,
+            _ => unreachable!("a PCA space"),
+        }
+    };
+    let principal = components("pca.toml", "pca.agent");
+    let random = components("random.toml", "random.agent");
+    assert_ne!(principal, random, "random directions, not the components");
+    assert_eq!(random, components("random.toml", "again.agent"), "seeded");
+}

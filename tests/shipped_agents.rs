@@ -2,19 +2,14 @@
 //! saves/README.md trains now (else regenerate them as it says), every one loads and
 //! plays, and on a fresh clone the app's Watch screen lists them all.
 
+#[cfg(feature = "tui")]
 mod app_support;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::time::Instant;
 
-use app_support::{app, press, settle, text};
-use mario_pca::app::AppOptions;
-use mario_pca::app::screens::Screen;
-use mario_pca::app::screens::watch::WatchState;
 use mario_pca::learn::agent::Agent;
 use mario_pca::learn::train::evaluate;
-use ratatui::crossterm::event::KeyCode;
 
 /// The shipped agents, with the episodes each was trained for.
 const SHIPPED: [(&str, usize); 3] = [
@@ -83,8 +78,16 @@ fn every_shipped_agent_loads_and_plays_and_all_are_small() {
     assert!(total < 512 * 1024, "the shipped agents take {total} bytes");
 }
 
+#[cfg(feature = "tui")]
 #[test]
 fn on_a_fresh_clone_watch_lists_the_shipped_agents() {
+    use app_support::{app, press, settle, text};
+    use mario_pca::app::AppOptions;
+    use mario_pca::app::screens::Screen;
+    use mario_pca::app::screens::watch::WatchState;
+    use ratatui::crossterm::event::KeyCode;
+    use std::time::Instant;
+
     // The app's own folders, relative to where it is started: the repository's root,
     // which is where cargo runs the tests.
     let options = AppOptions::default();

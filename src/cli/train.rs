@@ -1,27 +1,31 @@
 //! `mario-pca train`: open the app's Train screen and train there, or with `--headless`
-//! train one agent and save it; `mario-pca evaluate`: play a saved agent greedily and
-//! report how it does.
+//! train one agent and save it. The agent is the experiment's: the options (over an
+//! optional `--config` file) make an experiment configuration of one trial, and
+//! `experiment::trial` builds the agent from it as it does a trial's.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
 
-use crate::app::terminal::InputChoice;
-use crate::app::{self, AppOptions};
+#[cfg(feature = "tui")]
+use crate::app::{self, AppOptions, terminal::InputChoice};
 use crate::cli::trace::parse_reading;
-use crate::experiment::{ExperimentConfig, LearnerConfig, PcaConfig};
+use crate::experiment::config::ExperimentSection;
+use crate::experiment::trial::Fits;
+use crate::experiment::{ExperimentConfig, Job, LearnerConfig};
 use crate::learn::agent::{Agent, Space as AgentSpace};
-use crate::learn::demo::{AgentKind, play_agent};
 use crate::learn::discretize::Discretization;
-use crate::learn::env::EpisodeConfig;
 use crate::learn::iterative::Schedule;
 use crate::learn::pca::Scaling;
-use crate::learn::qlambda::{QLambdaParams, TraceKind};
-use crate::learn::reward::{Reading, RewardWeights};
-use crate::learn::setup::{DemoSet, SpaceChoice};
-use crate::learn::train::{Trainer, evaluate};
+use crate::learn::qlambda::TraceKind;
+use crate::learn::reward::Reading;
+use crate::learn::setup::{DemoSource, SpaceChoice};
+use crate::learn::train::Trainer;
+
+/// The seed of a trained agent when `--seed` is not given.
+const DEFAULT_SEED: u64 = 1;
 
 #[derive(Args, Debug)]
 pub struct TrainArgs {
@@ -32,7 +36,7 @@ pub struct TrainArgs {
     #[arg(long)]
     pub full: bool,
     /// Episodes to train.
-    #[arg(long, default_value_t = 5000)]
+    #[arg(long, default_value_t = ExperimentSection::default().episodes)]
     pub episodes: u32,
     /// Seeds the episodes and the agent's exploration (with --headless, the agent's
     /// seed; in the app, the session's master seed, as the experiment's) [default: 1].
@@ -46,52 +50,80 @@ pub struct TrainArgs {
     pub out: Option<PathBuf>,
     /// Go on training this saved agent, exactly as if it had never stopped: it keeps its
     /// own state space, learner, levels and seed, so options that set those are refused.
-    #[arg(long, requires = "headless")]
+    #[arg(long, requires = "headless", conflicts_with = "config")]
     pub resume: Option<PathBuf>,
+    /// Train as an experiment configuration's trial does: its [episode], [learner] and
+    /// [pca] sections (any demonstration source, random projections), the options below
+    /// overriding them; the state space, episodes and seed come from the options above.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
     /// Demonstrations to fit PCA on; default: saves/demos/expert.demo.
     #[arg(long, num_args = 1..)]
     pub demos: Vec<PathBuf>,
-    /// How features are scaled before PCA: standard, range or none [default: standard].
-    #[arg(long, value_parser = parse_scaling)]
+    #[arg(long, value_parser = parse_scaling, help = with_default(
+        "How features are scaled before PCA: standard, range or none",
+        defaults().pca.scaling.name(),
+    ))]
     pub scaling: Option<Scaling>,
-    /// Bins per component [default: 10].
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1000), help = with_default(
+        "Bins per component",
+        learner().discretization.bins(),
+    ))]
     pub bins: Option<u32>,
-    /// Tile coding with this many tilings (1 = a plain grid) [default: 32].
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=64))]
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=64), help = with_default(
+        "Tile coding with this many tilings (1 = a plain grid)",
+        learner().discretization.tilings(),
+    ))]
     pub tilings: Option<u32>,
-    /// `fixed`: learn in all K components from the start; `iterative`: start in one and
-    /// add one at each switch, up to K (the full state is always fixed) [default: fixed].
-    #[arg(long, value_parser = parse_schedule)]
+    #[arg(long, value_parser = parse_schedule, help = with_default(
+        "`fixed`: learn in all K components from the start; `iterative`: start in one and \
+         add one at each switch, up to K (the full state is always fixed)",
+        learner().schedule.name(),
+    ))]
     pub schedule: Option<Schedule>,
-    /// Learning rate [default: 0.01].
-    #[arg(long)]
+    #[arg(long, help = with_default("Learning rate", learner().alpha))]
     pub alpha: Option<f64>,
-    /// Discount [default: 0.9].
-    #[arg(long)]
+    #[arg(long, help = with_default("Discount", learner().gamma))]
     pub gamma: Option<f64>,
-    /// Trace decay [default: 0.5].
-    #[arg(long)]
+    #[arg(long, help = with_default("Trace decay", learner().lambda))]
     pub lambda: Option<f64>,
-    /// Exploration rate [default: 0.05].
-    #[arg(long)]
+    #[arg(long, help = with_default("Exploration rate", learner().epsilon))]
     pub epsilon: Option<f64>,
     /// Replacing instead of accumulating traces.
     #[arg(long)]
     pub replacing: bool,
-    /// Generator difficulty of the training levels [default: 0].
-    #[arg(long)]
+    #[arg(long, help = with_default(
+        "Generator difficulty of the training levels",
+        defaults().episode.difficulty,
+    ))]
     pub difficulty: Option<u32>,
     /// Train on this level file in every episode.
     #[arg(long)]
     pub level: Option<PathBuf>,
-    /// What the reward's stomp weight pays for: `original` (each stomp, the benchmark's)
-    /// or `kills` (each kill of any kind). A resumed agent keeps its own.
-    #[arg(long, default_value = "original", value_parser = parse_reading, conflicts_with = "resume")]
-    pub reward: Reading,
+    #[arg(long, value_parser = parse_reading, conflicts_with = "resume", help = with_default(
+        "What the reward's stomp weight pays for: `original` (each stomp, the benchmark's) \
+         or `kills` (each kill of any kind). A resumed agent keeps its own",
+        defaults().episode.reward.reading.name(),
+    ))]
+    pub reward: Option<Reading>,
     /// In the app: how held keys are read.
+    #[cfg(feature = "tui")]
     #[arg(long, value_enum, default_value_t, conflicts_with = "headless")]
     pub input: InputChoice,
+}
+
+fn defaults() -> ExperimentConfig {
+    ExperimentConfig::default()
+}
+
+fn learner() -> LearnerConfig {
+    LearnerConfig::default()
+}
+
+/// An option's help with the default the configuration gives it (with `--config`, the
+/// file's value is the default instead).
+fn with_default(what: &str, value: impl std::fmt::Display) -> String {
+    format!("{what} [default: {value}]")
 }
 
 fn parse_schedule(s: &str) -> Result<Schedule, String> {
@@ -102,53 +134,23 @@ fn parse_scaling(s: &str) -> Result<Scaling, String> {
     Scaling::parse(s).ok_or_else(|| format!("`{s}` is not a scaling: use standard, range or none"))
 }
 
+/// `bins` per component in `tilings` grids. Read through the discretization's saved
+/// form, (bins, tilings), so that what one tiling means is decided in one place, where
+/// that form is read (`learn::discretize`).
+fn discretization(bins: u32, tilings: u32) -> Discretization {
+    let saved = postcard::to_allocvec(&(bins, tilings)).expect("two integers serialize");
+    postcard::from_bytes(&saved).expect("any (bins, tilings) reads as a discretization")
+}
+
 impl TrainArgs {
     fn seed(&self) -> u64 {
-        self.seed.unwrap_or(1)
-    }
-
-    fn params(&self) -> Result<QLambdaParams> {
-        let default = QLambdaParams::default();
-        let params = QLambdaParams {
-            alpha: self.alpha.unwrap_or(default.alpha),
-            gamma: self.gamma.unwrap_or(default.gamma),
-            lambda: self.lambda.unwrap_or(default.lambda),
-            epsilon: self.epsilon.unwrap_or(default.epsilon),
-            traces: if self.replacing {
-                TraceKind::Replacing
-            } else {
-                TraceKind::Accumulating
-            },
-            ..default
-        };
-        if let Some((name, message)) = params.problems().into_iter().next() {
-            bail!("--{name} {message}");
-        }
-        Ok(params)
-    }
-
-    fn discretization(&self) -> Discretization {
-        let default = LearnerConfig::default().discretization;
-        let bins = self.bins.unwrap_or(default.bins());
-        match self.tilings.unwrap_or(default.tilings() as u32) {
-            1 => Discretization::Grid { bins },
-            tilings => Discretization::Tiles { tilings, bins },
-        }
+        self.seed.unwrap_or(DEFAULT_SEED)
     }
 
     fn choice(&self) -> SpaceChoice {
         match self.k {
             Some(k) if !self.full => SpaceChoice::Pca(k as usize),
             _ => SpaceChoice::Full,
-        }
-    }
-
-    fn episode(&self) -> EpisodeConfig {
-        EpisodeConfig {
-            difficulty: self.difficulty.unwrap_or(0),
-            level_file: self.level.clone(),
-            reward: RewardWeights::with_reading(self.reward),
-            ..EpisodeConfig::default()
         }
     }
 
@@ -194,22 +196,18 @@ impl TrainArgs {
             None => differs(self.full, "full", String::new(), space.replace("full", "")),
         }
         if let AgentSpace::Pca { discretization, .. } = &agent.space {
-            let (tilings, bins) = match *discretization {
-                Discretization::Grid { bins } => (1, bins),
-                Discretization::Tiles { tilings, bins } => (tilings, bins),
-            };
             let given = |v: Option<u32>| v.map(|v| v.to_string()).unwrap_or_default();
             differs(
                 self.bins.is_some(),
                 "bins",
                 given(self.bins),
-                bins.to_string(),
+                discretization.bins().to_string(),
             );
             differs(
                 self.tilings.is_some(),
                 "tilings",
                 given(self.tilings),
-                tilings.to_string(),
+                discretization.tilings().to_string(),
             );
         }
         let saved = match agent.stages {
@@ -257,24 +255,56 @@ impl TrainArgs {
         out
     }
 
-    /// The app's training session for these settings: one trial in one space.
-    fn session(&self) -> Result<ExperimentConfig> {
-        let params = self.params()?;
-        let mut config = ExperimentConfig {
-            episode: self.episode(),
-            learner: LearnerConfig {
-                alpha: params.alpha,
-                gamma: params.gamma,
-                lambda: params.lambda,
-                epsilon: params.epsilon,
-                traces: params.traces,
-                trace_cutoff: params.cutoff,
-                discretization: self.discretization(),
-                schedule: self.schedule.unwrap_or_default(),
-            },
-            pca: PcaConfig::with_files(self.scaling.unwrap_or_default(), self.demos.clone()),
-            ..ExperimentConfig::default()
+    /// The experiment configuration of what these options train: the `--config` file's
+    /// (or the default) with the options given over it, one trial in one space. The app's
+    /// training session runs it; `--headless` builds its one agent from it.
+    fn config(&self) -> Result<ExperimentConfig> {
+        let mut config = match &self.config {
+            Some(path) => ExperimentConfig::load(path)?,
+            None => ExperimentConfig::default(),
         };
+        let episode = &mut config.episode;
+        episode.difficulty = self.difficulty.unwrap_or(episode.difficulty);
+        if let Some(level) = &self.level {
+            episode.level_file = Some(level.clone());
+        }
+        episode.reward.reading = self.reward.unwrap_or(episode.reward.reading);
+
+        let l = &mut config.learner;
+        l.alpha = self.alpha.unwrap_or(l.alpha);
+        l.gamma = self.gamma.unwrap_or(l.gamma);
+        l.lambda = self.lambda.unwrap_or(l.lambda);
+        l.epsilon = self.epsilon.unwrap_or(l.epsilon);
+        if self.replacing {
+            l.traces = TraceKind::Replacing;
+        }
+        l.schedule = self.schedule.unwrap_or(l.schedule);
+        if self.bins.is_some() || self.tilings.is_some() {
+            let d = l.discretization;
+            l.discretization = discretization(
+                self.bins.unwrap_or(d.bins()),
+                self.tilings.unwrap_or(d.tilings() as u32),
+            );
+        }
+        // A file's values were checked as it was read: what is out of range now was given
+        // here.
+        if let Some((name, message)) = l.params().problems().into_iter().next() {
+            bail!("--{name} {message}");
+        }
+        if self.choice() == SpaceChoice::Full && l.schedule == Schedule::Iterative {
+            bail!(
+                "--schedule iterative brings a PCA space's components in one at a time; \
+                 the full state has none: use it with --k"
+            );
+        }
+
+        let pca = &mut config.pca;
+        pca.scaling = self.scaling.unwrap_or(pca.scaling);
+        if !self.demos.is_empty() {
+            pca.source = DemoSource::Files;
+            pca.demos = self.demos.clone();
+        }
+
         let e = &mut config.experiment;
         e.spaces = vec![self.choice()];
         e.trials = 1;
@@ -286,7 +316,7 @@ impl TrainArgs {
 }
 
 /// The agent `--resume` names, refused if other options given would change it.
-fn resumed(path: &std::path::Path, args: &TrainArgs) -> Result<Agent> {
+fn resumed(path: &Path, args: &TrainArgs) -> Result<Agent> {
     let agent = Agent::load(path)?;
     let conflicts = args.conflicts_with(&agent);
     if !conflicts.is_empty() {
@@ -300,27 +330,49 @@ fn resumed(path: &std::path::Path, args: &TrainArgs) -> Result<Agent> {
     Ok(agent)
 }
 
+/// The agent `config` (of one trial) starts from, as that trial's would be but seeded
+/// with `--seed` itself.
+fn new_agent(config: &ExperimentConfig, args: &TrainArgs) -> Result<Agent> {
+    let fits = Fits::default();
+    if let Some((name, states)) = fits.demonstrations(config)? {
+        eprintln!("PCA fitted on {name} ({states} states)");
+    }
+    let job = Job {
+        space: args.choice(),
+        trial: 0,
+        seed: args.seed(),
+    };
+    fits.new_agent(config, &job)
+}
+
+#[cfg(feature = "tui")]
+fn in_the_app(args: &TrainArgs, config: ExperimentConfig) -> Result<()> {
+    app::run(&AppOptions {
+        input: args.input,
+        training: config,
+        start_training: true,
+        ..AppOptions::default()
+    })
+}
+
+#[cfg(not(feature = "tui"))]
+fn in_the_app(_: &TrainArgs, _: ExperimentConfig) -> Result<()> {
+    bail!(
+        "this mario-pca was built without the terminal app (cargo feature `tui`): \
+         train with --headless"
+    )
+}
+
 pub fn run(args: &TrainArgs) -> Result<()> {
-    if args.resume.is_none()
-        && matches!(args.choice(), SpaceChoice::Full)
-        && args.schedule == Some(Schedule::Iterative)
-    {
-        bail!(
-            "--schedule iterative brings a PCA space's components in one at a time; \
-             the full state has none: use it with --k"
-        );
-    }
-    if !args.headless {
-        return app::run(&AppOptions {
-            input: args.input,
-            training: args.session()?,
-            start_training: true,
-            ..AppOptions::default()
-        });
-    }
     let agent = match &args.resume {
         Some(path) => resumed(path, args)?,
-        None => new_agent(args)?,
+        None => {
+            let config = args.config()?;
+            if !args.headless {
+                return in_the_app(args, config);
+            }
+            new_agent(&config, args)?
+        }
     };
     let out = args.out.clone().unwrap_or_else(|| {
         PathBuf::from(format!(
@@ -373,216 +425,19 @@ fn stage(agent: &Agent) -> Option<String> {
         .map(|_| format!("dims {}/{}", agent.dims(), agent.space.dims()))
 }
 
-fn new_agent(args: &TrainArgs) -> Result<Agent> {
-    let choice = args.choice();
-    let disc = args.discretization();
-    let space = match choice {
-        SpaceChoice::Full => AgentSpace::Full,
-        SpaceChoice::Pca(_) => {
-            let demos = DemoSet::load(&args.demos)?;
-            eprintln!(
-                "fitting PCA on {} ({} states)",
-                demos.name,
-                demos.rows.len()
-            );
-            let pca = demos.fit(args.scaling.unwrap_or_default())?;
-            choice.build(&pca, &demos, disc)
-        }
-    };
-    Ok(
-        Agent::new(space, args.params()?, args.episode(), args.seed())
-            .with_schedule(args.schedule.unwrap_or_default()),
-    )
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-#[derive(Args, Debug)]
-pub struct EvaluateArgs {
-    /// A saved agent.
-    #[arg(required_unless_present = "agent", conflicts_with = "agent")]
-    pub file: Option<PathBuf>,
-    /// Evaluate a built-in player instead: `astar` (the A* expert), `right` or `random`.
-    #[arg(long, value_parser = AgentKind::parse)]
-    pub agent: Option<AgentKind>,
-    /// Generator difficulty of the levels, 0 by default (built-in players; a saved agent
-    /// plays its own).
-    #[arg(long, conflicts_with = "file")]
-    pub difficulty: Option<u32>,
-    /// Play this level file in every episode (built-in players).
-    #[arg(long, conflicts_with = "file")]
-    pub level: Option<PathBuf>,
-    /// Greedy episodes to play.
-    #[arg(long, default_value_t = 100)]
-    pub episodes: u32,
-    /// Seeds the evaluation episodes (different from training's by default).
-    #[arg(long, default_value_t = 1_000_003)]
-    pub seed: u64,
-    /// Print one JSON object.
-    #[arg(long)]
-    pub json: bool,
-}
-
-/// What `evaluate` reports of a saved agent.
-#[derive(Debug, serde::Serialize)]
-pub struct Evaluation {
-    pub agent: String,
-    pub space: String,
-    pub episodes_trained: usize,
-    #[serde(flatten)]
-    pub scores: Scores,
-}
-
-/// How a player did over the evaluation's episodes.
-#[derive(Debug, serde::Serialize)]
-pub struct Scores {
-    pub episodes: u32,
-    pub wins: u32,
-    pub win_rate: f64,
-    pub mean_reward: f64,
-    pub mean_distance: f64,
-    pub mean_kills: f64,
-    pub mean_coins: f64,
-    pub mean_ticks: f64,
-}
-
-/// One episode's won, reward, distance, kills, coins and ticks.
-type EpisodeRow = (bool, f64, f64, u32, u32, u32);
-
-impl Scores {
-    fn of(episodes: &[EpisodeRow]) -> Scores {
-        let n = episodes.len().max(1) as f64;
-        let mean = |f: &dyn Fn(&EpisodeRow) -> f64| episodes.iter().map(f).sum::<f64>() / n;
-        let wins = episodes.iter().filter(|e| e.0).count() as u32;
-        Scores {
-            episodes: episodes.len() as u32,
-            wins,
-            win_rate: wins as f64 / n,
-            mean_reward: mean(&|e| e.1),
-            mean_distance: mean(&|e| e.2),
-            mean_kills: mean(&|e| e.3 as f64),
-            mean_coins: mean(&|e| e.4 as f64),
-            mean_ticks: mean(&|e| e.5 as f64),
-        }
+    #[test]
+    fn one_tiling_is_a_grid_and_more_are_tiles() {
+        assert_eq!(discretization(7, 1), Discretization::Grid { bins: 7 });
+        assert_eq!(
+            discretization(10, 32),
+            Discretization::Tiles {
+                tilings: 32,
+                bins: 10
+            }
+        );
     }
-
-    fn lines(&self) -> String {
-        format!(
-            "  wins {} ({:.1}%)\n  mean reward {:.1}\n  mean distance {:.0} px\n  mean kills {:.2}\n  mean coins {:.2}\n  mean length {:.0} ticks",
-            self.wins,
-            100.0 * self.win_rate,
-            self.mean_reward,
-            self.mean_distance,
-            self.mean_kills,
-            self.mean_coins,
-            self.mean_ticks
-        )
-    }
-}
-
-pub fn run_evaluate(args: &EvaluateArgs) -> Result<()> {
-    if let Some(kind) = args.agent {
-        return evaluate_builtin(kind, args);
-    }
-    let Some(file) = &args.file else {
-        bail!("name a saved agent, or a built-in player with --agent");
-    };
-    let agent = Agent::load(file)?;
-    let outcomes = evaluate(&agent, args.episodes as usize, args.seed)?;
-    let rows: Vec<_> = outcomes
-        .iter()
-        .map(|o| {
-            (
-                o.win,
-                o.reward,
-                o.distance as f64,
-                o.kills,
-                o.coins,
-                o.ticks,
-            )
-        })
-        .collect();
-    let e = Evaluation {
-        agent: file.display().to_string(),
-        space: agent.space.label(),
-        episodes_trained: agent.episodes(),
-        scores: Scores::of(&rows),
-    };
-    if args.json {
-        say!("{}", serde_json::to_string_pretty(&e)?)?;
-    } else {
-        say!(
-            "{} (k={}, {} episodes trained), {} greedy episodes:\n{}",
-            e.agent,
-            e.space,
-            e.episodes_trained,
-            e.scores.episodes,
-            e.scores.lines()
-        )?;
-    }
-    Ok(())
-}
-
-/// What `evaluate --agent` reports of a built-in player.
-#[derive(Debug, serde::Serialize)]
-pub struct BuiltinEvaluation {
-    pub agent: &'static str,
-    pub difficulty: u32,
-    pub level: Option<String>,
-    #[serde(flatten)]
-    pub scores: Scores,
-    /// Wall-clock time per tick played: the player's thinking and the engine's tick.
-    pub ms_per_tick: f64,
-}
-
-fn evaluate_builtin(kind: AgentKind, args: &EvaluateArgs) -> Result<()> {
-    let config = EpisodeConfig {
-        difficulty: args.difficulty.unwrap_or(0),
-        level_file: args.level.clone(),
-        ..EpisodeConfig::default()
-    };
-    let start = Instant::now();
-    let infos = play_agent(
-        kind,
-        args.episodes as usize,
-        args.seed,
-        &config,
-        |_, _, _, _| {},
-    )?;
-    let elapsed = start.elapsed().as_secs_f64();
-    let ticks: u64 = infos.iter().map(|i| i.ticks as u64).sum();
-    let rows: Vec<_> = infos
-        .iter()
-        .map(|i| {
-            (
-                i.won,
-                i.total_reward,
-                i.distance as f64,
-                i.kills,
-                i.coins,
-                i.ticks,
-            )
-        })
-        .collect();
-    let e = BuiltinEvaluation {
-        agent: kind.name(),
-        difficulty: config.difficulty,
-        level: args.level.as_ref().map(|p| p.display().to_string()),
-        scores: Scores::of(&rows),
-        ms_per_tick: 1e3 * elapsed / ticks.max(1) as f64,
-    };
-    if args.json {
-        say!("{}", serde_json::to_string_pretty(&e)?)?;
-    } else {
-        let on = match &e.level {
-            Some(level) => level.clone(),
-            None => format!("difficulty-{} levels", e.difficulty),
-        };
-        say!(
-            "{}, {} episodes on {on}:\n{}\n  {:.3} ms per tick",
-            e.agent,
-            e.scores.episodes,
-            e.scores.lines(),
-            e.ms_per_tick
-        )?;
-    }
-    Ok(())
 }
