@@ -115,6 +115,16 @@ impl AtomicFile {
 
     /// Flush, sync and rename into place.
     pub fn commit(self) -> Result<(), FileError> {
+        self.put_in_place(true).map(drop)
+    }
+
+    /// Like [`AtomicFile::commit`], but leaves a file already at the path alone (another
+    /// process's): whether this one was put there.
+    pub fn commit_new(self) -> Result<bool, FileError> {
+        self.put_in_place(false)
+    }
+
+    fn put_in_place(self, replace: bool) -> Result<bool, FileError> {
         let path = self.path;
         let io = |error| FileError::Io {
             path: path.clone(),
@@ -122,7 +132,14 @@ impl AtomicFile {
         };
         let tmp = self.out.into_inner().map_err(|e| io(e.into_error()))?;
         tmp.as_file().sync_all().map_err(io)?;
-        tmp.persist(&path).map_err(|e| io(e.error))?;
+        if replace {
+            tmp.persist(&path).map_err(|e| io(e.error))?;
+        } else {
+            match tmp.persist_noclobber(&path) {
+                Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => return Ok(false),
+                result => result.map_err(|e| io(e.error))?,
+            };
+        }
         // Make the rename itself durable where the platform allows it.
         if let Some(dir) = path.parent()
             && let Ok(d) = fs::File::open(if dir.as_os_str().is_empty() {
@@ -133,7 +150,7 @@ impl AtomicFile {
         {
             let _ = d.sync_all();
         }
-        Ok(())
+        Ok(true)
     }
 }
 

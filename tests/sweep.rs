@@ -117,8 +117,9 @@ fn a_sweep_runs_each_variant_into_its_folder_resumes_and_is_judged() {
         assert_eq!(cells[4], "2", "{row}");
         assert!(cells[6].ends_with(" cores"), "{row}");
     }
-    // A folder whose first sitting predates run.json's history: its trials are counted
-    // apart from those the history accounts for.
+    // A folder whose first sitting predates run.json's history (and sitting records):
+    // its trials are counted apart from those the history accounts for.
+    std::fs::remove_dir_all(out.join("grid/sittings")).unwrap();
     let run_json = out.join("grid/run.json");
     let mut run: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&run_json).unwrap()).unwrap();

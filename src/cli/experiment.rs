@@ -134,6 +134,7 @@ pub(super) fn run_in(
         threads: threads.map(|n| n as usize),
         shard,
         progress: true,
+        end_on_signal: true,
     };
     if let Some((name, states)) = trial::demonstrations(config)? {
         eprintln!("PCA is fitted on {name} ({states} states)");

@@ -17,7 +17,7 @@ use crate::experiment::config::{TrialIdentity, hex};
 use crate::experiment::jobs::{jobs, trial_seed};
 use crate::experiment::outputs::{CONFIG, DERIVED};
 use crate::experiment::{EpisodeRecord, ExperimentConfig, Job, Space};
-use crate::files::write_atomic;
+use crate::files::{AtomicFile, write_atomic};
 
 const TRIALS: &str = "trials";
 const MAGIC_WORD: &str = "# mario-pca-trial";
@@ -83,8 +83,14 @@ pub fn trial_path(dir: &Path, job: &Job) -> PathBuf {
         .join(format!("k{}-t{:05}.csv", job.space, job.trial))
 }
 
-/// Save a finished trial.
-pub fn write_trial(dir: &Path, key: TrialKey, job: &Job, records: &[EpisodeRecord]) -> Result<()> {
+/// Save a finished trial, unless another process (a shard sharing the folder) has saved
+/// it already: whether this one did.
+pub fn write_trial(
+    dir: &Path,
+    key: TrialKey,
+    job: &Job,
+    records: &[EpisodeRecord],
+) -> Result<bool> {
     let mut text = String::with_capacity(64 * (records.len() + 2));
     text.push_str(&header_line(key, job));
     text.push('\n');
@@ -94,7 +100,9 @@ pub fn write_trial(dir: &Path, key: TrialKey, job: &Job, records: &[EpisodeRecor
         r.write_csv(&mut text);
         text.push('\n');
     }
-    Ok(write_atomic(&trial_path(dir, job), text.as_bytes())?)
+    let mut file = AtomicFile::create(&trial_path(dir, job))?;
+    file.write(text.as_bytes())?;
+    Ok(file.commit_new()?)
 }
 
 fn header_line(key: TrialKey, job: &Job) -> String {

@@ -69,17 +69,19 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<RunReport> {
         write_atomic(&out.join(LOADINGS), &svg)?;
     }
     write_outputs(out, &config, |job| trial_path(out, job))?;
-    let report = RunReport {
+    // The shards' sittings: what the whole run took, machine by machine.
+    for dir in inputs {
+        sittings::keep(out, &sittings::records(dir))?;
+    }
+    let mut report = RunReport {
         trials_this_time: copied,
         trials_in_folder: all.len(),
         complete: true,
         merged_from: inputs.to_vec(),
         wall_seconds: start.elapsed().as_secs_f64(),
-        // The shards' sittings: what the whole run took, machine by machine.
-        history: inputs.iter().flat_map(|d| sittings::history(d)).collect(),
         ..RunReport::new("experiment merge", &config)
     };
-    report.write(out)?;
+    sittings::write_report(out, &mut report)?;
     Ok(report)
 }
 

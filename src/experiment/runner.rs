@@ -4,8 +4,8 @@
 
 use std::path::Path;
 use std::sync::Mutex;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::time::Instant;
+use std::sync::atomic::{AtomicBool, AtomicI32, AtomicUsize, Ordering};
+use std::time::Duration;
 
 use anyhow::{Context, Result, bail};
 use rayon::prelude::*;
@@ -14,7 +14,7 @@ use crate::experiment::checkpoint::{TrialKey, prepare_folder, trial_path, write_
 use crate::experiment::jobs::jobs;
 use crate::experiment::outputs::{LOADINGS, RunReport, write_outputs};
 use crate::experiment::progress::{Progress, show_while};
-use crate::experiment::sittings::{self, Sitting};
+use crate::experiment::sittings::{Current, write_report};
 use crate::experiment::svg::loadings::loadings_svg;
 use crate::experiment::{EpisodeRecord, ExperimentConfig, Job, Loadings, Shard};
 use crate::files::write_atomic;
@@ -28,6 +28,9 @@ pub struct RunOptions {
     pub shard: Shard,
     /// Show a progress line on stderr.
     pub progress: bool,
+    /// End on SIGTERM or SIGINT by recording the sitting and exiting (status 128 +
+    /// the signal), the trials under way lost: for a command, not a library caller.
+    pub end_on_signal: bool,
 }
 
 /// A function that plays one trial: it learns for `config.experiment.episodes` episodes
@@ -50,7 +53,6 @@ pub fn run_experiment(
     loadings: Option<&Loadings>,
     run_trial: impl Fn(&ExperimentConfig, &Job, &mut dyn FnMut(&EpisodeRecord)) -> Result<()> + Sync,
 ) -> Result<RunReport> {
-    let start = Instant::now();
     config.validate()?;
     prepare_folder(dir, config)?;
     if let Some(l) = loadings {
@@ -75,27 +77,32 @@ pub fn run_experiment(
         .context("starting the worker threads")?;
     let progress = Progress::new(pending.len(), config.experiment.episodes);
     let shard = (options.shard != Shard::ALL).then(|| options.shard.to_string());
-    let mut history = sittings::history(dir);
-    history.push(Sitting::begin(pool.current_num_threads(), shard.clone()));
-    let in_folder_before = all.iter().filter(|j| trial_path(dir, j).exists()).count();
-    let report = Mutex::new(RunReport {
-        trials_in_folder: in_folder_before,
-        shard,
-        threads: Some(pool.current_num_threads()),
-        history,
-        ..RunReport::new("experiment", config)
-    });
-    // The report as it stands, in run.json: after every trial, and at the end.
-    let account = |finished: usize| -> Result<RunReport> {
-        let mut guard = report.lock().unwrap_or_else(|e| e.into_inner());
-        let r = &mut *guard;
-        r.trials_this_time += finished;
-        r.trials_in_folder += finished;
-        r.wall_seconds = start.elapsed().as_secs_f64();
-        let now = r.history.last_mut().expect("this sitting");
-        (now.trials, now.wall_seconds) = (r.trials_this_time, r.wall_seconds);
-        r.write(dir)?;
-        Ok(r.clone())
+    let threads = pool.current_num_threads();
+    let sitting = Current::begin(dir, threads, shard.clone())?;
+    let sitting = Mutex::new((
+        sitting,
+        RunReport {
+            shard,
+            threads: Some(threads),
+            ..RunReport::new("experiment", config)
+        },
+    ));
+    // This sitting's record and run.json as they stand: after every trial, and at the
+    // end. Trial files are saved under the same lock, so a signal that takes it ends
+    // the sitting between two saves.
+    let account = |played: Option<(&Job, &[EpisodeRecord])>| -> Result<RunReport> {
+        let mut guard = sitting.lock().unwrap_or_else(|e| e.into_inner());
+        let (now, report) = &mut *guard;
+        if let Some((job, records)) = played {
+            if write_trial(dir, key, job, records)? {
+                report.trials_this_time += 1;
+            }
+        }
+        now.record(report.trials_this_time)?;
+        report.wall_seconds = now.wall_seconds();
+        report.trials_in_folder = all.iter().filter(|j| trial_path(dir, j).exists()).count();
+        write_report(dir, report)?;
+        Ok(report.clone())
     };
     let (next, failed) = (AtomicUsize::new(0), AtomicBool::new(false));
     let worker = || -> Result<()> {
@@ -103,9 +110,14 @@ pub fn run_experiment(
             let Some(job) = pending.get(next.fetch_add(1, Ordering::Relaxed)) else {
                 break;
             };
-            run_job(config, job, dir, key, &progress, &run_trial)
-                .and_then(|()| account(1).map(drop))
+            // Another process sharing the folder may have played it meanwhile.
+            if trial_path(dir, job).exists() {
+                continue;
+            }
+            play(config, job, &progress, &run_trial)
+                .and_then(|records| account(Some((job, &records))).map(drop))
                 .inspect_err(|_| failed.store(true, Ordering::Relaxed))?;
+            progress.trial_done();
         }
         Ok(())
     };
@@ -117,29 +129,106 @@ pub fn run_experiment(
                 .try_for_each(|_| worker())
         })
     };
-    if options.progress {
-        show_while(&progress, work)
-    } else {
-        work()
-    }?;
+    let ending = options.end_on_signal.then(EndSignals::catch);
+    let end = |signal: i32| -> ! {
+        // Holding the lock, no trial is being saved, and none will be.
+        let mut guard = sitting.lock().unwrap_or_else(|e| e.into_inner());
+        let (now, report) = &mut *guard;
+        let recorded = now.record(report.trials_this_time).and_then(|()| {
+            report.wall_seconds = now.wall_seconds();
+            write_report(dir, report)
+        });
+        if let Err(e) = recorded {
+            eprintln!("error: recording this sitting: {e:#}");
+        }
+        eprintln!(
+            "\nstopped by signal {signal} after {} trials (the trials under way are lost: \
+             each is saved only once finished); run the same command again to resume",
+            report.trials_this_time
+        );
+        std::process::exit(128 + signal)
+    };
+    let done = AtomicBool::new(false);
+    std::thread::scope(|scope| {
+        if ending.is_some() {
+            scope.spawn(|| {
+                while !done.load(Ordering::Relaxed) {
+                    if let Some(signal) = EndSignals::caught() {
+                        end(signal);
+                    }
+                    std::thread::sleep(Duration::from_millis(50));
+                }
+            });
+        }
+        let result = if options.progress {
+            show_while(&progress, work)
+        } else {
+            work()
+        };
+        done.store(true, Ordering::Relaxed);
+        result
+    })?;
 
     let complete = all.iter().all(|j| trial_path(dir, j).exists());
     if complete {
         write_outputs(dir, config, |job| trial_path(dir, job))?;
     }
-    report.lock().unwrap_or_else(|e| e.into_inner()).complete = complete;
-    account(0)
+    sitting.lock().unwrap_or_else(|e| e.into_inner()).1.complete = complete;
+    let report = account(None)?;
+    // A signal while the last trials were saved or the outputs written: the run is whole,
+    // but the command was asked to stop (a sweep must not start its next variant).
+    if let Some(signal) = ending.as_ref().and_then(|_| EndSignals::caught()) {
+        end(signal);
+    }
+    Ok(report)
 }
 
-/// Play one trial and save it.
-fn run_job(
+/// SIGTERM (what `scancel` and a time limit send) and SIGINT (Ctrl-C), caught while this
+/// lives, so that the sitting can be recorded before the process ends; the previous
+/// handlers come back when it is dropped.
+struct EndSignals {
+    previous: [(libc::c_int, libc::sighandler_t); 2],
+}
+
+/// The signal caught, or 0.
+static CAUGHT: AtomicI32 = AtomicI32::new(0);
+
+extern "C" fn note_signal(signal: libc::c_int) {
+    // An atomic store is all a signal handler may safely do here.
+    CAUGHT.store(signal, Ordering::SeqCst);
+}
+
+impl EndSignals {
+    fn catch() -> EndSignals {
+        CAUGHT.store(0, Ordering::SeqCst);
+        let handler = note_signal as extern "C" fn(libc::c_int) as libc::sighandler_t;
+        // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
+        let previous = [libc::SIGTERM, libc::SIGINT]
+            .map(|signal| (signal, unsafe { libc::signal(signal, handler) }));
+        EndSignals { previous }
+    }
+
+    fn caught() -> Option<i32> {
+        Some(CAUGHT.load(Ordering::SeqCst)).filter(|&s| s != 0)
+    }
+}
+
+impl Drop for EndSignals {
+    fn drop(&mut self) {
+        for (signal, handler) in self.previous {
+            // SAFETY: puts back the handler that was there before `catch`.
+            unsafe { libc::signal(signal, handler) };
+        }
+    }
+}
+
+/// Play one trial: its episodes, checked to be the trial's, in order.
+fn play(
     config: &ExperimentConfig,
     job: &Job,
-    dir: &Path,
-    key: TrialKey,
     progress: &Progress,
     run_trial: &TrialFn,
-) -> Result<()> {
+) -> Result<Vec<EpisodeRecord>> {
     let what = || format!("trial {} of k {} (seed {})", job.trial, job.space, job.seed);
     let mut records = Vec::with_capacity(config.experiment.episodes as usize);
     run_trial(config, job, &mut |r| {
@@ -160,7 +249,5 @@ fn run_job(
             config.experiment.episodes - 1
         );
     }
-    write_trial(dir, key, job, &records)?;
-    progress.trial_done();
-    Ok(())
+    Ok(records)
 }
