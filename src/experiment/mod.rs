@@ -7,9 +7,10 @@
 //! A results folder holds `trials/` (one CSV per finished trial: the checkpoint),
 //! `config.toml`, and, once every trial is there, `episodes.csv`, `summary.csv`,
 //! `curves.svg`; `loadings.svg` when a PCA basis is given; `run.json` (timings, every
-//! sitting's); and
+//! sitting's, joined from each sitting's own record in `sittings/`); and
 //! `paired.csv` once `experiment report` has compared the spaces.
-//! Everything but `run.json` depends only on the configuration, byte for byte.
+//! Everything but `run.json` and `sittings/` depends only on the configuration, byte for
+//! byte.
 
 pub mod checkpoint;
 pub mod claims;

@@ -63,15 +63,18 @@ fn duration(seconds: f64) -> String {
     }
 }
 
+/// Sets its flag when dropped: tells a helper thread to stop however the work it watches
+/// ends, a panic included (a thread scope waits for its threads).
+pub struct SetOnDrop<'a>(pub &'a AtomicBool);
+
+impl Drop for SetOnDrop<'_> {
+    fn drop(&mut self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
+}
+
 /// Run `work` while another thread shows `progress` on stderr.
 pub fn show_while<R>(progress: &Progress, work: impl FnOnce() -> R) -> R {
-    /// Stops the printer however `work` ends, a panic included.
-    struct Stop<'a>(&'a AtomicBool);
-    impl Drop for Stop<'_> {
-        fn drop(&mut self) {
-            self.0.store(true, Ordering::Relaxed);
-        }
-    }
     let stop = AtomicBool::new(false);
     let terminal = std::io::stderr().is_terminal();
     let every = Duration::from_secs(if terminal { 1 } else { 10 });
@@ -90,7 +93,8 @@ pub fn show_while<R>(progress: &Progress, work: impl FnOnce() -> R) -> R {
                 eprintln!();
             }
         });
-        let _stop = Stop(&stop);
+        // Stops the printer however `work` ends, a panic included.
+        let _stop = SetOnDrop(&stop);
         work()
     })
 }

@@ -13,7 +13,7 @@ use rayon::prelude::*;
 use crate::experiment::checkpoint::{TrialKey, prepare_folder, trial_path, write_trial};
 use crate::experiment::jobs::jobs;
 use crate::experiment::outputs::{LOADINGS, RunReport, write_outputs};
-use crate::experiment::progress::{Progress, show_while};
+use crate::experiment::progress::{Progress, SetOnDrop, show_while};
 use crate::experiment::sittings::{Current, write_report};
 use crate::experiment::svg::loadings::loadings_svg;
 use crate::experiment::{EpisodeRecord, ExperimentConfig, Job, Loadings, Shard};
@@ -93,10 +93,10 @@ pub fn run_experiment(
     let account = |played: Option<(&Job, &[EpisodeRecord])>| -> Result<RunReport> {
         let mut guard = sitting.lock().unwrap_or_else(|e| e.into_inner());
         let (now, report) = &mut *guard;
-        if let Some((job, records)) = played {
-            if write_trial(dir, key, job, records)? {
-                report.trials_this_time += 1;
-            }
+        if let Some((job, records)) = played
+            && write_trial(dir, key, job, records)?
+        {
+            report.trials_this_time += 1;
         }
         now.record(report.trials_this_time)?;
         report.wall_seconds = now.wall_seconds();
@@ -160,13 +160,12 @@ pub fn run_experiment(
                 }
             });
         }
-        let result = if options.progress {
+        let _stop = SetOnDrop(&done);
+        if options.progress {
             show_while(&progress, work)
         } else {
             work()
-        };
-        done.store(true, Ordering::Relaxed);
-        result
+        }
     })?;
 
     let complete = all.iter().all(|j| trial_path(dir, j).exists());
