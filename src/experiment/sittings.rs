@@ -3,13 +3,14 @@
 //! (or resumed over several days, or sharded over several machines and merged) still says
 //! what it took.
 //!
-//! Each sitting keeps its own record, `sittings/STARTED-HOST-PID.json`, which only it
+//! Each sitting keeps its own record, `sittings/STARTED-HOST-PID-N.json`, which only it
 //! writes: as each of its trials ends, and when a signal ends it. The history is those
 //! records joined on read, so shards running at once into one folder never overwrite
 //! each other's sittings; `run.json` is rebuilt from them. A sitting that played no trial
 //! leaves no record.
 
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::{Instant, SystemTime, UNIX_EPOCH};
 
 use anyhow::{Context, Result};
@@ -56,7 +57,15 @@ impl Current {
         let now = SystemTime::now()
             .duration_since(UNIX_EPOCH)
             .unwrap_or_default();
-        let name = format!("{}-{}-{}.json", now.as_secs(), host(), std::process::id());
+        // Unique: one process may begin several sittings in a second (a sweep, a test).
+        static BEGUN: AtomicU32 = AtomicU32::new(0);
+        let name = format!(
+            "{}-{}-{}-{:06}.json",
+            now.as_secs(),
+            host(),
+            std::process::id(),
+            BEGUN.fetch_add(1, Ordering::Relaxed)
+        );
         Ok(Current {
             sitting: Sitting {
                 started: now.as_secs(),
@@ -113,7 +122,7 @@ pub fn records(dir: &Path) -> Vec<Record> {
             .history
             .into_iter()
             .enumerate()
-            .map(|(i, s)| (format!("{}-earlier-{i}.json", s.started), s))
+            .map(|(i, s)| (format!("{}-earlier-{i:06}.json", s.started), s))
             .collect(),
     };
     out.retain(|(_, s)| s.trials > 0);
