@@ -4,8 +4,6 @@
 //! table, one per tiling with tile coding, where a state's value is the sum over its tiles
 //! and each tile learns at α/N.
 
-use std::collections::VecDeque;
-
 use rand::{Rng, RngExt};
 
 use super::actions::N_ACTIONS;
@@ -134,7 +132,7 @@ const GONE: u32 = u32::MAX - 1;
 
 /// The traces one step left: the tiles of the state it acted in and its action, their
 /// common eligibility `e`, and what the TD errors since have added to each of those
-/// tiles' values, not yet written into the table.
+/// tiles' values, not yet written into the table. Rows past `n` mean nothing.
 #[derive(Clone, Debug)]
 struct StepTrace {
     rows: [u32; MAX_TILINGS],
@@ -145,6 +143,23 @@ struct StepTrace {
 }
 
 impl StepTrace {
+    const EMPTY: StepTrace = StepTrace {
+        rows: [GONE; MAX_TILINGS],
+        n: 0,
+        action: 0,
+        e: 0.0,
+        pending: 0.0,
+    };
+
+    /// Write the step's pending part into its tiles.
+    fn write(&self, table: &mut QTable) {
+        for &row in &self.rows[..self.n as usize] {
+            if row != GONE {
+                table.row_mut(row)[self.action as usize] += self.pending;
+            }
+        }
+    }
+
     /// How many of `rows` (a state's tiles, tiling by tiling) are this step's: rows of
     /// different tilings never coincide, so the tilings are compared lane by lane.
     #[inline(always)]
@@ -154,6 +169,54 @@ impl StepTrace {
             .zip(rows)
             .filter(|(a, b)| a == b)
             .count()
+    }
+}
+
+/// Live steps, oldest first, in a ring whose slots are reused: a step is 280 bytes, and
+/// filled in place it is never copied.
+#[derive(Clone, Debug, Default)]
+struct Steps {
+    ring: Vec<StepTrace>,
+    head: usize,
+    len: usize,
+}
+
+impl Steps {
+    #[inline(always)]
+    fn slot(&self, i: usize) -> usize {
+        (self.head + i) & (self.ring.len() - 1)
+    }
+
+    fn iter(&self) -> impl Iterator<Item = &StepTrace> {
+        (0..self.len).map(|i| &self.ring[self.slot(i)])
+    }
+
+    fn for_each_mut(&mut self, mut f: impl FnMut(&mut StepTrace)) {
+        for i in 0..self.len {
+            let at = self.slot(i);
+            f(&mut self.ring[at]);
+        }
+    }
+
+    /// A new newest step, to fill in (its old contents are stale).
+    fn push(&mut self) -> &mut StepTrace {
+        if self.len == self.ring.len() {
+            let mut ring: Vec<StepTrace> = self.iter().cloned().collect();
+            ring.resize((self.ring.len() * 2).max(8), StepTrace::EMPTY);
+            (self.ring, self.head) = (ring, 0);
+        }
+        let at = self.slot(self.len);
+        self.len += 1;
+        &mut self.ring[at]
+    }
+
+    fn front(&self) -> Option<&StepTrace> {
+        (self.len > 0).then(|| &self.ring[self.head])
+    }
+
+    fn drop_front(&mut self) {
+        self.head = self.slot(1);
+        self.len -= 1;
     }
 }
 
@@ -173,7 +236,7 @@ pub struct QLambda {
     table: QTable,
     /// Live steps, oldest first: all fade at one rate, so they fall below the cut-off in
     /// the order they were made.
-    steps: VecDeque<StepTrace>,
+    steps: Steps,
 }
 
 impl QLambda {
@@ -181,7 +244,7 @@ impl QLambda {
         QLambda {
             params,
             table,
-            steps: VecDeque::with_capacity(16),
+            steps: Steps::default(),
         }
     }
 
@@ -243,7 +306,7 @@ impl QLambda {
                 }
             }
         }
-        for st in &self.steps {
+        for st in self.steps.iter() {
             let shared = st.shared(rows);
             if shared > 0 {
                 q[st.action as usize] += st.pending * shared as f64;
@@ -282,28 +345,22 @@ impl QLambda {
         if p.traces == TraceKind::Replacing {
             self.replace(rows, a);
         }
-        let mut st = StepTrace {
-            rows: [GONE; MAX_TILINGS],
-            n: rows.len() as u8,
-            action: a as u8,
-            e: 1.0,
-            pending: 0.0,
-        };
+        let st = self.steps.push();
         st.rows[..rows.len()].copy_from_slice(rows);
-        self.steps.push_back(st);
+        (st.n, st.action, st.e, st.pending) = (rows.len() as u8, a as u8, 1.0, 0.0);
         // Each tile learns α/N of the error, N its state's tiles.
         let per_tile = p.alpha / rows.len() as f64 * delta;
         let decay = p.gamma * p.lambda;
-        for st in &mut self.steps {
+        self.steps.for_each_mut(|st| {
             st.pending += per_tile * st.e;
             st.e *= decay;
-        }
+        });
         match next {
             // After a greedy action the traces fade; faded ones are written and dropped.
             Some(c) if c.greedy => {
-                while self.steps.front().is_some_and(|st| st.e < p.cutoff) {
-                    let st = self.steps.pop_front().expect("a front step");
-                    self.write(&st);
+                while let Some(st) = self.steps.front().filter(|st| st.e < p.cutoff) {
+                    st.write(&mut self.table);
+                    self.steps.drop_front();
                 }
             }
             // After an exploratory action (or the end) the past no longer leads here.
@@ -314,28 +371,24 @@ impl QLambda {
     /// Replacing traces: a (tile, action) visited again starts over at e = 1, so what
     /// older steps hold of it is written now and they let go of it.
     fn replace(&mut self, rows: &[u32], a: usize) {
-        for st in self.steps.iter_mut().filter(|st| st.action as usize == a) {
+        let table = &mut self.table;
+        self.steps.for_each_mut(|st| {
+            if st.action as usize != a {
+                return;
+            }
             for (mine, &row) in st.rows.iter_mut().zip(rows) {
                 if *mine == row {
-                    self.table.row_mut(row)[a] += st.pending;
+                    table.row_mut(row)[a] += st.pending;
                     *mine = GONE;
                 }
             }
-        }
-    }
-
-    /// Write a step's pending part into its tiles.
-    fn write(&mut self, st: &StepTrace) {
-        for &row in &st.rows[..st.n as usize] {
-            if row != GONE {
-                self.table.row_mut(row)[st.action as usize] += st.pending;
-            }
-        }
+        });
     }
 
     fn write_all(&mut self) {
-        while let Some(st) = self.steps.pop_front() {
-            self.write(&st);
+        while let Some(st) = self.steps.front() {
+            st.write(&mut self.table);
+            self.steps.drop_front();
         }
     }
 
@@ -346,7 +399,7 @@ impl QLambda {
 
     /// Steps whose traces are alive now.
     pub fn live_steps(&self) -> usize {
-        self.steps.len()
+        self.steps.len
     }
 }
 
