@@ -58,10 +58,9 @@ fn a_session_set_up_in_the_form_trains_to_its_end_and_saves_its_agents() {
     for _ in 0..3 {
         press(&mut app, KeyCode::Down, t0);
     }
-    for _ in 0..4 {
-        press(&mut app, KeyCode::Backspace, t0);
-    }
+    // Typed into, the field takes the new value: 30, not 100030.
     type_keys(&mut app, "30", t0);
+    assert_eq!(app.ctx.training.config.experiment.episodes, 30);
     press(&mut app, KeyCode::Enter, t0);
     assert!(app.ctx.training.active());
     // Ten seconds of app time later, whenever the workers are done.
@@ -84,6 +83,27 @@ fn a_session_set_up_in_the_form_trains_to_its_end_and_saves_its_agents() {
     let screen = folders.mask(&draw(&app).backend().to_string());
     assert!(screen.contains("saved 4 agents to [tmp]"), "{screen}");
     insta::assert_snapshot!("train_finished", screen);
+    // The same session again (N, Enter): its agents get names of their own, and the
+    // first session's stay.
+    let first = std::fs::read(folders.agents().join("k2-t0-30ep-s7.agent")).unwrap();
+    press(&mut app, KeyCode::Char('n'), t1);
+    press(&mut app, KeyCode::Enter, t1);
+    settle(&mut app, t1, |a| !a.ctx.training.active());
+    let names = saved_names(&folders);
+    assert_eq!(names.len(), 8, "{names:?}");
+    assert!(
+        names.contains(&"k2-t0-30ep-s7-2.agent".to_string()),
+        "{names:?}"
+    );
+    assert_eq!(
+        std::fs::read(folders.agents().join("k2-t0-30ep-s7.agent")).unwrap(),
+        first
+    );
+    assert!(
+        text(&app).contains("k2-t0-30ep-s7-2.agent"),
+        "{}",
+        text(&app)
+    );
     // W: the saved agents, in the Watch screen.
     press(&mut app, KeyCode::Char('w'), t1);
     assert!(app.screen.is::<WatchState>());
@@ -167,6 +187,16 @@ fn pause_resume_and_stop_from_the_keys_and_training_goes_on_behind_the_menu() {
     press(&mut app, KeyCode::Esc, t0);
     app.update(t0);
     assert!(text(&app).contains("paused k2, full: 0%"), "{}", text(&app));
+    // Quitting from the menu asks first while training runs; N stays.
+    press(&mut app, KeyCode::Esc, t0);
+    assert!(!app.quitting());
+    assert!(
+        text(&app).contains("quit while training?"),
+        "{}",
+        text(&app)
+    );
+    press(&mut app, KeyCode::Char('n'), t0);
+    assert!(!app.quitting() && !text(&app).contains("quit while training?"));
     press(&mut app, KeyCode::Char('t'), t0);
     press(&mut app, KeyCode::Char('p'), t0);
     let before = done(&app);

@@ -135,7 +135,7 @@ fn the_action_taken_is_marked_and_its_bar_coloured() {
     let agent = trained_agent(&folders);
     let t0 = Instant::now();
     let mut options = folders.options(ExperimentConfig::default());
-    options.watch = Some((agent, PlayChoices::default()));
+    options.watch = Some((Watched::Saved(agent), PlayChoices::default()));
     let mut app = app(&options, t0);
     settle(&mut app, t0, watch_ready);
     let now = play_for(&mut app, t0, 30);
@@ -173,7 +173,7 @@ fn a_bad_agent_file_shows_its_error_in_the_screen() {
     write_junk(&broken);
     let t0 = Instant::now();
     let mut options = folders.options(ExperimentConfig::default());
-    options.watch = Some((broken, PlayChoices::default()));
+    options.watch = Some((Watched::Saved(broken), PlayChoices::default()));
     let mut app = app(&options, t0);
     settle(&mut app, t0, watch_ready);
     let screen = text(&app);

@@ -66,13 +66,51 @@ fn a_play_frame_is_an_svg_of_the_terminal_grid_with_the_world_in_colour() {
 }
 
 #[test]
-fn watch_needs_an_agent_and_a_bad_size_is_refused() {
+fn every_screen_draws_at_80x24_without_asking_for_a_larger_terminal() {
+    let dir = tempfile::tempdir().unwrap();
+    for screen in ["menu", "play", "levels", "pca", "train", "watch"] {
+        let out = dir.path().join(format!("{screen}.svg"));
+        let run = run(&[
+            "screenshot",
+            "--screen",
+            screen,
+            "--size",
+            "80x24",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(
+            run.status.success(),
+            "{screen}: {}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let svg = std::fs::read_to_string(&out).unwrap();
+        assert!(
+            !svg.contains("larger"),
+            "{screen} asks for a larger terminal"
+        );
+        // The key bar ends with the way back (or out, on the menu).
+        let back = if screen == "menu" { "quit" } else { "Esc" };
+        assert!(svg.contains(back), "{screen}: no {back} in the key bar");
+    }
+}
+
+#[test]
+fn an_agent_is_for_watch_only_and_a_bad_size_is_refused() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("x.svg");
     let out = out.to_str().unwrap();
-    let refused = run(&["screenshot", "--screen", "watch", "--out", out]);
+    let refused = run(&[
+        "screenshot",
+        "--screen",
+        "menu",
+        "--agent",
+        "a.agent",
+        "--out",
+        out,
+    ]);
     assert!(!refused.status.success());
-    assert!(String::from_utf8_lossy(&refused.stderr).contains("--agent"));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("--agent is for --screen watch"));
     let refused = run(&["screenshot", "--size", "120by40", "--out", out]);
     assert!(!refused.status.success());
     assert!(String::from_utf8_lossy(&refused.stderr).contains("COLUMNSxROWS"));

@@ -1,6 +1,8 @@
-//! What the player picked: a level (generated or a file) and how Mario starts.
+//! What the user picked and the app remembers between screens: a level (generated or a
+//! file) and how Mario starts; the demonstrations and scaling PCA is fitted on.
 
 use std::path::{Path, PathBuf};
+use std::time::SystemTime;
 
 use crate::engine::generator::{GenParams, generate};
 use crate::engine::{Level, Mode, Theme, level_text};
@@ -8,6 +10,10 @@ use crate::learn::env::{Env, EpisodeConfig, EpisodeSpec, LevelSource};
 use crate::learn::features::Features;
 
 use super::clock::NORMAL_SPEED;
+use super::demo_file::utc_stamp;
+use super::demo_sources::DemoSource;
+use crate::experiment::PcaConfig;
+use crate::learn::pca::Scaling;
 
 /// A level to play.
 #[derive(Clone, Debug, PartialEq)]
@@ -149,4 +155,69 @@ pub fn presets() -> Vec<LevelChoice> {
         LevelChoice::generated(5, 2, Theme::Castle),
         LevelChoice::generated(6, 3, Theme::Overground),
     ]
+}
+
+/// The default folder for saved bases, relative to where the app runs.
+pub const PCA_DIR: &str = "saves/pca";
+
+/// What PCA is fitted on, and the k picked; remembered between visits and used by
+/// training.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PcaChoices {
+    /// Demonstration files; none for the built-in set.
+    pub demos: Vec<PathBuf>,
+    pub scaling: Scaling,
+    pub k: usize,
+}
+
+impl Default for PcaChoices {
+    fn default() -> Self {
+        PcaChoices {
+            demos: Vec::new(),
+            scaling: Scaling::Standard,
+            k: 4,
+        }
+    }
+}
+
+impl PcaChoices {
+    pub fn from_config(pca: &PcaConfig) -> PcaChoices {
+        PcaChoices {
+            demos: pca.demos.clone(),
+            scaling: pca.scaling,
+            ..PcaChoices::default()
+        }
+    }
+
+    pub fn config(&self) -> PcaConfig {
+        PcaConfig::with_files(self.scaling, self.demos.clone())
+    }
+
+    /// E.g. `built-in set, standard scaling` or `2 files, range scaling`.
+    pub fn label(&self) -> String {
+        let demos = match self.demos.as_slice() {
+            [] => "built-in set".to_string(),
+            [one] => DemoSource::File(one.clone()).label(),
+            many => format!("{} files", many.len()),
+        };
+        format!("{demos}, {} scaling", self.scaling.name())
+    }
+
+    /// A name for a saved basis, e.g. `builtin-standard-20261214-193005.pca`.
+    pub fn file_name(&self, at: SystemTime) -> String {
+        let demos = match self.demos.as_slice() {
+            [] => "builtin".to_string(),
+            [first, rest @ ..] => {
+                let stem = first
+                    .file_stem()
+                    .map_or_else(|| "demos".into(), |s| s.to_string_lossy().into_owned());
+                if rest.is_empty() {
+                    stem
+                } else {
+                    format!("{stem}-and-{}-more", rest.len())
+                }
+            }
+        };
+        format!("{demos}-{}-{}.pca", self.scaling.name(), utc_stamp(at))
+    }
 }

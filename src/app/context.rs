@@ -5,9 +5,9 @@ use std::path::PathBuf;
 
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind};
 
+use crate::app::choice::PcaChoices;
 use crate::app::choice::PlayChoices;
 use crate::app::input::InputMode;
-use crate::app::screens::pca::PcaChoices;
 use crate::app::training::Training;
 use crate::app::widgets::world_view::Zoom;
 
@@ -34,8 +34,7 @@ impl Context {
     /// The key that changes the world's scale, on every screen that draws the world:
     /// `true` if `key` was it.
     pub fn zoom_key(&mut self, key: &KeyEvent) -> bool {
-        let hit = key.kind == KeyEventKind::Press
-            && matches!(key.code, KeyCode::Char('v') | KeyCode::Char('V'));
+        let hit = key.kind == KeyEventKind::Press && key.code == KeyCode::Char('v');
         if hit {
             self.zoom = self.zoom.next();
         }

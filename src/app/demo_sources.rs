@@ -21,6 +21,8 @@ pub struct LoadedDemos {
     pub set: Arc<DemoSet>,
     /// "human", "random agent", … or the built-in set's description.
     pub player: String,
+    /// Episodes in it: each "play again" on the Play screen adds one to its file.
+    pub episodes: usize,
 }
 
 impl DemoSource {
@@ -42,7 +44,8 @@ impl DemoSource {
                 static BUILTIN: OnceLock<Arc<DemoSet>> = OnceLock::new();
                 let set = Arc::clone(BUILTIN.get_or_init(|| Arc::new(DemoSet::builtin())));
                 Ok(LoadedDemos {
-                    player: "expert play, 30 episodes".into(),
+                    player: "expert play".into(),
+                    episodes: 30,
                     set,
                 })
             }
@@ -51,6 +54,7 @@ impl DemoSource {
                 let set = DemoSet::of_file(path, &demo);
                 Ok(LoadedDemos {
                     player: demo.source,
+                    episodes: demo.episodes.len(),
                     set: Arc::new(set),
                 })
             }

@@ -47,7 +47,7 @@ pub const REPEAT_LINGER: Duration = Duration::from_millis(90);
 pub const FULL_JUMP_TICKS: u32 = 10;
 
 /// The keys that drive Mario and the button each holds.
-const KEYS: [(KeyCode, Buttons); 15] = [
+const KEYS: [(KeyCode, Buttons); 13] = [
     (KeyCode::Left, Buttons::LEFT),
     (KeyCode::Char('a'), Buttons::LEFT),
     (KeyCode::Right, Buttons::RIGHT),
@@ -61,9 +61,6 @@ const KEYS: [(KeyCode, Buttons); 15] = [
     (KeyCode::Char('k'), Buttons::JUMP),
     (KeyCode::Char('x'), Buttons::SPEED),
     (KeyCode::Char('j'), Buttons::SPEED),
-    // Shifted letters arrive as capitals.
-    (KeyCode::Char('X'), Buttons::SPEED),
-    (KeyCode::Char('J'), Buttons::SPEED),
 ];
 
 /// The game button a key drives, if any.

@@ -14,6 +14,7 @@ pub mod demo_file;
 pub mod demo_sources;
 pub mod greedy_run;
 pub mod input;
+pub mod number_field;
 pub mod screens;
 pub mod screenshot;
 pub mod svg_frame;
@@ -36,12 +37,13 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
-use choice::PlayChoices;
+use choice::{PCA_DIR, PcaChoices, PlayChoices};
 use context::Context;
 use input::InputMode;
 use screens::help::{self, Help};
 use screens::menu::MenuState;
-use screens::pca::{self, PcaChoices};
+
+use screens::watch::Watched;
 use screens::{Request, Screen};
 use terminal::{InputChoice, Session};
 use theme::THEME;
@@ -71,8 +73,8 @@ pub struct AppOptions {
     pub start_training: bool,
     /// Training's worker threads.
     pub threads: usize,
-    /// Open straight on the Watch screen: this saved agent on this level.
-    pub watch: Option<(PathBuf, PlayChoices)>,
+    /// Open straight on the Watch screen: this player on this level.
+    pub watch: Option<(Watched, PlayChoices)>,
 }
 
 impl Default for AppOptions {
@@ -82,7 +84,7 @@ impl Default for AppOptions {
             levels_dir: PathBuf::from("levels"),
             play: None,
             demos_dir: PathBuf::from(demo_file::DEMOS_DIR),
-            pca_dir: PathBuf::from(pca::PCA_DIR),
+            pca_dir: PathBuf::from(PCA_DIR),
             agents_dir: PathBuf::from(training::AGENTS_DIR),
             training: training::default_session(),
             start_training: false,
@@ -140,13 +142,7 @@ impl App {
         if options.play.is_some() {
             app.apply(screens::play::open(choices), now);
         } else if let Some((agent, choices)) = &options.watch {
-            app.apply(
-                screens::watch::open(
-                    screens::watch::Watched::Saved(agent.clone()),
-                    choices.clone(),
-                ),
-                now,
-            );
+            app.apply(screens::watch::open(agent.clone(), choices.clone()), now);
         } else if options.start_training {
             app.apply(screens::train::open(), now);
             app.apply(Request::StartTraining, now);
@@ -217,6 +213,11 @@ impl App {
         if !press && !self.screen.takes_releases() {
             return;
         }
+        let key = if self.screen.typing() {
+            key
+        } else {
+            lowercase(key)
+        };
         let request = self.screen.on_key(key, &mut self.ctx, now);
         self.apply(request, now);
     }
@@ -293,6 +294,19 @@ impl App {
     }
 }
 
+/// One rule for letters on every screen: the key bars show them in capitals, and
+/// Shift-S does what S does, so screens see letters in lower case (text typed into a
+/// field is left as it is).
+fn lowercase(mut key: KeyEvent) -> KeyEvent {
+    if let KeyCode::Char(c) = key.code
+        && c.is_ascii_uppercase()
+    {
+        key.code = KeyCode::Char(c.to_ascii_lowercase());
+        key.modifiers.remove(KeyModifiers::SHIFT);
+    }
+    key
+}
+
 /// Open the terminal, run the app, and put the terminal back whatever happens.
 pub fn run(options: &AppOptions) -> anyhow::Result<()> {
     let mut session = Session::start(options.input)?;
@@ -339,7 +353,8 @@ impl Widget for &App {
             ])
             .wrap(Wrap { trim: true })
             .render(body, buf);
-            KeyHints(&[("Ctrl-C", "quit")]).render(bar, buf);
+            // Its keys still work (Esc goes back), so the bar shows them.
+            KeyHints(self.screen.hints(&self.ctx)).render(bar, buf);
             return;
         }
         self.screen.draw(&self.ctx, body, buf);

@@ -13,18 +13,25 @@ use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use super::choice::PlayChoices;
 use super::clock::TICKS_PER_SECOND;
 use super::input::InputMode;
+use super::screens::watch::Watched;
 use super::widgets::world_view::Zoom;
 use super::{App, AppOptions};
 
 /// Which screen to draw.
 #[derive(Clone, Debug)]
 pub enum Shot {
+    /// The main menu.
+    Menu,
     /// Mario running right through the level.
     Play,
-    /// The agent saved in this file playing the level.
-    Watch(PathBuf),
     /// The level list, on the remembered level.
     Levels,
+    /// The basis fitted on the built-in demonstrations.
+    Pca,
+    /// The Train set-up form.
+    Train,
+    /// This player playing the level: the A* expert or an agent saved in a file.
+    Watch(Watched),
 }
 
 #[derive(Clone, Debug)]
@@ -55,13 +62,15 @@ pub fn frame(o: &ShotOptions) -> Result<Buffer, String> {
     };
     match &o.shot {
         Shot::Play => options.play = Some(o.choices.clone()),
-        Shot::Watch(agent) => {
-            if !agent.is_file() {
+        Shot::Watch(player) => {
+            if let Watched::Saved(agent) = player
+                && !agent.is_file()
+            {
                 return Err(format!("{}: no such file", agent.display()));
             }
-            options.watch = Some((agent.clone(), o.choices.clone()));
+            options.watch = Some((player.clone(), o.choices.clone()));
         }
-        Shot::Levels => {}
+        Shot::Menu | Shot::Levels | Shot::Pca | Shot::Train => {}
     }
     let t0 = Instant::now();
     let mut app = App::new(&options, InputMode::Exact, t0);
@@ -69,19 +78,21 @@ pub fn frame(o: &ShotOptions) -> Result<Buffer, String> {
     app.set_size(o.size.0, o.size.1);
     let press = |app: &mut App, code| app.on_key(KeyEvent::new(code, KeyModifiers::NONE), t0);
     match &o.shot {
+        Shot::Menu | Shot::Watch(_) => {}
         Shot::Play => press(&mut app, KeyCode::Right),
         Shot::Levels => press(&mut app, KeyCode::Char('l')),
-        Shot::Watch(_) => {
-            let deadline = Instant::now() + LOADING;
-            app.update(t0);
-            while app.screen.busy() {
-                if Instant::now() > deadline {
-                    return Err("the agent took over a minute to load".into());
-                }
-                std::thread::sleep(Duration::from_millis(5));
-                app.update(t0);
-            }
+        Shot::Pca => press(&mut app, KeyCode::Char('c')),
+        Shot::Train => press(&mut app, KeyCode::Char('t')),
+    }
+    // Files (an agent, demonstrations) are read in the background.
+    let deadline = Instant::now() + LOADING;
+    app.update(t0);
+    while app.screen.busy() {
+        if Instant::now() > deadline {
+            return Err("its files took over a minute to load".into());
         }
+        std::thread::sleep(Duration::from_millis(5));
+        app.update(t0);
     }
     let tick = Duration::from_secs_f64(1.0 / TICKS_PER_SECOND);
     let mut now = t0;

@@ -3,7 +3,7 @@
 //! Whatever way the app ends — quit, error, a panic of any thread, Ctrl-C — the terminal
 //! is put back, and panics are printed after it is.
 
-use std::io::{self, stdout};
+use std::io::{self, IsTerminal, stdout};
 use std::panic::{self, PanicHookInfo};
 use std::sync::{Arc, Mutex};
 
@@ -53,6 +53,13 @@ pub struct Session {
 
 impl Session {
     pub fn start(choice: InputChoice) -> io::Result<Session> {
+        // Checked before anything is written, so that nothing stray reaches a pipe.
+        if !io::stdin().is_terminal() || !stdout().is_terminal() {
+            return Err(io::Error::other(
+                "the app needs a terminal: run it in one, with neither input nor output \
+                 redirected (the headless commands, e.g. `train --headless`, need none)",
+            ));
+        }
         let previous: Hook = Arc::from(panic::take_hook());
         // ratatui installs a hook of its own; ours, below, replaces it.
         let terminal = match ratatui::try_init() {

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use crate::app::background::Background;
-use crate::app::screens::pca::PcaChoices;
+use crate::app::choice::PcaChoices;
 use crate::app::train_stats::RunStats;
 use crate::app::widgets::learning_chart::space_name;
 use crate::experiment::live::{LiveSession, save_agents};
@@ -15,20 +15,6 @@ use crate::experiment::{ExperimentConfig, Space};
 
 /// The default folder for trained agents, relative to where the app runs.
 pub const AGENTS_DIR: &str = "saves/agents";
-
-/// The spaces offered, in order: k = 1…9, then the full state.
-pub const SPACES: [Space; 10] = [
-    Space::Pca(1),
-    Space::Pca(2),
-    Space::Pca(3),
-    Space::Pca(4),
-    Space::Pca(5),
-    Space::Pca(6),
-    Space::Pca(7),
-    Space::Pca(8),
-    Space::Pca(9),
-    Space::Full,
-];
 
 /// The Train screen's settings when no command gave any: the paper's episodes and
 /// learner, two trials of k = 4 and the full state, 1000 episodes each.
@@ -279,8 +265,9 @@ impl Training {
             spaces.remove(i);
         } else {
             spaces.push(space);
-            // The order of SPACES, as the curves and the files list them.
-            spaces.sort_by_key(|s| SPACES.iter().position(|x| x == s));
+            // k = 1…9 then full, as the curves and the files list them.
+            let order = Space::all();
+            spaces.sort_by_key(|s| order.iter().position(|x| x == s));
         }
         self.error = None;
     }

@@ -1,5 +1,5 @@
-//! `mario-pca screenshot`: a frame of the Play, Watch or Levels screen written as SVG,
-//! drawn by the app exactly as the terminal would get it (for the documentation).
+//! `mario-pca screenshot`: a frame of any screen of the app written as SVG, drawn by the
+//! app exactly as the terminal would get it (for the documentation and the tests).
 
 use std::path::PathBuf;
 
@@ -9,6 +9,7 @@ use clap::{Args, ValueEnum};
 use super::levels::GenArgs;
 use super::trace::parse_mode;
 use crate::app::choice::{LevelChoice, PlayChoices};
+use crate::app::screens::watch::Watched;
 use crate::app::screenshot::{Shot, ShotOptions, frame};
 use crate::app::svg_frame::buffer_svg;
 use crate::app::widgets::world_view::{MAX_FIXED_SCALE, Zoom};
@@ -17,14 +18,18 @@ use crate::files::write_atomic;
 
 #[derive(Copy, Clone, Debug, ValueEnum)]
 pub enum ShotScreen {
+    Menu,
     Play,
-    Watch,
     Levels,
+    Pca,
+    Train,
+    Watch,
 }
 
 #[derive(Args, Debug)]
 pub struct ScreenshotArgs {
-    /// The screen: Play (Mario running right), Watch (needs --agent) or Levels.
+    /// The screen: the menu, Play (Mario running right), Levels, PCA (the built-in
+    /// demonstrations' basis), Train (the set-up) or Watch (--agent, else the A* expert).
     #[arg(long, value_enum, default_value = "play")]
     pub screen: ShotScreen,
     #[command(flatten)]
@@ -35,8 +40,8 @@ pub struct ScreenshotArgs {
     /// Mario's starting power.
     #[arg(long, default_value = "large", value_parser = parse_mode)]
     pub mode: Mode,
-    /// The saved agent to watch.
-    #[arg(long, required_if_eq("screen", "watch"))]
+    /// The saved agent to watch; the A* expert plays without one.
+    #[arg(long)]
     pub agent: Option<PathBuf>,
     /// The terminal's size, columns × rows.
     #[arg(long, default_value = "120x40", value_parser = parse_size)]
@@ -85,13 +90,19 @@ pub fn run(args: &ScreenshotArgs) -> Result<()> {
         }
         None => LevelChoice::Generated(args.gen_args.params(args.gen_args.seed.unwrap_or(1))),
     };
+    if args.agent.is_some() && !matches!(args.screen, ShotScreen::Watch) {
+        bail!("--agent is for --screen watch");
+    }
     let shot = match args.screen {
+        ShotScreen::Menu => Shot::Menu,
         ShotScreen::Play => Shot::Play,
         ShotScreen::Levels => Shot::Levels,
-        ShotScreen::Watch => match &args.agent {
-            Some(agent) => Shot::Watch(agent.clone()),
-            None => bail!("--screen watch needs --agent FILE"),
-        },
+        ShotScreen::Pca => Shot::Pca,
+        ShotScreen::Train => Shot::Train,
+        ShotScreen::Watch => Shot::Watch(match &args.agent {
+            Some(agent) => Watched::Saved(agent.clone()),
+            None => Watched::Expert,
+        }),
     };
     let buffer = frame(&ShotOptions {
         shot,

@@ -13,6 +13,7 @@ use clap::Args;
 use crate::app::{self, AppOptions, terminal::InputChoice};
 use crate::cli::trace::parse_reading;
 use crate::experiment::config::ExperimentSection;
+use crate::experiment::live::{agent_file_name, unused_path};
 use crate::experiment::trial::Fits;
 use crate::experiment::{ExperimentConfig, Job, LearnerConfig};
 use crate::learn::agent::{Agent, Space as AgentSpace};
@@ -45,7 +46,8 @@ pub struct TrainArgs {
     /// Train here, without the app, printing progress to stderr.
     #[arg(long)]
     pub headless: bool,
-    /// Where to save the agent; default `saves/agents/k<K>-<N>ep-s<S>.agent`.
+    /// Where to save the agent; default `saves/agents/k<K>-<N>ep-s<S>.agent`, or
+    /// `…-2.agent` and on if that is taken.
     #[arg(long, requires = "headless")]
     pub out: Option<PathBuf>,
     /// Go on training this saved agent, exactly as if it had never stopped: it keeps its
@@ -363,6 +365,22 @@ fn in_the_app(_: &TrainArgs, _: ExperimentConfig) -> Result<()> {
     )
 }
 
+/// Where the trained agent goes: `--out` (the user named it, so it may replace a file),
+/// else a free name in `saves/agents/`, so that a default name never replaces an agent
+/// trained before (say with the same seed and another `--scaling`).
+fn save_path(args: &TrainArgs, agent: &Agent) -> PathBuf {
+    if let Some(out) = &args.out {
+        return out.clone();
+    }
+    let name = agent_file_name(
+        &agent.space.label(),
+        None,
+        agent.episodes() + args.episodes as usize,
+        agent.seed,
+    );
+    unused_path(Path::new("saves/agents"), &name)
+}
+
 pub fn run(args: &TrainArgs) -> Result<()> {
     let agent = match &args.resume {
         Some(path) => resumed(path, args)?,
@@ -374,14 +392,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             new_agent(&config, args)?
         }
     };
-    let out = args.out.clone().unwrap_or_else(|| {
-        PathBuf::from(format!(
-            "saves/agents/k{}-{}ep-s{}.agent",
-            agent.space.label(),
-            agent.episodes() + args.episodes as usize,
-            agent.seed
-        ))
-    });
+    let out = save_path(args, &agent);
     let mut trainer = Trainer::new(agent)?;
     let start = Instant::now();
     let mut last_report = Instant::now();

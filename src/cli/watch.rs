@@ -8,6 +8,7 @@ use clap::Args;
 
 use super::play::PlayArgs;
 use crate::app::choice::{LevelChoice, PlayChoices};
+use crate::app::screens::watch::Watched;
 use crate::app::{self, AppOptions};
 
 #[derive(Args, Debug)]
@@ -32,7 +33,7 @@ pub fn run(args: &WatchArgs) -> Result<()> {
     app::run(&AppOptions {
         input: p.input,
         watch: Some((
-            args.file.clone(),
+            Watched::Saved(args.file.clone()),
             PlayChoices {
                 level,
                 mode: p.mode,

@@ -20,7 +20,7 @@ use anyhow::{Context, Result};
 
 use crate::experiment::jobs::jobs;
 use crate::experiment::trial::Fits;
-use crate::experiment::{ExperimentConfig, Job, Space};
+use crate::experiment::{ExperimentConfig, Job};
 use crate::files::FileError;
 use crate::learn::agent::{Agent, EpisodeOutcome};
 use crate::learn::train::Trainer;
@@ -308,22 +308,39 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> &str {
         .unwrap_or("(no message)")
 }
 
-/// A trained agent's file name: its state space, trial, episodes trained and the
-/// session's master seed, e.g. `k4-t0-500ep-s2015.agent` or `kfull-t1-80ep-s7.agent`.
-pub fn agent_file_name(job: &Job, episodes: usize, seed: u64) -> String {
-    let k = match job.space {
-        Space::Full => "full".to_string(),
-        Space::Pca(k) => k.to_string(),
-    };
-    format!("k{k}-t{}-{episodes}ep-s{seed}.agent", job.trial)
+/// A trained agent's file name — its state space (`4`, `full`), the trial if it is one
+/// of a session's, episodes trained and the master seed — e.g. `k4-t0-500ep-s2015.agent`,
+/// `kfull-t1-80ep-s7.agent` or, for `train --headless`, `k4-1000ep-s2015.agent`. The one
+/// place agents are named, for the app, sessions and `train`.
+pub fn agent_file_name(space: &str, trial: Option<u32>, episodes: usize, seed: u64) -> String {
+    let trial = trial.map_or_else(String::new, |t| format!("-t{t}"));
+    format!("k{space}{trial}-{episodes}ep-s{seed}.agent")
 }
 
-/// Save each agent to `dir` under [`agent_file_name`]; where each went, or why not.
+/// `dir/name`, or where a file has that name already, the first of `dir/<stem>-2.<ext>`,
+/// `-3`, … that is free: saving never replaces an agent trained before (a second session
+/// with other settings and the same seed gets names of its own).
+pub fn unused_path(dir: &Path, name: &str) -> PathBuf {
+    let first = dir.join(name);
+    if !first.exists() {
+        return first;
+    }
+    let (stem, ext) = name.rsplit_once('.').unwrap_or((name, ""));
+    (2..)
+        .map(|n| dir.join(format!("{stem}-{n}.{ext}")))
+        .find(|p| !p.exists())
+        .expect("a free name")
+}
+
+/// Save each agent to `dir` under [`agent_file_name`], or a free name beside it
+/// ([`unused_path`]); where each went, or why not.
 pub fn save_agents(trained: &[Trained], dir: &Path, seed: u64) -> Vec<Result<PathBuf, FileError>> {
     trained
         .iter()
         .map(|t| {
-            let path = dir.join(agent_file_name(&t.job, t.agent.episodes(), seed));
+            let space = t.job.space.to_string();
+            let name = agent_file_name(&space, Some(t.job.trial), t.agent.episodes(), seed);
+            let path = unused_path(dir, &name);
             t.agent.save(&path).map(|()| path)
         })
         .collect()
@@ -335,18 +352,33 @@ mod tests {
 
     #[test]
     fn file_names_say_space_trial_episodes_and_seed() {
-        let job = |space, trial| Job {
-            space,
-            trial,
-            seed: 0,
-        };
         assert_eq!(
-            agent_file_name(&job(Space::Pca(4), 0), 500, 2015),
+            agent_file_name("4", Some(0), 500, 2015),
             "k4-t0-500ep-s2015.agent"
         );
         assert_eq!(
-            agent_file_name(&job(Space::Full, 3), 80, 7),
+            agent_file_name("full", Some(3), 80, 7),
             "kfull-t3-80ep-s7.agent"
+        );
+        assert_eq!(agent_file_name("2", None, 300, 1), "k2-300ep-s1.agent");
+    }
+
+    #[test]
+    fn a_name_taken_already_gets_a_number_and_the_first_file_stays() {
+        let dir = tempfile::tempdir().unwrap();
+        let name = "k4-t0-500ep-s2015.agent";
+        assert_eq!(unused_path(dir.path(), name), dir.path().join(name));
+        std::fs::write(dir.path().join(name), "first").unwrap();
+        let second = unused_path(dir.path(), name);
+        assert_eq!(second, dir.path().join("k4-t0-500ep-s2015-2.agent"));
+        std::fs::write(&second, "second").unwrap();
+        assert_eq!(
+            unused_path(dir.path(), name),
+            dir.path().join("k4-t0-500ep-s2015-3.agent")
+        );
+        assert_eq!(
+            std::fs::read_to_string(dir.path().join(name)).unwrap(),
+            "first"
         );
     }
 }

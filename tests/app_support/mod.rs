@@ -91,15 +91,7 @@ pub fn buffer(app: &App) -> Buffer {
 
 /// The screen as text, one line per row.
 pub fn text(app: &App) -> String {
-    let buf = buffer(app);
-    (0..buf.area.height)
-        .map(|y| {
-            (0..buf.area.width)
-                .map(|x| buf[(x, y)].symbol())
-                .collect::<String>()
-        })
-        .collect::<Vec<_>>()
-        .join("\n")
+    buffer_text(&buffer(app))
 }
 
 /// Take what the background has done, at the app time `now`, until `done` holds (a
@@ -135,4 +127,23 @@ pub fn play_for(app: &mut App, t0: Instant, ticks: u32) -> Instant {
 pub fn write_junk(path: &Path) {
     std::fs::create_dir_all(path.parent().unwrap()).unwrap();
     std::fs::write(path, b"not a save file at all").unwrap();
+}
+
+/// The screen as text at `width`×`height`, one line per row.
+pub fn text_at(app: &App, width: u16, height: u16) -> String {
+    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
+    terminal.draw(|f| f.render_widget(app, f.area())).unwrap();
+    buffer_text(terminal.backend().buffer())
+}
+
+/// A buffer as text, one line per row.
+pub fn buffer_text(buf: &Buffer) -> String {
+    (0..buf.area.height)
+        .map(|y| {
+            (0..buf.area.width)
+                .map(|x| buf[(x, y)].symbol())
+                .collect::<String>()
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
 }

@@ -12,6 +12,7 @@ use super::{About, Request, Screen, levels, pca, setup, train, watch};
 use crate::app::context::Context;
 use crate::app::theme::THEME;
 use crate::app::widgets::key_hints::Hint;
+use crate::app::widgets::popup::Popup;
 
 /// The menu's entries, in order.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -60,20 +61,29 @@ impl Entry {
 #[derive(Clone, Debug, Default)]
 pub struct MenuState {
     pub selected: usize,
+    /// Quitting was asked for while training runs: the menu asks first.
+    pub asking: bool,
 }
 
 pub const HINTS: &[Hint] = &[
     ("↑↓", "choose"),
     ("Enter", "open"),
     ("?", "keys"),
-    ("Q", "quit"),
+    ("Q Esc", "quit"),
+];
+
+/// While the menu asks whether to quit with training under way.
+pub const ASK_HINTS: &[Hint] = &[
+    ("Y Enter", "quit, saving the agents as they stand"),
+    ("?", "keys"),
+    ("N Esc", "stay"),
 ];
 
 pub const KEYS: &[Hint] = &[
     ("↑ ↓ / K J", "choose an entry"),
     ("Enter", "open it"),
     ("P C T W L", "open Play, PCA, Train, Watch, Levels"),
-    ("Q Esc", "quit"),
+    ("Q Esc", "quit (asks first while training runs)"),
 ];
 
 const ABOUT: About = About {
@@ -86,21 +96,42 @@ pub const MIN_SIZE: (u16, u16) = (56, 20);
 
 impl MenuState {
     pub fn new() -> MenuState {
-        MenuState { selected: 0 }
+        MenuState {
+            selected: 0,
+            asking: false,
+        }
+    }
+
+    /// Quit, or with training under way, ask first.
+    fn quit(&mut self, ctx: &Context) -> Request {
+        if ctx.training.active() {
+            self.asking = true;
+            Request::None
+        } else {
+            Request::Quit
+        }
     }
 
     fn on_menu_key(&mut self, key: KeyEvent, ctx: &Context) -> Request {
+        if self.asking {
+            self.asking = false;
+            return match key.code {
+                KeyCode::Char('y') | KeyCode::Enter => Request::Quit,
+                _ => Request::None,
+            };
+        }
         let n = Entry::ALL.len();
         match key.code {
             KeyCode::Up | KeyCode::Char('k') => self.selected = (self.selected + n - 1) % n,
             KeyCode::Down | KeyCode::Char('j') => self.selected = (self.selected + 1) % n,
+            KeyCode::Enter if Entry::ALL[self.selected] == Entry::Quit => return self.quit(ctx),
             KeyCode::Enter => return open(Entry::ALL[self.selected], ctx),
             KeyCode::Char('p') => return open(Entry::Play, ctx),
             KeyCode::Char('c') => return open(Entry::Pca, ctx),
             KeyCode::Char('t') => return open(Entry::Train, ctx),
             KeyCode::Char('w') => return open(Entry::Watch, ctx),
             KeyCode::Char('l') => return open(Entry::Levels, ctx),
-            KeyCode::Char('q') | KeyCode::Esc => return Request::Quit,
+            KeyCode::Char('q') | KeyCode::Esc => return self.quit(ctx),
             _ => {}
         }
         Request::None
@@ -125,7 +156,7 @@ impl Screen for MenuState {
     }
 
     fn hints(&self, _: &Context) -> &'static [Hint] {
-        HINTS
+        if self.asking { ASK_HINTS } else { HINTS }
     }
 
     fn on_key(&mut self, key: KeyEvent, ctx: &mut Context, _: Instant) -> Request {
@@ -170,5 +201,22 @@ impl Screen for MenuState {
             lines.push(Line::styled(training, THEME.good));
         }
         Paragraph::new(lines).centered().render(last, buf);
+        if self.asking {
+            let status = ctx.training.status().unwrap_or_default();
+            Popup {
+                title: " quit while training? ".into(),
+                lines: vec![
+                    Line::styled(format!(" {status}."), THEME.text),
+                    Line::styled(
+                        " Quitting stops it and saves the agents as they stand.",
+                        THEME.text,
+                    ),
+                    Line::default(),
+                    Line::styled(" Y or Enter: quit · N or Esc: stay", THEME.dim),
+                ],
+                width: 60,
+            }
+            .render(area, buf);
+        }
     }
 }

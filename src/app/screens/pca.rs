@@ -6,6 +6,7 @@
 //! milliseconds and runs here whenever the choice changes. The choice is the one
 //! training uses: its `[pca]` section (the built-in set or files, and the scaling).
 
+use std::cell::Cell;
 use std::path::{Path, PathBuf};
 use std::time::{Instant, SystemTime};
 
@@ -17,81 +18,33 @@ use ratatui::widgets::{Block, List, ListItem, ListState, Paragraph, StatefulWidg
 
 use super::{About, Request, Screen, train};
 use crate::app::background::Background;
-use crate::app::choice::files_in;
+use crate::app::choice::{PcaChoices, files_in};
 use crate::app::context::Context;
-use crate::app::demo_file::utc_stamp;
 use crate::app::demo_sources::{DemoSource, LoadedDemos};
 use crate::app::theme::THEME;
 use crate::app::widgets::key_hints::Hint;
 use crate::app::widgets::loadings::{CELL_WIDTH, LoadingsHeatmap, NAMES_WIDTH};
+use crate::app::widgets::text::ellipsize;
 use crate::app::widgets::variance::VarianceChart;
-use crate::experiment::PcaConfig;
 use crate::learn::features::N_FEATURES;
 use crate::learn::pca::{Pca, Scaling};
 use crate::learn::setup::DemoSet;
 
-/// The default folder for saved bases, relative to where the app runs.
-pub const PCA_DIR: &str = "saves/pca";
-
-/// What PCA is fitted on, and the k picked; remembered between visits and used by
-/// training.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PcaChoices {
-    /// Demonstration files; none for the built-in set.
-    pub demos: Vec<PathBuf>,
-    pub scaling: Scaling,
-    pub k: usize,
+/// The part of the screen a narrow terminal shows, one at a time; Tab goes to the next.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum NarrowView {
+    List,
+    Variance,
+    Loadings,
 }
 
-impl Default for PcaChoices {
-    fn default() -> Self {
-        PcaChoices {
-            demos: Vec::new(),
-            scaling: Scaling::Standard,
-            k: 4,
+impl NarrowView {
+    fn next(self) -> NarrowView {
+        match self {
+            NarrowView::List => NarrowView::Variance,
+            NarrowView::Variance => NarrowView::Loadings,
+            NarrowView::Loadings => NarrowView::List,
         }
-    }
-}
-
-impl PcaChoices {
-    pub fn from_config(pca: &PcaConfig) -> PcaChoices {
-        PcaChoices {
-            demos: pca.demos.clone(),
-            scaling: pca.scaling,
-            ..PcaChoices::default()
-        }
-    }
-
-    pub fn config(&self) -> PcaConfig {
-        PcaConfig::with_files(self.scaling, self.demos.clone())
-    }
-
-    /// E.g. `built-in set, standard scaling` or `2 files, range scaling`.
-    pub fn label(&self) -> String {
-        let demos = match self.demos.as_slice() {
-            [] => "built-in set".to_string(),
-            [one] => DemoSource::File(one.clone()).label(),
-            many => format!("{} files", many.len()),
-        };
-        format!("{demos}, {} scaling", self.scaling.name())
-    }
-
-    /// A name for a saved basis, e.g. `builtin-standard-20261214-193005.pca`.
-    fn file_name(&self, at: SystemTime) -> String {
-        let demos = match self.demos.as_slice() {
-            [] => "builtin".to_string(),
-            [first, rest @ ..] => {
-                let stem = first
-                    .file_stem()
-                    .map_or_else(|| "demos".into(), |s| s.to_string_lossy().into_owned());
-                if rest.is_empty() {
-                    stem
-                } else {
-                    format!("{stem}-and-{}-more", rest.len())
-                }
-            }
-        };
-        format!("{demos}-{}-{}.pca", self.scaling.name(), utc_stamp(at))
     }
 }
 
@@ -116,6 +69,10 @@ pub struct PcaState {
     cursor: usize,
     pub choices: PcaChoices,
     fit: Fit,
+    /// What a terminal too small for the list and the basis side by side shows.
+    pub narrow_view: NarrowView,
+    /// Whether the last frame was drawn narrow (the key bar then offers Tab).
+    narrow: Cell<bool>,
     saving: Option<Background<Result<PathBuf, String>>>,
     saved: Option<Result<PathBuf, String>>,
     pca_dir: PathBuf,
@@ -132,6 +89,19 @@ pub const HINTS: &[Hint] = &[
     ("Esc", "back"),
 ];
 
+/// The same, when the list and the basis take turns (Tab).
+pub const NARROW_HINTS: &[Hint] = &[
+    ("Tab", "view"),
+    ("←→", "k"),
+    ("Space", "use"),
+    ("↑↓", "move"),
+    ("Enter", "train"),
+    ("W", "save"),
+    ("S", "scaling"),
+    ("?", "keys"),
+    ("Esc", "back"),
+];
+
 pub const KEYS: &[Hint] = &[
     ("↑ ↓ / K J", "choose a demonstration set"),
     ("Space", "fit on it too (or on the built-in set alone)"),
@@ -139,6 +109,10 @@ pub const KEYS: &[Hint] = &[
     ("S", "change the scaling: standard, range, none"),
     ("W", "save the basis to saves/pca/"),
     ("Enter", "train agents in this basis"),
+    (
+        "Tab",
+        "in a small terminal: the list, the chart, the loadings",
+    ),
     ("Esc Q", "back to the menu"),
 ];
 
@@ -148,7 +122,15 @@ const ABOUT: About = About {
     keys: KEYS,
 };
 
-pub const MIN_SIZE: (u16, u16) = (28 + 2 + NAMES_WIDTH + 9 * CELL_WIDTH, 28);
+/// Smallest area for the loadings, borders included.
+const LOADINGS_SIZE: (u16, u16) = (NAMES_WIDTH + 9 * CELL_WIDTH + 2, N_FEATURES as u16 + 3);
+/// Rows under the list and the charts, for the fit, errors and the save.
+const STATUS_ROWS: u16 = 4;
+/// Smallest area with the list, the chart and the loadings side by side; below it they
+/// take turns.
+const WIDE_SIZE: (u16, u16) = (28 + LOADINGS_SIZE.0, LOADINGS_SIZE.1 + 12 + STATUS_ROWS);
+
+pub const MIN_SIZE: (u16, u16) = (LOADINGS_SIZE.0, LOADINGS_SIZE.1 + STATUS_ROWS);
 
 /// Open the screen on the remembered choices.
 pub fn open() -> Request {
@@ -186,6 +168,8 @@ impl PcaState {
                 .collect(),
             loading,
             cursor: 0,
+            narrow_view: NarrowView::List,
+            narrow: Cell::new(false),
             choices,
             fit: Fit::Waiting,
             saving: None,
@@ -301,6 +285,7 @@ impl PcaState {
                 self.refit();
             }
             KeyCode::Char('w') => self.save(),
+            KeyCode::Tab if self.narrow.get() => self.narrow_view = self.narrow_view.next(),
             KeyCode::Enter => return train::open(),
             KeyCode::Esc | KeyCode::Char('q') => return Request::Back,
             _ => {}
@@ -315,7 +300,11 @@ impl Screen for PcaState {
     }
 
     fn hints(&self, _: &Context) -> &'static [Hint] {
-        HINTS
+        if self.narrow.get() {
+            NARROW_HINTS
+        } else {
+            HINTS
+        }
     }
 
     fn draw(&self, _: &Context, area: Rect, buf: &mut Buffer) {
@@ -343,62 +332,86 @@ impl Widget for &PcaState {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let [body, status] = area.layout(&Layout::vertical([
             Constraint::Fill(1),
-            Constraint::Length(4),
+            Constraint::Length(STATUS_ROWS),
         ]));
-        let [list_area, right] = body.layout(&Layout::horizontal([
-            Constraint::Fill(1),
-            Constraint::Length(NAMES_WIDTH + 9 * CELL_WIDTH + 2),
-        ]));
-        self.render_list(list_area, buf);
-        let [variance_area, loadings_area] = right.layout(&Layout::vertical([
-            Constraint::Fill(1),
-            Constraint::Length(N_FEATURES as u16 + 3),
-        ]));
-        let variance_block = Block::bordered()
-            .border_style(THEME.border)
-            .title(Span::styled(
-                " Variance explained: █ each, ● cumulative ",
-                THEME.title,
-            ));
-        let loadings_block = Block::bordered()
-            .border_style(THEME.border)
-            .title(Span::styled(
-                " Loadings: weight of each feature (red +, blue −) ",
-                THEME.title,
-            ));
-        let (variance_inner, loadings_inner) = (
-            variance_block.inner(variance_area),
-            loadings_block.inner(loadings_area),
-        );
-        variance_block.render(variance_area, buf);
-        loadings_block.render(loadings_area, buf);
-        match &self.fit {
-            Fit::Fitted(pca) => {
-                VarianceChart {
-                    explained: &pca.explained_ratio(),
-                    k: self.choices.k,
-                }
-                .render(variance_inner, buf);
-                LoadingsHeatmap {
-                    components: &pca.components,
-                    k: self.choices.k,
-                }
-                .render(loadings_inner, buf);
+        let narrow = area.width < WIDE_SIZE.0 || area.height < WIDE_SIZE.1;
+        self.narrow.set(narrow);
+        if narrow {
+            match self.narrow_view {
+                NarrowView::List => self.render_list(body, buf),
+                NarrowView::Variance => self.render_variance(body, buf),
+                NarrowView::Loadings => self.render_loadings(body, buf),
             }
-            Fit::Waiting => {
-                Line::styled("loading the demonstrations…", THEME.dim).render(variance_inner, buf)
-            }
-            Fit::Failed(e) => Paragraph::new(e.as_str())
-                .style(THEME.error)
-                .wrap(Wrap { trim: false })
-                .render(variance_inner, buf),
+        } else {
+            // The list takes a third (less if the loadings need it), the charts the rest.
+            let list_width = (body.width / 3)
+                .clamp(28, 56)
+                .min(body.width.saturating_sub(LOADINGS_SIZE.0));
+            let [list_area, right] = body.layout(&Layout::horizontal([
+                Constraint::Length(list_width),
+                Constraint::Fill(1),
+            ]));
+            self.render_list(list_area, buf);
+            let [variance_area, loadings_area] = right.layout(&Layout::vertical([
+                Constraint::Fill(1),
+                Constraint::Length(LOADINGS_SIZE.1),
+            ]));
+            self.render_variance(variance_area, buf);
+            self.render_loadings(loadings_area, buf);
         }
         self.render_status(status, buf);
     }
 }
 
+/// A bordered box titled `title`; the area inside it.
+fn boxed(title: &str, area: Rect, buf: &mut Buffer) -> Rect {
+    let block = Block::bordered()
+        .border_style(THEME.border)
+        .title(Span::styled(format!(" {title} "), THEME.title));
+    let inner = block.inner(area);
+    block.render(area, buf);
+    inner
+}
+
+impl PcaState {
+    fn render_variance(&self, area: Rect, buf: &mut Buffer) {
+        let inner = boxed("Variance explained: █ each, ● cumulative", area, buf);
+        match &self.fit {
+            Fit::Fitted(pca) => VarianceChart {
+                explained: &pca.explained_ratio(),
+                k: self.choices.k,
+            }
+            .render(inner, buf),
+            Fit::Waiting => {
+                Line::styled("loading the demonstrations…", THEME.dim).render(inner, buf)
+            }
+            Fit::Failed(e) => Paragraph::new(e.as_str())
+                .style(THEME.error)
+                .wrap(Wrap { trim: false })
+                .render(inner, buf),
+        }
+    }
+
+    fn render_loadings(&self, area: Rect, buf: &mut Buffer) {
+        let inner = boxed(
+            "Loadings: weight of each feature (red +, blue −)",
+            area,
+            buf,
+        );
+        if let Fit::Fitted(pca) = &self.fit {
+            LoadingsHeatmap {
+                components: &pca.components,
+                k: self.choices.k,
+            }
+            .render(inner, buf);
+        }
+    }
+}
+
 impl PcaState {
     fn render_list(&self, area: Rect, buf: &mut Buffer) {
+        // Inside the borders, after the mark or the indent.
+        let room = area.width.saturating_sub(6) as usize;
         let items: Vec<ListItem> = self
             .entries
             .iter()
@@ -411,15 +424,29 @@ impl PcaState {
                 let details = match &e.loaded {
                     None => vec![Line::styled("    loading…", THEME.dim)],
                     Some(Ok(l)) => vec![
-                        Line::styled(format!("    {} states", l.set.rows.len()), THEME.dim),
-                        Line::styled(format!("    {}", l.player), THEME.dim),
+                        Line::styled(
+                            format!(
+                                "    {}",
+                                ellipsize(
+                                    &format!(
+                                        "{} episode{}, {} states",
+                                        l.episodes,
+                                        if l.episodes == 1 { "" } else { "s" },
+                                        l.set.rows.len()
+                                    ),
+                                    room
+                                )
+                            ),
+                            THEME.dim,
+                        ),
+                        Line::styled(format!("    {}", ellipsize(&l.player, room)), THEME.dim),
                     ],
                     // In full below the list while it is the one selected.
                     Some(Err(_)) => vec![Line::styled("    does not load", THEME.error)],
                 };
                 let mut lines = vec![Line::from(vec![
                     Span::styled(mark, THEME.text),
-                    Span::styled(e.source.label(), THEME.text),
+                    Span::styled(ellipsize(&e.source.label(), room), THEME.text),
                 ])];
                 lines.extend(details);
                 ListItem::new(lines)

@@ -68,6 +68,9 @@ pub struct Summary {
     pub states: usize,
     /// Where the session's demonstration was saved, or why it was not.
     pub saved: Result<PathBuf, String>,
+    /// Episodes and states in that file now: every episode on this screen goes into it.
+    pub file_episodes: usize,
+    pub file_states: usize,
 }
 
 pub struct PlayState {
@@ -101,10 +104,10 @@ pub const HINTS: &[Hint] = &[
     ("+ -", "speed"),
     ("V", "scale"),
     ("?", "keys"),
-    ("Q", "stop"),
+    ("Q Esc", "stop"),
 ];
 
-pub const SUMMARY_HINTS: &[Hint] = &[("Enter R", "play again"), ("Q Esc", "back"), ("?", "keys")];
+pub const SUMMARY_HINTS: &[Hint] = &[("Enter R", "play again"), ("?", "keys"), ("Q Esc", "back")];
 
 /// The full key list, for the help screen.
 pub const KEYS: &[Hint] = &[
@@ -268,6 +271,8 @@ impl PlayState {
             info: *self.env.info(),
             states,
             saved,
+            file_episodes: self.episodes.len(),
+            file_states: self.episodes.iter().map(|e| e.buttons.len()).sum(),
         });
         self.keys.release_all();
     }
@@ -331,11 +336,11 @@ impl PlayState {
                 return Request::None;
             }
             return match key.code {
-                KeyCode::Enter | KeyCode::Char('r') | KeyCode::Char('R') => {
+                KeyCode::Enter | KeyCode::Char('r') => {
                     self.restart(now);
                     Request::None
                 }
-                KeyCode::Char('q') | KeyCode::Char('Q') | KeyCode::Esc => Request::Back,
+                KeyCode::Char('q') | KeyCode::Esc => Request::Back,
                 _ => Request::None,
             };
         }
@@ -343,26 +348,24 @@ impl PlayState {
             return Request::None;
         }
         match key.code {
-            KeyCode::Char('p') | KeyCode::Char('P') => {
+            KeyCode::Char('p') => {
                 self.paused = !self.paused;
                 self.hold_clock(now);
             }
-            KeyCode::Char('e') | KeyCode::Char('E') => {
+            KeyCode::Char('e') => {
                 self.expert_plays = !self.expert_plays;
                 self.keys.release_all();
             }
-            KeyCode::Char('.') | KeyCode::Char('n') | KeyCode::Char('N') if self.paused => {
+            KeyCode::Char('.') | KeyCode::Char('n') if self.paused => {
                 self.tick(now);
             }
-            KeyCode::Char('r') | KeyCode::Char('R') => {
+            KeyCode::Char('r') => {
                 self.end_episode(Ending::Stopped);
                 self.restart(now);
             }
             KeyCode::Char('+') | KeyCode::Char('=') => self.change_speed(true, now),
             KeyCode::Char('-') | KeyCode::Char('_') => self.change_speed(false, now),
-            KeyCode::Char('q') | KeyCode::Char('Q') | KeyCode::Esc => {
-                self.end_episode(Ending::Stopped)
-            }
+            KeyCode::Char('q') | KeyCode::Esc => self.end_episode(Ending::Stopped),
             _ => {}
         }
         Request::None
@@ -437,6 +440,7 @@ impl PlayState {
                 .map_or(self.env.info().ticks as usize, |s| s.states),
             input: self.keys.mode(),
             speed: SPEEDS[self.choices.speed],
+            zoom,
             paused: self.paused,
             expert: self.expert_plays,
         }
@@ -490,7 +494,16 @@ fn render_summary(s: &Summary, status: Status, area: Rect, buf: &mut Buffer) {
             let name = path
                 .file_name()
                 .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-            lines.push(Line::styled("  demonstration saved to", THEME.dim));
+            lines.push(Line::styled(
+                match s.file_episodes {
+                    1 => "  demonstration saved to".to_string(),
+                    n => format!(
+                        "  added as episode {n} ({} states in all) to",
+                        s.file_states
+                    ),
+                },
+                THEME.dim,
+            ));
             lines.push(Line::styled(format!("  {folder}/"), THEME.good));
             lines.push(Line::styled(format!("  {name}"), THEME.good));
         }

@@ -13,6 +13,7 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 use super::{About, Request, Screen, play, watch};
 use crate::app::choice::{LevelChoice, PlayChoices};
 use crate::app::context::Context;
+use crate::app::number_field::NumberEntry;
 use crate::app::theme::THEME;
 use crate::app::widgets::key_hints::Hint;
 use crate::app::widgets::minimap::Minimap;
@@ -44,6 +45,7 @@ pub struct SetupState {
     preview: Result<Level, String>,
     /// Why the last start failed.
     pub error: Option<String>,
+    entry: NumberEntry,
     /// The expert or saved agent to watch on the level, for the Watch screen's set-up; `None`
     /// to play it.
     pub watch: Option<watch::Watched>,
@@ -101,6 +103,7 @@ impl SetupState {
             focus: Field::Start,
             preview: Err(String::new()),
             error: None,
+            entry: NumberEntry::new(),
             watch: None,
         };
         s.refresh();
@@ -160,6 +163,7 @@ impl SetupState {
     fn on_form_key(&mut self, key: KeyEvent) -> Request {
         let fields = self.fields();
         let at = fields.iter().position(|f| *f == self.focus).unwrap_or(0);
+        self.entry.before(key.code);
         match key.code {
             KeyCode::Esc if self.watch.is_some() => return watch::open_list(),
             KeyCode::Esc => return Request::Back,
@@ -189,12 +193,8 @@ impl SetupState {
             KeyCode::Char(c) => match self.focus {
                 Field::Seed => {
                     if let Some(d) = c.to_digit(10) {
-                        self.params.seed = self
-                            .params
-                            .seed
-                            .checked_mul(10)
-                            .and_then(|s| s.checked_add(d as u64))
-                            .unwrap_or(self.params.seed);
+                        self.params.seed =
+                            self.entry.type_digit(self.params.seed, d.into(), u64::MAX);
                         self.refresh();
                     }
                 }

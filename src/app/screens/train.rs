@@ -12,7 +12,8 @@ use ratatui::layout::Rect;
 
 use super::{About, Request, Screen};
 use crate::app::context::Context;
-use crate::app::training::{SPACES, Saving, Training};
+use crate::app::number_field::NumberEntry;
+use crate::app::training::{Saving, Training};
 use crate::app::widgets::key_hints::Hint;
 use crate::experiment::{ExperimentConfig, Space};
 use crate::learn::iterative::Schedule;
@@ -84,7 +85,7 @@ const ABOUT: About = About {
     keys: KEYS,
 };
 
-pub const MIN_SIZE: (u16, u16) = (84, 24);
+pub const MIN_SIZE: (u16, u16) = (60, 18);
 
 /// Most trials or episodes the form takes.
 const MAX_COUNT: u32 = 1_000_000;
@@ -92,8 +93,9 @@ const MAX_COUNT: u32 = 1_000_000;
 /// Where the set-up form's cursor is; the settings themselves are the session's.
 pub struct TrainScreen {
     pub(super) focus: Field,
-    /// Which of [`SPACES`] the cursor is on.
+    /// Which of [`Space::all`] the cursor is on.
     pub(super) space_cursor: usize,
+    entry: NumberEntry,
 }
 
 /// Open the Train screen; with no session under way, its settings take the PCA
@@ -118,12 +120,14 @@ impl TrainScreen {
         TrainScreen {
             focus: Field::Start,
             space_cursor: 0,
+            entry: NumberEntry::new(),
         }
     }
 
     fn on_form_key(&mut self, key: KeyEvent, training: &mut Training) -> Request {
         let at = FIELDS.iter().position(|f| *f == self.focus).unwrap_or(0);
         let config = &mut training.config;
+        self.entry.before(key.code);
         match key.code {
             KeyCode::Esc | KeyCode::Char('q') => return Request::Back,
             KeyCode::Enter => return Request::StartTraining,
@@ -134,7 +138,7 @@ impl TrainScreen {
             KeyCode::Left => self.change(config, -1),
             KeyCode::Right => self.change(config, 1),
             KeyCode::Char(' ') if self.focus == Field::Spaces => {
-                training.toggle(SPACES[self.space_cursor])
+                training.toggle(Space::all()[self.space_cursor])
             }
             KeyCode::Char('f') => training.toggle(Space::Full),
             KeyCode::Char(c @ '1'..='9') if self.focus == Field::Spaces => {
@@ -159,7 +163,7 @@ impl TrainScreen {
         match self.focus {
             Field::Spaces => {
                 self.space_cursor =
-                    (self.space_cursor as i64 + by).rem_euclid(SPACES.len() as i64) as usize
+                    (self.space_cursor as i64 + by).rem_euclid(Space::all().len() as i64) as usize
             }
             Field::Trials => e.trials = step(e.trials, 1),
             Field::Episodes => e.episodes = step(e.episodes, 100),
@@ -175,22 +179,14 @@ impl TrainScreen {
         }
     }
 
-    fn type_digit(&self, config: &mut ExperimentConfig, d: u64) {
+    fn type_digit(&mut self, config: &mut ExperimentConfig, d: u64) {
         let e = &mut config.experiment;
-        let append = |v: u64, max: u64| {
-            v.checked_mul(10)
-                .and_then(|v| v.checked_add(d))
-                .filter(|v| *v <= max)
-        };
+        let max = u64::from(MAX_COUNT);
+        let count = |entry: &mut NumberEntry, v: u32| entry.type_digit(v.into(), d, max) as u32;
         match self.focus {
-            Field::Trials => {
-                e.trials = append(e.trials.into(), MAX_COUNT.into()).map_or(e.trials, |v| v as u32)
-            }
-            Field::Episodes => {
-                e.episodes =
-                    append(e.episodes.into(), MAX_COUNT.into()).map_or(e.episodes, |v| v as u32)
-            }
-            Field::Seed => e.seed = append(e.seed, i64::MAX as u64).unwrap_or(e.seed),
+            Field::Trials => e.trials = count(&mut self.entry, e.trials),
+            Field::Episodes => e.episodes = count(&mut self.entry, e.episodes),
+            Field::Seed => e.seed = self.entry.type_digit(e.seed, d, i64::MAX as u64),
             Field::Spaces | Field::Schedule | Field::Start => {}
         }
     }

@@ -11,10 +11,11 @@ use ratatui::widgets::{Block, Padding, Paragraph, Sparkline, Widget, Wrap};
 use super::train::{FIELDS, Field, TrainScreen};
 use crate::app::theme::THEME;
 use crate::app::train_stats::AgentStats;
-use crate::app::training::{Run, SPACES, Saving, Training};
+use crate::app::training::{Run, Saving, Training};
 use crate::app::widgets::learning_chart::{
     LearningChart, SWITCH_SYMBOL, SpaceCurve, space_color, space_name,
 };
+use crate::app::widgets::text::{ellipsize, wrap_words};
 use crate::experiment::{ExperimentConfig, Space};
 use crate::learn::discretize::Discretization;
 use crate::learn::iterative::Schedule;
@@ -26,8 +27,13 @@ const MIN_SPARK: u16 = 8;
 const BAR: u16 = 10;
 /// Columns of an agent's row besides the sparkline: name, gap, progress bar, the
 /// numbers, and under the iterative schedule its components.
-const ROW_REST: u16 = 9 + 1 + BAR + 46;
+const ROW_REST: u16 = 9 + 1 + BAR + 39;
+/// Columns of the episodes-per-second column, which a narrow terminal leaves out (the
+/// progress line has the session's rate).
+const RATE: u16 = 7;
 const DIMS: u16 = 7;
+/// Columns before a setting's value in the form: indent and name.
+const SETTING_NAME: usize = 13;
 
 impl TrainScreen {
     /// The set-up form, or the session under way.
@@ -95,11 +101,16 @@ impl TrainScreen {
             ),
             THEME.text,
         ));
+        // Each value wrapped under itself, right of its name.
+        let room = (inner.width as usize).saturating_sub(SETTING_NAME).max(16);
         for (what, value) in settings(&training.config) {
-            lines.push(Line::from(vec![
-                Span::styled(format!("   {what:<10}"), THEME.dim),
-                Span::styled(value, THEME.text),
-            ]));
+            for (i, part) in wrap_words(&value, room).into_iter().enumerate() {
+                let name = if i == 0 { what } else { "" };
+                lines.push(Line::from(vec![
+                    Span::styled(format!("   {name:<w$}", w = SETTING_NAME - 3), THEME.dim),
+                    Span::styled(part, THEME.text),
+                ]));
+            }
         }
         if let Some(error) = &training.error {
             lines.push(Line::default());
@@ -113,10 +124,10 @@ impl TrainScreen {
     /// `1 2 [3] … [full]`: chosen spaces bracketed in their colour, the cursor
     /// highlighted while the row has the focus.
     fn space_toggles(&self, config: &ExperimentConfig, focused: bool) -> Vec<Span<'static>> {
-        SPACES
-            .iter()
+        Space::all()
+            .into_iter()
             .enumerate()
-            .map(|(i, &space)| {
+            .map(|(i, space)| {
                 let chosen = config.experiment.spaces.contains(&space);
                 let name = match space {
                     crate::experiment::Space::Full => "full".to_string(),
@@ -240,14 +251,7 @@ fn render_run(run: &Run, area: Rect, buf: &mut Buffer) {
     // Cut short, rather than clipped, where the state would cover it: a clipped seed
     // would read as another seed.
     let room = (area.width as usize).saturating_sub(state.chars().count() + 14);
-    let mut about = Training::describe(&run.config);
-    if about.chars().count() > room {
-        about = about
-            .chars()
-            .take(room.saturating_sub(1))
-            .collect::<String>()
-            + "…";
-    }
+    let about = ellipsize(&Training::describe(&run.config), room);
     let block = Block::bordered()
         .border_style(THEME.border)
         .title(Span::styled(format!(" Train: {about} "), THEME.title))
@@ -315,7 +319,7 @@ fn render_run(run: &Run, area: Rect, buf: &mut Buffer) {
     let columns = Columns::fit(inner.width, iterative);
     Line::styled(
         format!(
-            " {:<8}{:<w$} {:<b$} {:>13} {:>6} {:>9} {:>6} {:>7}{}",
+            " {:<8}{:<w$} {:<b$} {:>13}{} {:>9} {:>6} {:>7}{}",
             "agent",
             if columns.spark >= 14 {
                 "recent rewards"
@@ -324,7 +328,7 @@ fn render_run(run: &Run, area: Rect, buf: &mut Buffer) {
             },
             "progress",
             "episodes",
-            "ep/s",
+            if columns.rate { "   ep/s" } else { "" },
             "mean 100",
             "wins",
             "states",
@@ -388,6 +392,8 @@ fn render_run(run: &Run, area: Rect, buf: &mut Buffer) {
 /// The widths of an agent row's parts that depend on the terminal and the session.
 struct Columns {
     spark: u16,
+    /// Whether the row has the agent's episodes per second.
+    rate: bool,
     /// Whether the row ends with the agent's components.
     dims: bool,
 }
@@ -396,8 +402,11 @@ impl Columns {
     /// The sparkline takes what the numbers leave of `width`, up to [`SPARK`].
     fn fit(width: u16, iterative: bool) -> Columns {
         let rest = ROW_REST + if iterative { DIMS } else { 0 };
+        let rate = width >= rest + RATE + MIN_SPARK;
+        let rest = rest + if rate { RATE } else { 0 };
         Columns {
             spark: width.saturating_sub(rest).clamp(MIN_SPARK, SPARK),
+            rate,
             dims: iterative,
         }
     }
@@ -471,8 +480,13 @@ fn agent_row(
         Span::styled(bar(fraction, BAR), Style::new().fg(color)),
         Span::styled(
             format!(
-                " {:>13} {rate:>6.0} {:>9.1} {:>6} {:>7}",
+                " {:>13}{} {:>9.1} {:>6} {:>7}",
                 format!("{episodes}/{}", run.stats.episodes),
+                if columns.rate {
+                    format!(" {rate:>6.0}")
+                } else {
+                    String::new()
+                },
                 a.recent_mean(100),
                 a.wins,
                 a.states

@@ -28,9 +28,10 @@ use crate::app::greedy_run::{Choice, GreedyRun, Moment, Player};
 use crate::app::theme::THEME;
 use crate::app::widgets::agent_view::{self, AgentView};
 use crate::app::widgets::expert_view::ExpertView;
-use crate::app::widgets::hud::episode_spans;
+use crate::app::widgets::hud::{episode_spans, fitted_line, pair};
 use crate::app::widgets::key_hints::Hint;
 use crate::app::widgets::popup::Popup;
+use crate::app::widgets::text::ellipsize;
 use crate::app::widgets::world_view::{PathView, WorldView, Zoom};
 use crate::engine::world::TICKS_PER_SECOND as GAME_TICKS_PER_SECOND;
 use crate::learn::agent::Agent;
@@ -49,6 +50,7 @@ pub const LIST_HINTS: &[Hint] = &[
 ];
 
 pub const VIEW_HINTS: &[Hint] = &[
+    ("Tab", "panel"),
     ("P", "pause"),
     ("← →", "tick"),
     ("Home", "rewind"),
@@ -71,6 +73,10 @@ pub const KEYS: &[Hint] = &[
     ("+ / -", "faster / slower (0.25× to 4×)"),
     ("L", "watch it on another level"),
     ("V", "world scale: fit, 1×, 2×, 3×, 4×"),
+    (
+        "Tab",
+        "in a small terminal: the world, or what the player sees",
+    ),
     ("Esc Q", "back to the list, then the menu"),
 ];
 
@@ -80,7 +86,9 @@ const ABOUT: About = About {
     keys: KEYS,
 };
 
-pub const MIN_SIZE: (u16, u16) = (agent_view::WIDTH + 36, agent_view::HEIGHT + 2);
+pub const MIN_SIZE: (u16, u16) = (60, 16);
+/// Smallest area with the world and the panel side by side (the HUD above them).
+const WIDE_SIZE: (u16, u16) = (agent_view::WIDTH + 36, agent_view::HEIGHT + 2);
 
 /// The list's first entry.
 pub const EXPERT_NAME: &str = "A* expert (built-in)";
@@ -143,6 +151,8 @@ pub struct Viewer {
     clock: TickClock,
     speed: usize,
     paused: bool,
+    /// Tab pressed: the panel hidden, or in a narrow terminal shown in the world's place.
+    swapped: bool,
 }
 
 pub struct WatchState {
@@ -319,6 +329,7 @@ impl Viewer {
             clock: TickClock::new(SPEEDS[NORMAL_SPEED], now),
             speed: NORMAL_SPEED,
             paused: false,
+            swapped: false,
         }
     }
 
@@ -365,6 +376,7 @@ impl Viewer {
         match key.code {
             KeyCode::Esc | KeyCode::Char('q') => return None,
             KeyCode::Char('l') => return Some(choose_level(self.agent.clone())),
+            KeyCode::Tab => self.swapped = !self.swapped,
             KeyCode::Char('+') | KeyCode::Char('=') => {
                 self.speed = (self.speed + 1).min(SPEEDS.len() - 1);
                 self.clock.set_speed(SPEEDS[self.speed], now);
@@ -424,39 +436,38 @@ impl WatchState {
             Constraint::Fill(1),
             Constraint::Length(3),
         ]));
+        // The name takes what the numbers leave, 16 to 32 columns.
+        let w = (inner.width as usize).saturating_sub(58).clamp(16, 32);
         Line::styled(
             format!(
-                "  {:<32} {:>5} {:>9} {:>13} {:>6}   {}",
+                "  {:<w$} {:>5} {:>9} {:>13} {:>6}   {}",
                 "file", "k", "episodes", "mean reward", "wins", "saved (UTC)"
             ),
             THEME.dim,
         )
         .render(header, buf);
         let expert = ListItem::new(Line::from(vec![
-            Span::styled(format!("{EXPERT_NAME:<32} "), THEME.text),
+            Span::styled(format!("{:<w$} ", ellipsize(EXPERT_NAME, w)), THEME.text),
             Span::styled("plans with A* over copies of the world", THEME.dim),
         ]));
         let files = self.agents.files.iter().map(|f| {
-            let mut name = f.name();
-            if name.chars().count() > 32 {
-                name = name.chars().take(31).collect::<String>() + "…";
-            }
+            let name = ellipsize(&f.name(), w);
             let when = f.modified.map_or_else(String::new, date);
             let line = match &f.summary {
                 None => Line::from(vec![
-                    Span::styled(format!("{name:<32} "), THEME.text),
+                    Span::styled(format!("{name:<w$} "), THEME.text),
                     Span::styled("reading…", THEME.dim),
                 ]),
                 Some(Ok(s)) => Line::styled(
                     format!(
-                        "{name:<32} {:>5} {:>9} {:>13.1} {:>6}   {when}",
+                        "{name:<w$} {:>5} {:>9} {:>13.1} {:>6}   {when}",
                         s.space, s.episodes, s.mean_reward, s.wins
                     ),
                     THEME.text,
                 ),
                 // In full below the list while it is the one selected.
                 Some(Err(_)) => Line::from(vec![
-                    Span::styled(format!("{name:<32} "), THEME.text),
+                    Span::styled(format!("{name:<w$} "), THEME.text),
                     Span::styled("does not load", THEME.error),
                 ]),
             };
@@ -528,21 +539,34 @@ impl Viewer {
             Constraint::Length(2),
             Constraint::Fill(1),
         ]));
-        let [world_area, panel] = body.layout(&Layout::horizontal([
-            Constraint::Fill(1),
-            Constraint::Length(agent_view::WIDTH),
-        ]));
-        self.render_hud(&name, run, hud, buf);
+        // Too small for the world and the panel side by side: they take turns (Tab).
+        let narrow = area.width < WIDE_SIZE.0 || area.height < WIDE_SIZE.1;
+        let (world_area, panel) = if !narrow && !self.swapped {
+            let [world_area, panel] = body.layout(&Layout::horizontal([
+                Constraint::Fill(1),
+                Constraint::Length(agent_view::WIDTH),
+            ]));
+            (world_area, Some(panel))
+        } else if narrow && self.swapped {
+            (Rect::default(), Some(body))
+        } else {
+            (body, None)
+        };
+        self.render_hud(&name, run, zoom, hud, buf);
         let world = m.env.world();
         WorldView { world, zoom }.render(world_area, buf);
         match (&m.choice, run.player()) {
-            (Choice::Agent { thought, action }, Player::Agent(agent)) => AgentView {
-                space: &agent.space,
-                features: &m.features,
-                thought,
-                action: *action,
+            (Choice::Agent { thought, action }, Player::Agent(agent)) => {
+                if let Some(panel) = panel {
+                    AgentView {
+                        space: &agent.space,
+                        features: &m.features,
+                        thought,
+                        action: *action,
+                    }
+                    .render(panel, buf)
+                }
             }
-            .render(panel, buf),
             (
                 Choice::Expert {
                     buttons,
@@ -552,13 +576,15 @@ impl Viewer {
                 _,
             ) => {
                 PathView { world, zoom, path }.render(world_area, buf);
-                ExpertView {
-                    buttons: *buttons,
-                    path,
-                    simulated: *simulated,
-                    x: world.mario().x,
+                if let Some(panel) = panel {
+                    ExpertView {
+                        buttons: *buttons,
+                        path,
+                        simulated: *simulated,
+                        x: world.mario().x,
+                    }
+                    .render(panel, buf);
                 }
-                .render(panel, buf);
             }
             (Choice::Agent { .. }, Player::Expert(_)) => {}
         }
@@ -608,11 +634,18 @@ impl Viewer {
                 lines,
                 width: 56,
             }
-            .render(world_area, buf);
+            .render(
+                if world_area.is_empty() {
+                    body
+                } else {
+                    world_area
+                },
+                buf,
+            );
         }
     }
 
-    fn render_hud(&self, name: &str, run: &GreedyRun, area: Rect, buf: &mut Buffer) {
+    fn render_hud(&self, name: &str, run: &GreedyRun, zoom: Zoom, area: Rect, buf: &mut Buffer) {
         let [first, second] = area.layout(&Layout::vertical([1, 1]));
         let m = run.now();
         let (world, info) = (m.env.world(), m.env.info());
@@ -623,42 +656,46 @@ impl Viewer {
             world.mario().mode(),
             world.mario().x,
         );
-        spans.extend([
-            Span::styled(" tick ", THEME.dim),
-            Span::styled(format!("{:<5}", info.ticks), THEME.text),
-            Span::styled(" speed ", THEME.dim),
-            Span::styled(
-                format!("{:<5}", format!("{}×", SPEEDS[self.speed])),
-                THEME.text,
-            ),
-            Span::styled(" rewind ", THEME.dim),
-            Span::styled(format!("{:<4}", run.behind()), THEME.text),
-        ]);
         if self.paused {
             spans.push(Span::styled(" PAUSED ", THEME.paused));
         }
-        Line::from(spans).render(first, buf);
+        fitted_line(
+            spans,
+            vec![
+                pair("speed", format!("{}×", SPEEDS[self.speed])),
+                pair("scale", zoom.label()),
+                pair("tick", info.ticks.to_string()),
+                pair("rewind", run.behind().to_string()),
+            ],
+            first.width,
+        )
+        .render(first, buf);
         let about = match run.player() {
-            Player::Agent(agent) => format!(
-                " (k {}, {} episodes)",
-                agent.space.label(),
-                agent.episodes()
-            ),
-            Player::Expert(_) => " (plans every tick; the dots are its path)".into(),
+            Player::Agent(agent) => {
+                format!("(k {}, {} episodes)", agent.space.label(), agent.episodes())
+            }
+            Player::Expert(_) => "(plans every tick; the dots are its path)".into(),
         };
-        Line::from(vec![
-            Span::styled(format!(" {name}"), THEME.title),
-            Span::styled(about, THEME.dim),
-            Span::styled("   level ", THEME.dim),
-            Span::styled(
-                format!(
-                    "{}, {}",
-                    self.choices.level.label(),
-                    self.choices.mode.name()
-                ),
-                THEME.text,
-            ),
-        ])
-        .render(second, buf);
+        let level = format!(
+            "{}, {}",
+            self.choices.level.label(),
+            self.choices.mode.name()
+        );
+        let name_room = (second.width as usize / 2).max(12);
+        let line = fitted_line(
+            vec![Span::styled(
+                format!(" {}", ellipsize(name, name_room)),
+                THEME.title,
+            )],
+            vec![vec![Span::styled(format!(" {about}"), THEME.dim)]],
+            second.width,
+        );
+        // The level takes what is left, cut with an ellipsis if need be.
+        let room = (second.width as usize).saturating_sub(line.width() + 9);
+        let mut spans = line.spans;
+        if room >= 12 {
+            spans.extend(pair("  level", ellipsize(&level, room)));
+        }
+        Line::from(spans).render(second, buf);
     }
 }

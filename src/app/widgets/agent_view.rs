@@ -15,8 +15,10 @@ use crate::learn::features::{FEATURE_NAMES, Features, N_FEATURES};
 
 /// Columns the panel wants, borders included.
 pub const WIDTH: u16 = 44;
-/// Rows it needs, borders included.
+/// Rows it needs, borders included, one part above the other.
 pub const HEIGHT: u16 = 25;
+/// Columns of the action values and of the features, each, beside each other.
+const SIDE_WIDTH: u16 = 36;
 
 pub struct AgentView<'a> {
     pub space: &'a Space,
@@ -33,9 +35,29 @@ impl Widget for AgentView<'_> {
         let inner = block.inner(area);
         block.render(area, buf);
         let half = N_FEATURES.div_ceil(2);
-        let [features, state, q_title, q] = inner.layout(&Layout::vertical([
-            Constraint::Length(half as u16 + 1),
-            Constraint::Length(4),
+        let (features_rows, state_rows) = (half as u16 + 1, 4);
+        // Too short for all four one above the other (a small terminal, where the panel
+        // takes the world's place): the action values go beside the rest.
+        let (left, right) = if inner.height < features_rows + state_rows + 1 + N_ACTIONS as u16
+            && inner.width >= 2 * SIDE_WIDTH
+        {
+            let [left, right] = inner.layout(&Layout::horizontal([
+                Constraint::Length(WIDTH - 2),
+                Constraint::Fill(1),
+            ]));
+            (left, right)
+        } else {
+            let [left, right] = inner.layout(&Layout::vertical([
+                Constraint::Length(features_rows + state_rows),
+                Constraint::Fill(1),
+            ]));
+            (left, right)
+        };
+        let [features, state] = left.layout(&Layout::vertical([
+            Constraint::Length(features_rows),
+            Constraint::Length(state_rows),
+        ]));
+        let [q_title, q] = right.layout(&Layout::vertical([
             Constraint::Length(1),
             Constraint::Length(N_ACTIONS as u16),
         ]));

@@ -44,7 +44,14 @@ impl Widget for ExpertView<'_> {
                 "reaches",
                 format!("x {reach:.0} px ({:+.0})", reach - self.x),
             ),
-            row("simulated", format!("{} nodes this tick", self.simulated)),
+            row(
+                "simulated",
+                format!(
+                    "{} node{} this tick",
+                    self.simulated,
+                    if self.simulated == 1 { "" } else { "s" }
+                ),
+            ),
             Line::default(),
             Line::styled(
                 "A* over copies of the world: the dots are where it plans Mario's \

@@ -7,6 +7,8 @@ use ratatui::widgets::Widget;
 
 use crate::app::input::InputMode;
 use crate::app::theme::THEME;
+use crate::app::widgets::text::ellipsize;
+use crate::app::widgets::world_view::Zoom;
 use crate::engine::Mode;
 
 /// What the HUD shows.
@@ -22,6 +24,8 @@ pub struct Hud<'a> {
     pub recorded: usize,
     pub input: InputMode,
     pub speed: f64,
+    /// The world's scale (V).
+    pub zoom: Zoom,
     pub paused: bool,
     /// Whether the expert has the controls.
     pub expert: bool,
@@ -51,6 +55,34 @@ pub fn episode_spans(
     ]
 }
 
+/// A name and its value, kept together: a HUD line drops whole pairs that do not fit,
+/// never half a value.
+pub fn pair(name: &str, value: String) -> Vec<Span<'static>> {
+    vec![
+        Span::styled(format!(" {name} "), THEME.dim),
+        Span::styled(value, THEME.text),
+    ]
+}
+
+/// `first`, then as many of `more` (in order) as fit in `width` columns.
+pub fn fitted_line(
+    first: Vec<Span<'static>>,
+    more: Vec<Vec<Span<'static>>>,
+    width: u16,
+) -> Line<'static> {
+    let mut spans = first;
+    let mut used: usize = spans.iter().map(Span::width).sum();
+    for group in more {
+        let w: usize = group.iter().map(Span::width).sum();
+        if used + w > width as usize {
+            break;
+        }
+        used += w;
+        spans.extend(group);
+    }
+    Line::from(spans)
+}
+
 impl Widget for Hud<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let [first, second] = area.layout(&ratatui::layout::Layout::vertical([1, 1]));
@@ -71,14 +103,20 @@ impl Widget for Hud<'_> {
         } else {
             self.input.describe()
         };
-        Line::from(vec![
-            Span::styled(" ", THEME.dim),
-            Span::styled(self.level.to_string(), THEME.title),
-            Span::styled("   input ", THEME.dim),
-            Span::styled(input, THEME.text),
-            Span::styled("   speed ", THEME.dim),
-            Span::styled(format!("{}×", self.speed), THEME.text),
-        ])
+        // The level gives way first: the scale and speed are what keys change here.
+        let level_room = (second.width as usize).saturating_sub(30).max(12);
+        fitted_line(
+            vec![Span::styled(
+                format!(" {}", ellipsize(self.level, level_room)),
+                THEME.title,
+            )],
+            vec![
+                pair("  speed", format!("{}×", self.speed)),
+                pair("  scale", self.zoom.label()),
+                pair("  input", input.to_string()),
+            ],
+            second.width,
+        )
         .render(second, buf);
     }
 }

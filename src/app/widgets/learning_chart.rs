@@ -4,11 +4,11 @@
 //! component.
 
 use ratatui::buffer::Buffer;
-use ratatui::layout::Rect;
+use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
-use ratatui::text::Span;
-use ratatui::widgets::{Axis, Chart, Dataset, GraphType, LegendPosition, Widget};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Axis, Chart, Dataset, GraphType, Widget};
 
 use crate::app::theme::THEME;
 use crate::app::train_stats::CurvePoint;
@@ -100,6 +100,10 @@ impl Widget for LearningChart<'_> {
             .render(area, buf);
             return;
         }
+        let [key, plot] = area.layout(&Layout::vertical([
+            Constraint::Length(1),
+            Constraint::Fill(1),
+        ]));
         // A flat curve still gets a visible range.
         let pad = ((hi - lo) * 0.05).max(1.0);
         let (lo, hi) = (lo - pad, hi + pad);
@@ -172,13 +176,20 @@ impl Widget for LearningChart<'_> {
                 format!("{:.0}", (lo + hi) / 2.0),
                 format!("{hi:.0}"),
             ]))
-            // Curves rise from the bottom left: the bottom right stays clear longest.
-            .legend_position(Some(LegendPosition::BottomRight))
-            .hidden_legend_constraints((
-                ratatui::layout::Constraint::Ratio(1, 3),
-                ratatui::layout::Constraint::Ratio(1, 2),
-            ))
-            .render(area, buf);
+            // The legend is a row of its own, above: inside the plot it hides points.
+            .legend_position(None)
+            .render(plot, buf);
+        let legend: Vec<Span> = self
+            .curves
+            .iter()
+            .flat_map(|c| {
+                [
+                    Span::styled(" ━ ", Style::new().fg(space_color(c.space))),
+                    Span::styled(space_name(c.space), THEME.text),
+                ]
+            })
+            .collect();
+        Line::from(legend).right_aligned().render(key, buf);
     }
 }
 

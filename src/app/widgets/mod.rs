@@ -10,6 +10,7 @@ pub mod minimap;
 pub mod pixel_art;
 pub mod popup;
 pub mod q_values;
+pub mod text;
 pub mod variance;
 pub mod world_pixels;
 pub mod world_view;

@@ -68,8 +68,9 @@ impl Widget for VarianceChart<'_> {
                         .set_style(style);
                 }
             }
+            // In the gap right of the bar, so that it never hides the bar's top.
             let dot = (
-                x0 + column / 2,
+                x0 + column.saturating_sub(1).max(1),
                 bottom - (cumulative.clamp(0.0, 1.0) * f64::from(plot_h - 1)).round() as u16,
             );
             if let Some((x1, y1)) = last {
