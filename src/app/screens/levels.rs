@@ -57,6 +57,9 @@ const ABOUT: About = About {
 
 pub const MIN_SIZE: (u16, u16) = (60, 16);
 
+/// Most ticks the preview plays for Mario to land.
+const PREVIEW_TICKS: u32 = 48;
+
 /// Open the list on the remembered level.
 pub fn open() -> Request {
     Request::open(|ctx, _| Box::new(LevelsState::new(&ctx.levels_dir, ctx.choices.clone())))
@@ -93,8 +96,15 @@ impl LevelsState {
                 ..WorldConfig::default()
             };
             let mut world = World::new(Arc::new(level.clone()), &config);
-            // One tick in, so that the creatures near the start have appeared.
-            world.step(Buttons::NONE);
+            // Until Mario lands (generated levels drop him from the sky): a view too
+            // short for the whole level follows him, and would show only sky. The
+            // creatures near the start have appeared by then too.
+            for _ in 0..PREVIEW_TICKS {
+                world.step(Buttons::NONE);
+                if world.mario().on_ground {
+                    break;
+                }
+            }
             world
         });
     }
