@@ -356,3 +356,22 @@ fn a_background_task_that_panics_ends_the_app_and_its_message_follows_the_restor
     );
     assert!(!after.contains('\x1b'), "drawn after the message: {tail:?}");
 }
+
+#[test]
+fn without_a_terminal_the_app_says_it_needs_one_and_writes_nothing_to_stdout() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_mario-pca"))
+        .arg("play")
+        .current_dir(dir.path())
+        .stdin(std::process::Stdio::null())
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(
+        out.stdout.is_empty(),
+        "{:?}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    let said = String::from_utf8_lossy(&out.stderr);
+    assert!(said.contains("the app needs a terminal"), "{said}");
+}
