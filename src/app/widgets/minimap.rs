@@ -1,5 +1,5 @@
-//! A level drawn small for previews: one column per tile (or per few tiles when it is
-//! wider than the area), two tile rows per terminal row.
+//! A level drawn small for previews: one column per tile (or per share of the tiles
+//! when it is wider than the area), two tile rows per terminal row.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -24,13 +24,15 @@ impl Widget for Minimap<'_> {
         if area.is_empty() {
             return;
         }
-        let step = level.width().div_ceil(area.width as usize).max(1);
-        let columns = level.width().div_ceil(step).min(area.width as usize);
+        // Every column of the area, each over its share of the tiles (one or two), so
+        // that a wide area is filled rather than a fixed half of the tiles drawn.
+        let columns = level.width().min(area.width as usize);
         let rows = Minimap::rows(level).min(area.height);
         // Bottom-align: the ground is what matters when the map is cut.
         let skip = level.height() as i32 - 2 * rows as i32;
         for c in 0..columns {
-            let tx = (c * step) as i32;
+            let tx = (c * level.width() / columns) as i32;
+            let step = ((c + 1) * level.width() / columns - tx as usize).max(1);
             for r in 0..rows {
                 let ty = skip + 2 * r as i32;
                 let top = color_at(level, tx, step, ty);
