@@ -95,7 +95,8 @@ impl TrainScreen {
         lines.push(Line::default());
         lines.push(Line::styled(
             format!(
-                "   {agents} agents · {} episodes in all, on {} worker threads (one per core)",
+                "   {} · {} episodes in all, on {} worker threads (one per core)",
+                agents_count(agents),
                 agents * u64::from(e.episodes),
                 training.threads
             ),
@@ -508,6 +509,15 @@ fn agent_row(
     Line::from(spans).render(rest, buf);
 }
 
+/// "1 agent", "4 agents".
+fn agents_count(n: u64) -> String {
+    if n == 1 {
+        "1 agent".to_string()
+    } else {
+        format!("{n} agents")
+    }
+}
+
 /// Where the agents went: the folder, then the file names.
 fn saved_lines(results: &[Result<std::path::PathBuf, String>]) -> Paragraph<'static> {
     let ok: Vec<&std::path::PathBuf> = results.iter().filter_map(|r| r.as_ref().ok()).collect();
@@ -517,7 +527,10 @@ fn saved_lines(results: &[Result<std::path::PathBuf, String>]) -> Paragraph<'sta
             .parent()
             .map_or_else(String::new, |p| p.display().to_string());
         lines.push(Line::from(vec![
-            Span::styled(format!("saved {} agents to ", ok.len()), THEME.good),
+            Span::styled(
+                format!("saved {} to ", agents_count(ok.len() as u64)),
+                THEME.good,
+            ),
             Span::styled(format!("{folder}/"), THEME.good),
         ]));
         let names: Vec<String> = ok
