@@ -123,7 +123,7 @@ fn train_at_80x24_shows_its_form() {
 
 #[test]
 fn watch_at_80x24_shows_the_world_and_tab_brings_what_the_player_sees() {
-    let watch = shot(Shot::Watch(Watched::Expert));
+    let watch = shot(Shot::Watch(Watched::Expert, None));
     works("watch", &watch, "agents");
     assert!(
         watch.contains("scale fit") && watch.contains("Tab"),

@@ -96,7 +96,7 @@ fn every_screen_draws_at_80x24_without_asking_for_a_larger_terminal() {
 }
 
 #[test]
-fn an_agent_is_for_watch_only_and_a_bad_size_is_refused() {
+fn an_agent_is_for_watch_only_a_missing_one_and_a_bad_size_are_refused() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("x.svg");
     let out = out.to_str().unwrap();
@@ -110,19 +110,59 @@ fn an_agent_is_for_watch_only_and_a_bad_size_is_refused() {
         out,
     ]);
     assert!(!refused.status.success());
-    assert!(String::from_utf8_lossy(&refused.stderr).contains("--agent is for --screen watch"));
+    assert!(
+        String::from_utf8_lossy(&refused.stderr)
+            .contains("--agent is for --screen watch or watch2")
+    );
     let refused = run(&["screenshot", "--size", "120by40", "--out", out]);
     assert!(!refused.status.success());
     assert!(String::from_utf8_lossy(&refused.stderr).contains("COLUMNSxROWS"));
-    let missing = run(&[
+    for (screen, flag) in [("watch", "--agent"), ("watch2", "--beside")] {
+        let missing = run(&[
+            "screenshot",
+            "--screen",
+            screen,
+            flag,
+            "no/such.agent",
+            "--out",
+            out,
+        ]);
+        assert!(!missing.status.success());
+        assert!(String::from_utf8_lossy(&missing.stderr).contains("no/such.agent: no such file"));
+    }
+}
+
+#[test]
+fn watch2_draws_two_players_on_one_level_and_needs_the_second() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("watch2.svg");
+    let out = out.to_str().unwrap();
+    let drawn = run(&[
         "screenshot",
         "--screen",
-        "watch",
+        "watch2",
         "--agent",
-        "no/such.agent",
+        "saves/agents/k2-100ep-s1.agent",
+        "--beside",
+        "expert",
+        "--size",
+        "80x24",
         "--out",
         out,
     ]);
-    assert!(!missing.status.success());
-    assert!(String::from_utf8_lossy(&missing.stderr).contains("no/such.agent: no such file"));
+    assert!(
+        drawn.status.success(),
+        "{}",
+        String::from_utf8_lossy(&drawn.stderr)
+    );
+    let svg = std::fs::read_to_string(out).unwrap();
+    // Words are drawn one by one.
+    assert!(svg.contains(">k2-100ep-s1.agent<"), "the agent's HUD");
+    assert!(
+        svg.contains(">expert<") && svg.contains(">(built-in)<"),
+        "the expert's HUD"
+    );
+    let alone = run(&["screenshot", "--screen", "watch2", "--out", out]);
+    assert!(!alone.status.success());
+    assert!(String::from_utf8_lossy(&alone.stderr).contains("watch2 needs --beside"));
 }

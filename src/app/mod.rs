@@ -75,6 +75,8 @@ pub struct AppOptions {
     pub threads: usize,
     /// Open straight on the Watch screen: this player on this level.
     pub watch: Option<(Watched, PlayChoices)>,
+    /// And this one beside it.
+    pub watch_beside: Option<Watched>,
 }
 
 impl Default for AppOptions {
@@ -90,6 +92,7 @@ impl Default for AppOptions {
             start_training: false,
             threads: cores(),
             watch: None,
+            watch_beside: None,
         }
     }
 }
@@ -142,7 +145,11 @@ impl App {
         if options.play.is_some() {
             app.apply(screens::play::open(choices), now);
         } else if let Some((agent, choices)) = &options.watch {
-            app.apply(screens::watch::open(agent.clone(), choices.clone()), now);
+            let beside = options.watch_beside.clone();
+            app.apply(
+                screens::watch::open(agent.clone(), beside, choices.clone()),
+                now,
+            );
         } else if options.start_training {
             app.apply(screens::train::open(), now);
             app.apply(Request::StartTraining, now);

@@ -30,8 +30,9 @@ pub enum Shot {
     Pca,
     /// The Train set-up form.
     Train,
-    /// This player playing the level: the A* expert or an agent saved in a file.
-    Watch(Watched),
+    /// This player playing the level: the A* expert or an agent saved in a file; and
+    /// another beside it, if given.
+    Watch(Watched, Option<Watched>),
 }
 
 #[derive(Clone, Debug)]
@@ -62,13 +63,16 @@ pub fn frame(o: &ShotOptions) -> Result<Buffer, String> {
     };
     match &o.shot {
         Shot::Play => options.play = Some(o.choices.clone()),
-        Shot::Watch(player) => {
-            if let Watched::Saved(agent) = player
-                && !agent.is_file()
-            {
-                return Err(format!("{}: no such file", agent.display()));
+        Shot::Watch(player, beside) => {
+            for watched in std::iter::once(player).chain(beside) {
+                if let Watched::Saved(agent) = watched
+                    && !agent.is_file()
+                {
+                    return Err(format!("{}: no such file", agent.display()));
+                }
             }
             options.watch = Some((player.clone(), o.choices.clone()));
+            options.watch_beside = beside.clone();
         }
         Shot::Menu | Shot::Levels | Shot::Pca | Shot::Train => {}
     }
@@ -78,7 +82,7 @@ pub fn frame(o: &ShotOptions) -> Result<Buffer, String> {
     app.set_size(o.size.0, o.size.1);
     let press = |app: &mut App, code| app.on_key(KeyEvent::new(code, KeyModifiers::NONE), t0);
     match &o.shot {
-        Shot::Menu | Shot::Watch(_) => {}
+        Shot::Menu | Shot::Watch(..) => {}
         Shot::Play => press(&mut app, KeyCode::Right),
         Shot::Levels => press(&mut app, KeyCode::Char('l')),
         Shot::Pca => press(&mut app, KeyCode::Char('c')),

@@ -8,6 +8,7 @@ use clap::{Args, ValueEnum};
 
 use super::levels::GenArgs;
 use super::trace::parse_mode;
+use super::watch::watched;
 use crate::app::choice::{LevelChoice, PlayChoices};
 use crate::app::screens::watch::Watched;
 use crate::app::screenshot::{Shot, ShotOptions, frame};
@@ -24,12 +25,15 @@ pub enum ShotScreen {
     Pca,
     Train,
     Watch,
+    /// Two players on one level: --agent (else the expert) and --beside.
+    Watch2,
 }
 
 #[derive(Args, Debug)]
 pub struct ScreenshotArgs {
     /// The screen: the menu, Play (Mario running right), Levels, PCA (the built-in
-    /// demonstrations' basis), Train (the set-up) or Watch (--agent, else the A* expert).
+    /// demonstrations' basis), Train (the set-up), Watch (--agent, else the A* expert)
+    /// or Watch2 (--agent and --beside on one level).
     #[arg(long, value_enum, default_value = "play")]
     pub screen: ShotScreen,
     #[command(flatten)]
@@ -43,6 +47,9 @@ pub struct ScreenshotArgs {
     /// The saved agent to watch; the A* expert plays without one.
     #[arg(long)]
     pub agent: Option<PathBuf>,
+    /// For watch2: the saved agent, or `expert`, watched beside --agent.
+    #[arg(long)]
+    pub beside: Option<PathBuf>,
     /// The terminal's size, columns × rows.
     #[arg(long, default_value = "120x40", value_parser = parse_size)]
     pub size: (u16, u16),
@@ -90,19 +97,25 @@ pub fn run(args: &ScreenshotArgs) -> Result<()> {
         }
         None => LevelChoice::Generated(args.gen_args.params(args.gen_args.seed.unwrap_or(1))),
     };
-    if args.agent.is_some() && !matches!(args.screen, ShotScreen::Watch) {
-        bail!("--agent is for --screen watch");
+    let watching = matches!(args.screen, ShotScreen::Watch | ShotScreen::Watch2);
+    if args.agent.is_some() && !watching {
+        bail!("--agent is for --screen watch or watch2");
     }
+    if args.beside.is_some() != matches!(args.screen, ShotScreen::Watch2) {
+        bail!("--screen watch2 needs --beside, and --beside is for it alone");
+    }
+    let agent = match &args.agent {
+        Some(agent) => Watched::Saved(agent.clone()),
+        None => Watched::Expert,
+    };
     let shot = match args.screen {
         ShotScreen::Menu => Shot::Menu,
         ShotScreen::Play => Shot::Play,
         ShotScreen::Levels => Shot::Levels,
         ShotScreen::Pca => Shot::Pca,
         ShotScreen::Train => Shot::Train,
-        ShotScreen::Watch => Shot::Watch(match &args.agent {
-            Some(agent) => Watched::Saved(agent.clone()),
-            None => Watched::Expert,
-        }),
+        ShotScreen::Watch => Shot::Watch(agent, None),
+        ShotScreen::Watch2 => Shot::Watch(agent, args.beside.as_deref().map(watched).transpose()?),
     };
     let buffer = frame(&ShotOptions {
         shot,

@@ -11,6 +11,7 @@ pub mod setup;
 pub mod train;
 mod train_view;
 pub mod watch;
+mod watch_view;
 
 use std::any::Any;
 use std::time::{Duration, Instant};

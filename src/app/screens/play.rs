@@ -58,6 +58,15 @@ impl Ending {
             Ending::Stopped => "Stopped",
         }
     }
+
+    /// The headline's colour: good for a win, else an error's.
+    pub fn style(self) -> ratatui::style::Style {
+        if self == Ending::Won {
+            THEME.good
+        } else {
+            THEME.error
+        }
+    }
 }
 
 /// An ended episode, for the summary.

@@ -49,6 +49,8 @@ pub struct SetupState {
     /// The expert or saved agent to watch on the level, for the Watch screen's set-up; `None`
     /// to play it.
     pub watch: Option<watch::Watched>,
+    /// The one watched beside it, on the same level.
+    pub beside: Option<watch::Watched>,
 }
 
 pub const HINTS: &[Hint] = &[
@@ -105,15 +107,21 @@ impl SetupState {
             error: None,
             entry: NumberEntry::new(),
             watch: None,
+            beside: None,
         };
         s.refresh();
         s
     }
 
-    /// The same form, for watching `agent` play the level.
-    pub fn for_watch(choices: PlayChoices, agent: watch::Watched) -> SetupState {
+    /// The same form, for watching `agent` (and `beside`) play the level.
+    pub fn for_watch(
+        choices: PlayChoices,
+        agent: watch::Watched,
+        beside: Option<watch::Watched>,
+    ) -> SetupState {
         SetupState {
             watch: Some(agent),
+            beside,
             ..SetupState::new(choices)
         }
     }
@@ -169,7 +177,9 @@ impl SetupState {
             KeyCode::Esc => return Request::Back,
             KeyCode::Enter => {
                 return match &self.watch {
-                    Some(agent) => watch::open(agent.clone(), self.choices.clone()),
+                    Some(agent) => {
+                        watch::open(agent.clone(), self.beside.clone(), self.choices.clone())
+                    }
                     None => play::open(self.choices.clone()),
                 };
             }
@@ -270,9 +280,14 @@ fn field_name(field: Field) -> &'static str {
 
 impl Widget for &SetupState {
     fn render(self, area: Rect, buf: &mut Buffer) {
-        let title = match &self.watch {
-            Some(agent) => format!(" Watch {}: choose a level ", agent.name()),
-            None => " Play: set up ".to_string(),
+        let title = match (&self.watch, &self.beside) {
+            (Some(agent), Some(beside)) => format!(
+                " Watch {} beside {}: choose a level ",
+                agent.name(),
+                beside.name()
+            ),
+            (Some(agent), None) => format!(" Watch {}: choose a level ", agent.name()),
+            (None, _) => " Play: set up ".to_string(),
         };
         let block = Block::bordered()
             .border_style(THEME.border)

@@ -1,13 +1,11 @@
 //! The Watch screen: the built-in A* expert and the saved agents of `saves/agents/`, and
-//! one of them playing a level (an agent greedily, beside what it sees; the expert with
-//! the path it plans drawn over the world) — at an adjustable speed, paused, stepped a tick
-//! at a time or rewound — with a summary when the episode ends.
+//! one of them playing a level, or two side by side on the same level (B marks the one
+//! to watch beside the next chosen); the viewer itself is `watch_view.rs`.
 //!
 //! Agents are read on a background thread, for the list and again to watch one (a
 //! full-state table runs to megabytes).
 
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use ratatui::buffer::Buffer;
@@ -16,39 +14,29 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, List, ListItem, ListState, Paragraph, StatefulWidget, Widget, Wrap};
 
-use super::play::Ending;
 use super::setup::SetupState;
+pub use super::watch_view::Viewer;
 use super::{About, Request, Screen};
 use crate::app::agent_files::{AgentFiles, date};
-use crate::app::background::Background;
 use crate::app::choice::PlayChoices;
-use crate::app::clock::TickClock;
 use crate::app::context::Context;
-use crate::app::greedy_run::{Choice, GreedyRun, Moment, Player};
 use crate::app::theme::THEME;
-use crate::app::widgets::agent_view::{self, AgentView};
-use crate::app::widgets::expert_view::ExpertView;
-use crate::app::widgets::hud::{episode_spans, fitted_line, pair};
 use crate::app::widgets::key_hints::Hint;
-use crate::app::widgets::popup::Popup;
 use crate::app::widgets::text::ellipsize;
-use crate::app::widgets::world_view::{PathView, WorldView, Zoom};
-use crate::engine::world::TICKS_PER_SECOND as GAME_TICKS_PER_SECOND;
-use crate::learn::agent::Agent;
-use crate::learn::env::EpisodeConfig;
 
 /// The speeds offered, slowest first.
 pub const SPEEDS: [f64; 5] = [0.25, 0.5, 1.0, 2.0, 4.0];
-const NORMAL_SPEED: usize = 2;
 
 pub const LIST_HINTS: &[Hint] = &[
     ("↑↓", "choose"),
-    ("Enter", "choose a level and watch"),
+    ("Enter", "watch"),
+    ("B", "beside"),
     ("R", "reload"),
     ("?", "keys"),
     ("Esc", "back"),
 ];
 
+/// Tab's first, which two players watched go without.
 pub const VIEW_HINTS: &[Hint] = &[
     ("Tab", "panel"),
     ("P", "pause"),
@@ -65,8 +53,12 @@ pub const VIEW_HINTS: &[Hint] = &[
 pub const KEYS: &[Hint] = &[
     ("↑ ↓ / K J", "choose the expert or an agent (list)"),
     ("Enter", "choose a level for it, then watch"),
+    (
+        "B",
+        "mark the one to watch beside it, on the same level (list)",
+    ),
     ("R", "read the folder again (list) / restart (watching)"),
-    ("P Space", "pause / resume"),
+    ("P Space", "pause / resume (both, when two are watched)"),
     ("→ .", "one tick on (pauses)"),
     ("← ,", "one tick back (pauses)"),
     ("Home", "back as far as kept (20 s)"),
@@ -87,8 +79,6 @@ const ABOUT: About = About {
 };
 
 pub const MIN_SIZE: (u16, u16) = (60, 16);
-/// Smallest area with the world and the panel side by side (the HUD above them).
-const WIDE_SIZE: (u16, u16) = (agent_view::WIDTH + 36, agent_view::HEIGHT + 2);
 
 /// The list's first entry.
 pub const EXPERT_NAME: &str = "A* expert (built-in)";
@@ -117,48 +107,38 @@ pub fn open_list() -> Request {
     Request::open(|ctx, _| Box::new(WatchState::new(&ctx.agents_dir)))
 }
 
-/// Watch `agent` play the level of `choices` (remembered for the next agent watched).
-pub fn open(agent: Watched, choices: PlayChoices) -> Request {
+/// Watch `agent` play the level of `choices` (remembered for the next agent watched),
+/// and `beside` it, if given, the same level.
+pub fn open(agent: Watched, beside: Option<Watched>, choices: PlayChoices) -> Request {
     Request::open(move |ctx, now| {
         ctx.watch_choices = choices.clone();
-        Box::new(WatchState::watching(&ctx.agents_dir, agent, choices, now))
+        Box::new(WatchState::watching(
+            &ctx.agents_dir,
+            agent,
+            beside,
+            choices,
+            now,
+        ))
     })
 }
 
-/// Choose a level for `agent`, starting from the last one watched.
-fn choose_level(agent: Watched) -> Request {
-    Request::open(move |ctx, _| Box::new(SetupState::for_watch(ctx.watch_choices.clone(), agent)))
-}
-
-/// Where watching an agent stands.
-enum Watching {
-    Loading(Background<Result<Box<Ready>, String>>),
-    Failed(String),
-    Ready(Box<Ready>),
-}
-
-/// A player playing, and where its episode started (for a restart).
-struct Ready {
-    run: GreedyRun,
-    start: Moment,
-}
-
-/// One player on one level.
-pub struct Viewer {
-    pub agent: Watched,
-    pub choices: PlayChoices,
-    watching: Watching,
-    clock: TickClock,
-    speed: usize,
-    paused: bool,
-    /// Tab pressed: the panel hidden, or in a narrow terminal shown in the world's place.
-    swapped: bool,
+/// Choose a level for `agent` (and `beside`), starting from the last one watched.
+pub(super) fn choose_level(agent: Watched, beside: Option<Watched>) -> Request {
+    Request::open(move |ctx, _| {
+        Box::new(SetupState::for_watch(
+            ctx.watch_choices.clone(),
+            agent,
+            beside,
+        ))
+    })
 }
 
 pub struct WatchState {
     agents: AgentFiles,
     cursor: usize,
     agents_dir: PathBuf,
+    /// Marked (B) to be watched beside the next one chosen.
+    pub beside: Option<Watched>,
     pub viewer: Option<Viewer>,
 }
 
@@ -169,37 +149,50 @@ impl WatchState {
             agents: AgentFiles::scan(agents_dir),
             cursor: 0,
             agents_dir: agents_dir.to_path_buf(),
+            beside: None,
             viewer: None,
         }
     }
 
-    /// Watch `agent` play the level of `choices`.
+    /// Watch `agent` (and `beside`) play the level of `choices`.
     pub fn watching(
         agents_dir: &Path,
         agent: Watched,
+        beside: Option<Watched>,
         choices: PlayChoices,
         now: Instant,
     ) -> WatchState {
         let mut s = WatchState::new(agents_dir);
-        s.viewer = Some(Viewer::new(agent, choices, now));
+        s.beside = beside.clone();
+        s.viewer = Some(Viewer::new(agent, beside, choices, now));
         s
     }
 
     fn bar_hints(&self) -> &'static [Hint] {
-        if self.viewer.is_some() {
-            VIEW_HINTS
-        } else {
-            LIST_HINTS
+        match &self.viewer {
+            // Two players have no panel to bring in: all but Tab's.
+            Some(v) if v.beside().is_some() => &VIEW_HINTS[1..],
+            Some(_) => VIEW_HINTS,
+            None => LIST_HINTS,
+        }
+    }
+
+    /// The entry under the cursor, if it can be watched.
+    fn under_cursor(&self) -> Option<Watched> {
+        match self.cursor.checked_sub(1) {
+            None => Some(Watched::Expert),
+            Some(i) => self
+                .agents
+                .files
+                .get(i)
+                .filter(|f| matches!(f.summary, Some(Ok(_))))
+                .map(|f| Watched::Saved(f.path.clone())),
         }
     }
 
     /// Whether files are still being read.
     fn reading(&self) -> bool {
-        self.agents.busy()
-            || self
-                .viewer
-                .as_ref()
-                .is_some_and(|v| matches!(v.watching, Watching::Loading(_)))
+        self.agents.busy() || self.viewer.as_ref().is_some_and(Viewer::loading)
     }
 
     /// Take what the background has read, and play the ticks that are due.
@@ -214,7 +207,7 @@ impl WatchState {
     /// Time stood still (help shown, terminal too small): no ticks are owed for it.
     fn hold_clock(&mut self, now: Instant) {
         if let Some(v) = &mut self.viewer {
-            v.clock.restart(now);
+            v.hold_clock(now);
         }
     }
 
@@ -223,7 +216,7 @@ impl WatchState {
         self.viewer
             .as_ref()
             .filter(|v| v.running())
-            .map(|v| v.clock.until_next(now))
+            .map(|v| v.until_next(now))
     }
 
     fn on_watch_key(&mut self, key: KeyEvent, now: Instant) -> Request {
@@ -242,13 +235,15 @@ impl WatchState {
             KeyCode::Up | KeyCode::Char('k') => self.cursor = (self.cursor + n - 1) % n,
             KeyCode::Down | KeyCode::Char('j') => self.cursor = (self.cursor + 1) % n,
             KeyCode::Char('r') => self.agents = AgentFiles::scan(&self.agents_dir),
-            KeyCode::Enter if self.cursor == 0 => return choose_level(Watched::Expert),
             KeyCode::Enter => {
-                if let Some(f) = self.agents.files.get(self.cursor - 1)
-                    && matches!(f.summary, Some(Ok(_)))
-                {
-                    return choose_level(Watched::Saved(f.path.clone()));
+                if let Some(agent) = self.under_cursor() {
+                    let beside = self.beside.clone().filter(|b| *b != agent);
+                    return choose_level(agent, beside);
                 }
+            }
+            KeyCode::Char('b') => {
+                let marked = self.under_cursor();
+                self.beside = if self.beside == marked { None } else { marked };
             }
             KeyCode::Esc | KeyCode::Char('q') => return Request::Back,
             _ => {}
@@ -301,123 +296,6 @@ impl Screen for WatchState {
     }
 }
 
-impl Viewer {
-    fn new(agent: Watched, choices: PlayChoices, now: Instant) -> Viewer {
-        let (watched, level) = (agent.clone(), choices.clone());
-        let load = Background::once(move || {
-            // The expert plays the episodes Play does.
-            let run = match watched {
-                Watched::Saved(path) => {
-                    let agent = Agent::load(&path).map_err(|e| e.to_string())?;
-                    let (env, features) = level.start(&agent.episode)?;
-                    GreedyRun::new(Player::Agent(Arc::new(agent)), env, features)
-                }
-                Watched::Expert => {
-                    let (env, features) = level.start(&EpisodeConfig::default())?;
-                    GreedyRun::new(Player::Expert(Box::default()), env, features)
-                }
-            };
-            Ok(Box::new(Ready {
-                start: run.now().clone(),
-                run,
-            }))
-        });
-        Viewer {
-            agent,
-            choices,
-            watching: Watching::Loading(load),
-            clock: TickClock::new(SPEEDS[NORMAL_SPEED], now),
-            speed: NORMAL_SPEED,
-            paused: false,
-            swapped: false,
-        }
-    }
-
-    /// The agent playing, once it is loaded.
-    pub fn run(&self) -> Option<&GreedyRun> {
-        match &self.watching {
-            Watching::Ready(r) => Some(&r.run),
-            _ => None,
-        }
-    }
-
-    fn running(&self) -> bool {
-        !self.paused && self.run().is_some_and(|r| r.now().ended.is_none())
-    }
-
-    fn advance(&mut self, now: Instant) {
-        if let Watching::Loading(task) = &self.watching {
-            let loaded = task.arrived().next();
-            match loaded {
-                Some(Ok(ready)) => {
-                    self.watching = Watching::Ready(ready);
-                    self.clock.restart(now);
-                }
-                Some(Err(e)) => self.watching = Watching::Failed(e),
-                None => {}
-            }
-            return;
-        }
-        if !self.running() {
-            return;
-        }
-        let Watching::Ready(r) = &mut self.watching else {
-            return;
-        };
-        for _ in 0..self.clock.due(now) {
-            if !r.run.forward() {
-                break;
-            }
-        }
-    }
-
-    /// The viewer's keys; `None` to close it.
-    fn on_key(&mut self, key: KeyEvent, now: Instant) -> Option<Request> {
-        match key.code {
-            KeyCode::Esc | KeyCode::Char('q') => return None,
-            KeyCode::Char('l') => return Some(choose_level(self.agent.clone())),
-            KeyCode::Tab => self.swapped = !self.swapped,
-            KeyCode::Char('+') | KeyCode::Char('=') => {
-                self.speed = (self.speed + 1).min(SPEEDS.len() - 1);
-                self.clock.set_speed(SPEEDS[self.speed], now);
-            }
-            KeyCode::Char('-') | KeyCode::Char('_') => {
-                self.speed = self.speed.saturating_sub(1);
-                self.clock.set_speed(SPEEDS[self.speed], now);
-            }
-            _ => {}
-        }
-        let Watching::Ready(r) = &mut self.watching else {
-            return Some(Request::None);
-        };
-        match key.code {
-            KeyCode::Char('p') | KeyCode::Char(' ') => {
-                self.paused = !self.paused;
-                self.clock.restart(now);
-            }
-            KeyCode::Right | KeyCode::Char('.') => {
-                self.paused = true;
-                r.run.forward();
-            }
-            KeyCode::Left | KeyCode::Char(',') => {
-                self.paused = true;
-                r.run.back();
-            }
-            KeyCode::Home => {
-                self.paused = true;
-                r.run.rewind_all();
-            }
-            KeyCode::Char('r') | KeyCode::Enter => {
-                r.run.restart(&r.start);
-                self.paused = false;
-                self.clock.restart(now);
-            }
-            _ => {}
-        }
-        Some(Request::None)
-    }
-}
-
 impl WatchState {
     fn render_list(&self, area: Rect, buf: &mut Buffer) {
         let block = Block::bordered()
@@ -446,16 +324,28 @@ impl WatchState {
             THEME.dim,
         )
         .render(header, buf);
+        // The one marked to watch beside the next, in the colour of its note below.
+        let style_of = |watched: Watched| {
+            if self.beside.as_ref() == Some(&watched) {
+                THEME.good
+            } else {
+                THEME.text
+            }
+        };
         let expert = ListItem::new(Line::from(vec![
-            Span::styled(format!("{:<w$} ", ellipsize(EXPERT_NAME, w)), THEME.text),
+            Span::styled(
+                format!("{:<w$} ", ellipsize(EXPERT_NAME, w)),
+                style_of(Watched::Expert),
+            ),
             Span::styled("plans with A* over copies of the world", THEME.dim),
         ]));
         let files = self.agents.files.iter().map(|f| {
             let name = ellipsize(&f.name(), w);
             let when = f.modified.map_or_else(String::new, date);
+            let style = style_of(Watched::Saved(f.path.clone()));
             let line = match &f.summary {
                 None => Line::from(vec![
-                    Span::styled(format!("{name:<w$} "), THEME.text),
+                    Span::styled(format!("{name:<w$} "), style),
                     Span::styled("reading…", THEME.dim),
                 ]),
                 Some(Ok(s)) => Line::styled(
@@ -463,7 +353,7 @@ impl WatchState {
                         "{name:<w$} {:>5} {:>9} {:>13.1} {:>6}   {when}",
                         s.space, s.episodes, s.mean_reward, s.wins
                     ),
-                    THEME.text,
+                    style,
                 ),
                 // In full below the list while it is the one selected.
                 Some(Err(_)) => Line::from(vec![
@@ -509,193 +399,16 @@ impl WatchState {
                 .style(THEME.error)
                 .wrap(Wrap { trim: false })
                 .render(detail, buf);
-        }
-    }
-}
-
-impl Viewer {
-    fn render(&self, zoom: Zoom, area: Rect, buf: &mut Buffer) {
-        let name = self.agent.name();
-        let ready = match &self.watching {
-            Watching::Ready(r) => r,
-            Watching::Loading(_) => {
-                Line::styled(format!(" loading {name}…"), THEME.dim).render(area, buf);
-                return;
-            }
-            Watching::Failed(e) => {
-                Paragraph::new(vec![
-                    Line::styled(format!(" {name} cannot be watched:"), THEME.error),
-                    Line::default(),
-                    Line::styled(format!(" {e}"), THEME.error),
-                ])
-                .wrap(Wrap { trim: false })
-                .render(area, buf);
-                return;
-            }
-        };
-        let run = &ready.run;
-        let m = run.now();
-        let [hud, body] = area.layout(&Layout::vertical([
-            Constraint::Length(2),
-            Constraint::Fill(1),
-        ]));
-        // Too small for the world and the panel side by side: they take turns (Tab).
-        let narrow = area.width < WIDE_SIZE.0 || area.height < WIDE_SIZE.1;
-        let (world_area, panel) = if !narrow && !self.swapped {
-            let [world_area, panel] = body.layout(&Layout::horizontal([
-                Constraint::Fill(1),
-                Constraint::Length(agent_view::WIDTH),
-            ]));
-            (world_area, Some(panel))
-        } else if narrow && self.swapped {
-            (Rect::default(), Some(body))
-        } else {
-            (body, None)
-        };
-        self.render_hud(&name, run, zoom, hud, buf);
-        let world = m.env.world();
-        WorldView { world, zoom }.render(world_area, buf);
-        match (&m.choice, run.player()) {
-            (Choice::Agent { thought, action }, Player::Agent(agent)) => {
-                if let Some(panel) = panel {
-                    AgentView {
-                        space: &agent.space,
-                        features: &m.features,
-                        thought,
-                        action: *action,
-                    }
-                    .render(panel, buf)
-                }
-            }
-            (
-                Choice::Expert {
-                    buttons,
-                    path,
-                    simulated,
-                },
-                _,
-            ) => {
-                PathView { world, zoom, path }.render(world_area, buf);
-                if let Some(panel) = panel {
-                    ExpertView {
-                        buttons: *buttons,
-                        path,
-                        simulated: *simulated,
-                        x: world.mario().x,
-                    }
-                    .render(panel, buf);
-                }
-            }
-            (Choice::Agent { .. }, Player::Expert(_)) => {}
-        }
-        if let Some(info) = &m.ended {
-            let ticks = info.ticks.max(1);
-            let row = |k: &str, v: String| {
-                Line::from(vec![
-                    Span::styled(format!("{k:>18} "), THEME.dim),
-                    Span::styled(v, THEME.text),
-                ])
-            };
-            let ending = Ending::of(info);
-            let style = if ending == Ending::Won {
-                THEME.good
-            } else {
-                THEME.error
-            };
-            let mut lines = vec![
-                Line::styled(ending.headline(), style).centered(),
-                Line::default(),
-                row("reward", format!("{}", info.total_reward)),
-                row("distance", format!("{:.0} px", info.distance)),
-                row("kills", info.kills.to_string()),
-                row("coins", info.coins.to_string()),
-                row("time", format!("{} ticks", info.ticks)),
-            ];
-            // The expert was never trained.
-            if let Player::Agent(_) = run.player() {
-                lines.push(row(
-                    "seen in training",
-                    format!(
-                        "{:.0}% of its {} states",
-                        100.0 * f64::from(m.visited_ticks) / f64::from(ticks + 1),
-                        ticks + 1
-                    ),
-                ));
-            }
-            lines.extend([
-                Line::default(),
+        } else if let Some(beside) = &self.beside {
+            Paragraph::new(vec![
+                Line::styled(format!(" beside: {}", beside.name()), THEME.good),
                 Line::styled(
-                    "  R again · L another level · ← rewind · Esc agents",
+                    " Enter on another watches the two on one level; B on it again unmarks it",
                     THEME.dim,
                 ),
-            ]);
-            Popup {
-                title: " episode summary ".into(),
-                lines,
-                width: 56,
-            }
-            .render(
-                if world_area.is_empty() {
-                    body
-                } else {
-                    world_area
-                },
-                buf,
-            );
+            ])
+            .wrap(Wrap { trim: false })
+            .render(detail, buf);
         }
-    }
-
-    fn render_hud(&self, name: &str, run: &GreedyRun, zoom: Zoom, area: Rect, buf: &mut Buffer) {
-        let [first, second] = area.layout(&Layout::vertical([1, 1]));
-        let m = run.now();
-        let (world, info) = (m.env.world(), m.env.info());
-        let mut spans = episode_spans(
-            info.total_reward,
-            info.coins,
-            world.time_left().map(|t| t.div_ceil(GAME_TICKS_PER_SECOND)),
-            world.mario().mode(),
-            world.mario().x,
-        );
-        if self.paused {
-            spans.push(Span::styled(" PAUSED ", THEME.paused));
-        }
-        fitted_line(
-            spans,
-            vec![
-                pair("speed", format!("{}×", SPEEDS[self.speed])),
-                pair("scale", zoom.label()),
-                pair("tick", info.ticks.to_string()),
-                pair("rewind", run.behind().to_string()),
-            ],
-            first.width,
-        )
-        .render(first, buf);
-        let about = match run.player() {
-            Player::Agent(agent) => {
-                format!("(k {}, {} episodes)", agent.space.label(), agent.episodes())
-            }
-            Player::Expert(_) => "(plans every tick; the dots are its path)".into(),
-        };
-        let level = format!(
-            "{}, {}",
-            self.choices.level.label(),
-            self.choices.mode.name()
-        );
-        let name_room = (second.width as usize / 2).max(12);
-        let line = fitted_line(
-            vec![Span::styled(
-                format!(" {}", ellipsize(name, name_room)),
-                THEME.title,
-            )],
-            vec![vec![Span::styled(format!(" {about}"), THEME.dim)]],
-            second.width,
-        );
-        // The level takes what is left, cut with an ellipsis if need be.
-        let room = (second.width as usize).saturating_sub(line.width() + 9);
-        let mut spans = line.spans;
-        if room >= 12 {
-            spans.extend(pair("  level", ellipsize(&level, room)));
-        }
-        Line::from(spans).render(second, buf);
     }
 }
