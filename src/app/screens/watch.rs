@@ -53,11 +53,8 @@ pub const VIEW_HINTS: &[Hint] = &[
 pub const KEYS: &[Hint] = &[
     ("↑ ↓ / K J", "choose the expert or an agent (list)"),
     ("Enter", "choose a level for it, then watch"),
-    (
-        "B",
-        "mark the one to watch beside it, on the same level (list)",
-    ),
-    ("R", "read the folder again (list) / restart (watching)"),
+    ("B", "mark one to watch beside the next (list)"),
+    ("R", "read the folder (list) / restart (watching)"),
     ("P Space", "pause / resume (both, when two are watched)"),
     ("→ .", "one tick on (pauses)"),
     ("← ,", "one tick back (pauses)"),
@@ -65,10 +62,7 @@ pub const KEYS: &[Hint] = &[
     ("+ / -", "faster / slower (0.25× to 4×)"),
     ("L", "watch it on another level"),
     ("V", "world scale: fit, 1×, 2×, 3×, 4×"),
-    (
-        "Tab",
-        "in a small terminal: the world, or what the player sees",
-    ),
+    ("Tab", "small terminal: the world or what it sees"),
     ("Esc Q", "back to the list, then the menu"),
 ];
 
