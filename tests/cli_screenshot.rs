@@ -66,25 +66,103 @@ fn a_play_frame_is_an_svg_of_the_terminal_grid_with_the_world_in_colour() {
 }
 
 #[test]
-fn watch_needs_an_agent_and_a_bad_size_is_refused() {
+fn every_screen_draws_at_80x24_without_asking_for_a_larger_terminal() {
+    let dir = tempfile::tempdir().unwrap();
+    for screen in ["menu", "play", "levels", "pca", "train", "watch"] {
+        let out = dir.path().join(format!("{screen}.svg"));
+        let run = run(&[
+            "screenshot",
+            "--screen",
+            screen,
+            "--size",
+            "80x24",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(
+            run.status.success(),
+            "{screen}: {}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let svg = std::fs::read_to_string(&out).unwrap();
+        assert!(
+            !svg.contains("larger"),
+            "{screen} asks for a larger terminal"
+        );
+        // The key bar ends with the way back (or out, on the menu).
+        let back = if screen == "menu" { "quit" } else { "Esc" };
+        assert!(svg.contains(back), "{screen}: no {back} in the key bar");
+    }
+}
+
+#[test]
+fn an_agent_is_for_watch_only_a_missing_one_and_a_bad_size_are_refused() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("x.svg");
     let out = out.to_str().unwrap();
-    let refused = run(&["screenshot", "--screen", "watch", "--out", out]);
-    assert!(!refused.status.success());
-    assert!(String::from_utf8_lossy(&refused.stderr).contains("--agent"));
-    let refused = run(&["screenshot", "--size", "120by40", "--out", out]);
-    assert!(!refused.status.success());
-    assert!(String::from_utf8_lossy(&refused.stderr).contains("COLUMNSxROWS"));
-    let missing = run(&[
+    let refused = run(&[
         "screenshot",
         "--screen",
-        "watch",
+        "menu",
         "--agent",
-        "no/such.agent",
+        "a.agent",
         "--out",
         out,
     ]);
-    assert!(!missing.status.success());
-    assert!(String::from_utf8_lossy(&missing.stderr).contains("no/such.agent: no such file"));
+    assert!(!refused.status.success());
+    assert!(
+        String::from_utf8_lossy(&refused.stderr)
+            .contains("--agent is for --screen watch or watch2")
+    );
+    let refused = run(&["screenshot", "--size", "120by40", "--out", out]);
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("COLUMNSxROWS"));
+    for (screen, flag) in [("watch", "--agent"), ("watch2", "--beside")] {
+        let missing = run(&[
+            "screenshot",
+            "--screen",
+            screen,
+            flag,
+            "no/such.agent",
+            "--out",
+            out,
+        ]);
+        assert!(!missing.status.success());
+        assert!(String::from_utf8_lossy(&missing.stderr).contains("no/such.agent: no such file"));
+    }
+}
+
+#[test]
+fn watch2_draws_two_players_on_one_level_and_needs_the_second() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("watch2.svg");
+    let out = out.to_str().unwrap();
+    let drawn = run(&[
+        "screenshot",
+        "--screen",
+        "watch2",
+        "--agent",
+        "saves/agents/k2-100ep-s1.agent",
+        "--beside",
+        "expert",
+        "--size",
+        "80x24",
+        "--out",
+        out,
+    ]);
+    assert!(
+        drawn.status.success(),
+        "{}",
+        String::from_utf8_lossy(&drawn.stderr)
+    );
+    let svg = std::fs::read_to_string(out).unwrap();
+    // Words are drawn one by one.
+    assert!(svg.contains(">k2-100ep-s1.agent<"), "the agent's HUD");
+    assert!(
+        svg.contains(">expert<") && svg.contains(">(built-in)<"),
+        "the expert's HUD"
+    );
+    let alone = run(&["screenshot", "--screen", "watch2", "--out", out]);
+    assert!(!alone.status.success());
+    assert!(String::from_utf8_lossy(&alone.stderr).contains("watch2 needs --beside"));
 }

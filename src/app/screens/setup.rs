@@ -13,6 +13,7 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 use super::{About, Request, Screen, play, watch};
 use crate::app::choice::{LevelChoice, PlayChoices};
 use crate::app::context::Context;
+use crate::app::number_field::NumberEntry;
 use crate::app::theme::THEME;
 use crate::app::widgets::key_hints::Hint;
 use crate::app::widgets::minimap::Minimap;
@@ -44,9 +45,12 @@ pub struct SetupState {
     preview: Result<Level, String>,
     /// Why the last start failed.
     pub error: Option<String>,
+    entry: NumberEntry,
     /// The expert or saved agent to watch on the level, for the Watch screen's set-up; `None`
     /// to play it.
     pub watch: Option<watch::Watched>,
+    /// The one watched beside it, on the same level.
+    pub beside: Option<watch::Watched>,
 }
 
 pub const HINTS: &[Hint] = &[
@@ -101,16 +105,23 @@ impl SetupState {
             focus: Field::Start,
             preview: Err(String::new()),
             error: None,
+            entry: NumberEntry::new(),
             watch: None,
+            beside: None,
         };
         s.refresh();
         s
     }
 
-    /// The same form, for watching `agent` play the level.
-    pub fn for_watch(choices: PlayChoices, agent: watch::Watched) -> SetupState {
+    /// The same form, for watching `agent` (and `beside`) play the level.
+    pub fn for_watch(
+        choices: PlayChoices,
+        agent: watch::Watched,
+        beside: Option<watch::Watched>,
+    ) -> SetupState {
         SetupState {
             watch: Some(agent),
+            beside,
             ..SetupState::new(choices)
         }
     }
@@ -160,12 +171,15 @@ impl SetupState {
     fn on_form_key(&mut self, key: KeyEvent) -> Request {
         let fields = self.fields();
         let at = fields.iter().position(|f| *f == self.focus).unwrap_or(0);
+        self.entry.before(key.code);
         match key.code {
             KeyCode::Esc if self.watch.is_some() => return watch::open_list(),
             KeyCode::Esc => return Request::Back,
             KeyCode::Enter => {
                 return match &self.watch {
-                    Some(agent) => watch::open(agent.clone(), self.choices.clone()),
+                    Some(agent) => {
+                        watch::open(agent.clone(), self.beside.clone(), self.choices.clone())
+                    }
                     None => play::open(self.choices.clone()),
                 };
             }
@@ -189,12 +203,8 @@ impl SetupState {
             KeyCode::Char(c) => match self.focus {
                 Field::Seed => {
                     if let Some(d) = c.to_digit(10) {
-                        self.params.seed = self
-                            .params
-                            .seed
-                            .checked_mul(10)
-                            .and_then(|s| s.checked_add(d as u64))
-                            .unwrap_or(self.params.seed);
+                        self.params.seed =
+                            self.entry.type_digit(self.params.seed, d.into(), u64::MAX);
                         self.refresh();
                     }
                 }
@@ -270,9 +280,14 @@ fn field_name(field: Field) -> &'static str {
 
 impl Widget for &SetupState {
     fn render(self, area: Rect, buf: &mut Buffer) {
-        let title = match &self.watch {
-            Some(agent) => format!(" Watch {}: choose a level ", agent.name()),
-            None => " Play: set up ".to_string(),
+        let title = match (&self.watch, &self.beside) {
+            (Some(agent), Some(beside)) => format!(
+                " Watch {} beside {}: choose a level ",
+                agent.name(),
+                beside.name()
+            ),
+            (Some(agent), None) => format!(" Watch {}: choose a level ", agent.name()),
+            (None, _) => " Play: set up ".to_string(),
         };
         let block = Block::bordered()
             .border_style(THEME.border)
