@@ -77,7 +77,7 @@ fn a_session_set_up_in_the_form_trains_to_its_end_and_saves_its_agents() {
     );
     let agent = Agent::load(&folders.agents().join("k2-t1-30ep-s7.agent")).unwrap();
     assert_eq!(
-        (agent.episodes(), agent.space.label()),
+        (agent.episodes(), agent.space().label()),
         (30, "2".to_string())
     );
     let screen = folders.mask(&draw(&app).backend().to_string());
@@ -142,7 +142,7 @@ fn an_iterative_session_set_in_the_form_marks_its_switches_on_the_curve() {
     let stats = &app.ctx.training.run.as_ref().unwrap().stats;
     for (a, name) in stats.agents.iter().zip(saved_names(&folders)) {
         let agent = Agent::load(&folders.agents().join(&name)).unwrap();
-        let switches = agent.stages.as_ref().map(|s| s.switches.clone());
+        let switches = agent.stages().map(|s| s.switches.clone());
         match a.job.space {
             Space::Pca(2) => assert_eq!(Some(a.switches.clone()), switches, "{name}"),
             _ => assert_eq!(switches, None, "{name}: the full state has no stages"),

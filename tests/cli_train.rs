@@ -154,10 +154,7 @@ fn an_iterative_agent_moves_up_a_component_and_a_resume_keeps_its_schedule() {
     );
     assert!(said.contains("iterative, dims 2/2"), "{said}");
     let agent = Agent::load(&d.join("it.agent")).unwrap();
-    let stages = agent
-        .stages
-        .as_ref()
-        .expect("an iterative agent has stages");
+    let stages = agent.stages().expect("an iterative agent has stages");
     assert_eq!(agent.dims(), 2);
     assert!(
         matches!(stages.switches[..], [at] if (55..=70).contains(&at)),
@@ -181,7 +178,7 @@ fn an_iterative_agent_moves_up_a_component_and_a_resume_keeps_its_schedule() {
     assert!(
         Agent::load(&d.join("fixed.agent"))
             .unwrap()
-            .stages
+            .stages()
             .is_none()
     );
     // A resume that names another schedule is refused; its own is no conflict.
@@ -302,8 +299,8 @@ fn a_config_file_gives_train_what_a_trial_has_random_directions_included() {
     let components = |file: &str, out: &str| {
         let args = ["train", "--headless", "--k", "2", "--episodes", "1"];
         ok(d, &[&args[..], &["--config", file, "--out", out]].concat());
-        match Agent::load(&d.join(out)).unwrap().space {
-            mario_pca::learn::agent::Space::Pca { pca, .. } => pca.components,
+        match Agent::load(&d.join(out)).unwrap().space() {
+            mario_pca::learn::agent::StateSpace::Pca { pca, .. } => pca.components,
             _ => unreachable!("a PCA space"),
         }
     };

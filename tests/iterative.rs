@@ -33,20 +33,13 @@ fn an_iterative_agent_moves_up_a_component_at_the_rule_s_switch_and_freezes_the_
     let mut dims = Vec::new();
     for _ in 0..300 {
         dims.push(trainer.train_episode().dims);
-        match trainer
-            .agent
-            .stages
-            .as_ref()
-            .expect("iterative")
-            .frozen
-            .first()
-        {
-            None => one_component = Some(trainer.agent.learner.table().len()),
+        match trainer.agent.stages().expect("iterative").frozen.first() {
+            None => one_component = Some(trainer.agent.learner().table().len()),
             Some(frozen) if frozen_at_switch.is_none() => frozen_at_switch = Some(frozen.clone()),
             Some(_) => {}
         }
     }
-    let stages = trainer.agent.stages.as_ref().expect("iterative");
+    let stages = trainer.agent.stages().expect("iterative");
     // The rule: more than 50·1 episodes in one component, then five in a row that count.
     let at = stages.switches[0] as usize;
     assert!((55..=255).contains(&at), "switched after {at} episodes");
@@ -57,7 +50,7 @@ fn an_iterative_agent_moves_up_a_component_at_the_rule_s_switch_and_freezes_the_
     assert_eq!(stages.frozen.len(), 1);
     assert!(stages.frozen[0] == frozen_at_switch.unwrap());
     assert!(stages.frozen[0].len() >= one_component.unwrap());
-    assert!(!trainer.agent.learner.table().is_empty());
+    assert!(!trainer.agent.learner().table().is_empty());
     assert_eq!(trainer.agent.dims(), 2);
 
     // Saved and loaded, it goes on as if it had never stopped.
@@ -68,13 +61,13 @@ fn an_iterative_agent_moves_up_a_component_at_the_rule_s_switch_and_freezes_the_
     for _ in 0..10 {
         assert_eq!(resumed.train_episode(), trainer.train_episode());
     }
-    assert!(resumed.agent.stages == trainer.agent.stages);
+    assert!(resumed.agent.stages() == trainer.agent.stages());
 }
 
 #[test]
 fn the_fixed_schedule_learns_in_all_k_components_from_the_start() {
     let mut trainer = Trainer::new(agent(&config(Schedule::Fixed), 3)).unwrap();
-    assert!(trainer.agent.stages.is_none());
+    assert!(trainer.agent.stages().is_none());
     assert!((0..5).all(|_| trainer.train_episode().dims == 3));
 }
 
@@ -88,13 +81,13 @@ fn random_directions_are_each_trial_s_own_and_the_same_at_every_k() {
             trial: 0,
             seed,
         };
-        match trial::new_agent(&c, &job).unwrap().space {
-            mario_pca::learn::agent::Space::Pca { pca, .. } => pca.components,
+        match trial::new_agent(&c, &job).unwrap().space() {
+            mario_pca::learn::agent::StateSpace::Pca { pca, .. } => pca.components,
             _ => unreachable!("a PCA space"),
         }
     };
-    let pca = match agent(&config(Schedule::Fixed), 2).space {
-        mario_pca::learn::agent::Space::Pca { pca, .. } => pca.components,
+    let pca = match agent(&config(Schedule::Fixed), 2).space() {
+        mario_pca::learn::agent::StateSpace::Pca { pca, .. } => pca.components,
         _ => unreachable!("a PCA space"),
     };
     assert_eq!(

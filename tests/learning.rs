@@ -2,7 +2,7 @@
 
 use std::sync::OnceLock;
 
-use mario_pca::learn::agent::{Agent, Space};
+use mario_pca::learn::agent::{Agent, StateSpace};
 use mario_pca::learn::discretize::Discretization;
 use mario_pca::learn::env::EpisodeConfig;
 use mario_pca::learn::qlambda::QLambdaParams;
@@ -73,8 +73,8 @@ fn a_saved_agent_loads_back_and_trains_on_exactly_as_before() {
     a.agent.save(&path).unwrap();
     let loaded = Agent::load(&path).unwrap();
     assert_eq!(loaded.curve, a.agent.curve);
-    assert_eq!(loaded.learner.table(), a.agent.learner.table());
-    assert!(matches!(loaded.space, Space::Pca { k: 3, .. }));
+    assert_eq!(loaded.learner().table(), a.agent.learner().table());
+    assert!(matches!(loaded.space(), StateSpace::Pca { k: 3, .. }));
     // Both go on the same way: the file holds the exploration stream too, and the
     // episode stream restarts from the number of episodes done.
     let mut b = Trainer::new(loaded).unwrap();
@@ -83,11 +83,11 @@ fn a_saved_agent_loads_back_and_trains_on_exactly_as_before() {
         assert_eq!(a2.train_episode(), b.train_episode());
     }
     // Evaluation learns nothing and is repeatable.
-    let before = b.agent.learner.table().clone();
+    let before = b.agent.learner().table().clone();
     let e1 = evaluate(&b.agent, 3, 77).unwrap();
     let e2 = evaluate(&b.agent, 3, 77).unwrap();
     assert_eq!(e1, e2);
-    assert_eq!(b.agent.learner.table(), &before);
+    assert_eq!(b.agent.learner().table(), &before);
 }
 
 #[test]
@@ -144,7 +144,7 @@ fn an_agent_file_whose_learner_parameters_are_out_of_range_is_refused() {
             },
         ),
     ] {
-        Agent::new(Space::Full, params, EpisodeConfig::default(), 1)
+        Agent::new(StateSpace::Full, params, EpisodeConfig::default(), 1)
             .save(&path)
             .unwrap();
         let e = Agent::load(&path).unwrap_err().to_string();
@@ -158,7 +158,7 @@ fn an_agent_whose_episodes_have_no_time_limit_neither_trains_nor_plays() {
         time_limit: 0,
         ..EpisodeConfig::default()
     };
-    let a = Agent::new(Space::Full, QLambdaParams::default(), episode, 1);
+    let a = Agent::new(StateSpace::Full, QLambdaParams::default(), episode, 1);
     let e = Trainer::new(a.clone()).unwrap_err().to_string();
     assert!(e.contains("no time limit"), "{e}");
     assert!(evaluate(&a, 1, 1).is_err());

@@ -4,13 +4,13 @@
 use std::path::Path;
 use std::process::{Command, Output, Stdio};
 
-use mario_pca::learn::agent::{Agent, Space};
+use mario_pca::learn::agent::{Agent, StateSpace};
 use mario_pca::learn::env::EpisodeConfig;
 use mario_pca::learn::qlambda::QLambdaParams;
 
 fn agent() -> Agent {
     Agent::new(
-        Space::Full,
+        StateSpace::Full,
         QLambdaParams::default(),
         EpisodeConfig::default(),
         1,

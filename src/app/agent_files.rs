@@ -23,7 +23,7 @@ pub struct AgentSummary {
 impl AgentSummary {
     pub fn of(agent: &Agent) -> AgentSummary {
         AgentSummary {
-            space: agent.space.label(),
+            space: agent.space().label(),
             episodes: agent.episodes(),
             mean_reward: agent.recent_mean(100),
             wins: agent.wins,

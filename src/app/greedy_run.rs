@@ -193,7 +193,7 @@ fn moment(
 mod tests {
     use super::*;
     use crate::engine::Mode;
-    use crate::learn::agent::Space;
+    use crate::learn::agent::StateSpace;
     use crate::learn::env::EpisodeConfig;
     use crate::learn::qlambda::QLambdaParams;
 
@@ -204,7 +204,12 @@ mod tests {
             modes: vec![Mode::Fire],
             ..EpisodeConfig::default()
         };
-        let agent = Agent::new(Space::Full, QLambdaParams::default(), episode.clone(), 2);
+        let agent = Agent::new(
+            StateSpace::Full,
+            QLambdaParams::default(),
+            episode.clone(),
+            2,
+        );
         let mut env = Env::new(episode).unwrap();
         let (features, _) = env.reset(Some(4));
         let mut run = GreedyRun::new(Player::Agent(Arc::new(agent)), env, features);

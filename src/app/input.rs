@@ -63,11 +63,6 @@ const KEYS: [(KeyCode, Buttons); 13] = [
     (KeyCode::Char('j'), Buttons::SPEED),
 ];
 
-/// The game button a key drives, if any.
-pub fn button_of(code: KeyCode) -> Option<Buttons> {
-    KEYS.iter().find(|(k, _)| *k == code).map(|&(_, b)| b)
-}
-
 /// Heuristic mode: when a key's last press or repeat came, and whether repeats started.
 #[derive(Copy, Clone, Debug, Default)]
 struct Seen {

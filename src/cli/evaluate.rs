@@ -140,7 +140,7 @@ pub fn run(args: &EvaluateArgs) -> Result<()> {
     let outcomes = evaluate(&agent, args.episodes as usize, args.seed)?;
     let e = Evaluation {
         agent: file.display().to_string(),
-        space: agent.space.label(),
+        space: agent.space().label(),
         episodes_trained: agent.episodes(),
         scores: Scores::of(outcomes.iter().map(Played::from)),
     };

@@ -16,7 +16,7 @@ use crate::experiment::config::ExperimentSection;
 use crate::experiment::live::{agent_file_name, unused_path};
 use crate::experiment::trial::Fits;
 use crate::experiment::{ExperimentConfig, Job, LearnerConfig};
-use crate::learn::agent::{Agent, Space as AgentSpace};
+use crate::learn::agent::{Agent, StateSpace};
 use crate::learn::discretize::Discretization;
 use crate::learn::iterative::Schedule;
 use crate::learn::pca::Scaling;
@@ -136,14 +136,6 @@ fn parse_scaling(s: &str) -> Result<Scaling, String> {
     Scaling::parse(s).ok_or_else(|| format!("`{s}` is not a scaling: use standard, range or none"))
 }
 
-/// `bins` per component in `tilings` grids. Read through the discretization's saved
-/// form, (bins, tilings), so that what one tiling means is decided in one place, where
-/// that form is read (`learn::discretize`).
-fn discretization(bins: u32, tilings: u32) -> Discretization {
-    let saved = postcard::to_allocvec(&(bins, tilings)).expect("two integers serialize");
-    postcard::from_bytes(&saved).expect("any (bins, tilings) reads as a discretization")
-}
-
 impl TrainArgs {
     fn seed(&self) -> u64 {
         self.seed.unwrap_or(DEFAULT_SEED)
@@ -169,7 +161,7 @@ impl TrainArgs {
                 out.push(format!("{flag} (the agent's: {saved})"));
             }
         };
-        let p = *agent.learner.params();
+        let p = *agent.learner().params();
         for (name, given, saved) in [
             ("alpha", self.alpha, p.alpha),
             ("gamma", self.gamma, p.gamma),
@@ -189,15 +181,15 @@ impl TrainArgs {
             "traces".into(),
             format!("{:?} traces", p.traces).to_lowercase(),
         );
-        let space = match &agent.space {
-            AgentSpace::Full => "full".to_string(),
-            AgentSpace::Pca { k, .. } => format!("k {k}"),
+        let space = match agent.space() {
+            StateSpace::Full => "full".to_string(),
+            StateSpace::Pca { k, .. } => format!("k {k}"),
         };
         match self.k {
             Some(k) => differs(true, "k", k.to_string(), space.replace("k ", "")),
             None => differs(self.full, "full", String::new(), space.replace("full", "")),
         }
-        if let AgentSpace::Pca { discretization, .. } = &agent.space {
+        if let StateSpace::Pca { discretization, .. } = agent.space() {
             let given = |v: Option<u32>| v.map(|v| v.to_string()).unwrap_or_default();
             differs(
                 self.bins.is_some(),
@@ -212,7 +204,7 @@ impl TrainArgs {
                 discretization.tilings().to_string(),
             );
         }
-        let saved = match agent.stages {
+        let saved = match agent.stages() {
             Some(_) => Schedule::Iterative,
             None => Schedule::Fixed,
         };
@@ -283,7 +275,7 @@ impl TrainArgs {
         l.schedule = self.schedule.unwrap_or(l.schedule);
         if self.bins.is_some() || self.tilings.is_some() {
             let d = l.discretization;
-            l.discretization = discretization(
+            l.discretization = Discretization::from_counts(
                 self.bins.unwrap_or(d.bins()),
                 self.tilings.unwrap_or(d.tilings() as u32),
             );
@@ -373,7 +365,7 @@ fn save_path(args: &TrainArgs, agent: &Agent) -> PathBuf {
         return out.clone();
     }
     let name = agent_file_name(
-        &agent.space.label(),
+        &agent.space().label(),
         None,
         agent.episodes() + args.episodes as usize,
         agent.seed,
@@ -409,7 +401,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
                 args.episodes,
                 a.recent_mean(100),
                 a.wins,
-                a.learner.table().len(),
+                a.learner().table().len(),
                 stage(a).map_or_else(String::new, |s| format!("  {s}")),
                 e as f64 / secs,
                 ticks as f64 / secs,
@@ -419,7 +411,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     trainer.agent.save(&out).context("saving the agent")?;
     say!(
         "trained k={} for {} episodes (total {}{}), saved to {}",
-        trainer.agent.space.label(),
+        trainer.agent.space().label(),
         args.episodes,
         trainer.agent.episodes(),
         stage(&trainer.agent).map_or_else(String::new, |s| format!(", iterative, {s}")),
@@ -431,24 +423,6 @@ pub fn run(args: &TrainArgs) -> Result<()> {
 /// Under the iterative schedule, `dims 2/4`: the components it learns in now, of k.
 fn stage(agent: &Agent) -> Option<String> {
     agent
-        .stages
-        .as_ref()
-        .map(|_| format!("dims {}/{}", agent.dims(), agent.space.dims()))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn one_tiling_is_a_grid_and_more_are_tiles() {
-        assert_eq!(discretization(7, 1), Discretization::Grid { bins: 7 });
-        assert_eq!(
-            discretization(10, 32),
-            Discretization::Tiles {
-                tilings: 32,
-                bins: 10
-            }
-        );
-    }
+        .stages()
+        .map(|_| format!("dims {}/{}", agent.dims(), agent.space().dims()))
 }

@@ -198,10 +198,6 @@ impl Tile {
         )
     }
 
-    pub fn is_cannon(self) -> bool {
-        matches!(self, Tile::CannonHead | Tile::CannonNeck)
-    }
-
     /// Any kind of brick (plain or holding something).
     pub fn is_brick(self) -> bool {
         matches!(

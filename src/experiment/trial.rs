@@ -56,7 +56,7 @@ impl Fits {
     /// from the job's seed.
     pub fn new_agent(&self, config: &ExperimentConfig, job: &Job) -> Result<Agent> {
         let space = match job.space {
-            Space::Full => agent::Space::Full,
+            Space::Full => agent::StateSpace::Full,
             Space::Pca(_) => {
                 let f = self.fitted(&config.pca)?;
                 let basis = match config.pca.projection {
@@ -165,11 +165,11 @@ mod tests {
         assert_eq!(fits.len(), 2, "one fit per scaling, the projection aside");
         // A kept fit makes the agent a fresh one would.
         let again = fits.new_agent(&standard, &job).unwrap();
-        assert_eq!(again.space, first.space);
-        assert_eq!(again.space, new_agent(&standard, &job).unwrap().space);
+        assert_eq!(again.space(), first.space());
+        assert_eq!(again.space(), new_agent(&standard, &job).unwrap().space());
         assert_ne!(
-            fits.new_agent(&random, &job).unwrap().space,
-            first.space,
+            fits.new_agent(&random, &job).unwrap().space(),
+            first.space(),
             "random directions are not the principal components"
         );
     }

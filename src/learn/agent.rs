@@ -30,7 +30,7 @@ const KIND: Kind = Kind {
 
 /// The state an agent learns in.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub enum Space {
+pub enum StateSpace {
     /// The 9 raw features.
     Full,
     /// The first `k` principal components of `pca`, binned over `ranges` (each
@@ -43,12 +43,17 @@ pub enum Space {
     },
 }
 
-impl Space {
+impl StateSpace {
     /// A PCA space of `k` components, binned over the range `samples` span in it.
-    pub fn pca(pca: Pca, k: usize, samples: &[[f64; N_FEATURES]], disc: Discretization) -> Space {
+    pub fn pca(
+        pca: Pca,
+        k: usize,
+        samples: &[[f64; N_FEATURES]],
+        disc: Discretization,
+    ) -> StateSpace {
         let k = k.clamp(1, N_FEATURES);
         let ranges = pca.ranges(samples, k);
-        Space::Pca {
+        StateSpace::Pca {
             k,
             pca: Box::new(pca),
             ranges,
@@ -59,16 +64,16 @@ impl Space {
     /// `"full"` or the number of components.
     pub fn label(&self) -> String {
         match self {
-            Space::Full => "full".into(),
-            Space::Pca { k, .. } => k.to_string(),
+            StateSpace::Full => "full".into(),
+            StateSpace::Pca { k, .. } => k.to_string(),
         }
     }
 
     /// The encoder of the space's first `dims` components (the full state has one).
     fn encoder(&self, dims: usize) -> Encoder {
         match self {
-            Space::Full => Encoder::Full,
-            Space::Pca {
+            StateSpace::Full => Encoder::Full,
+            StateSpace::Pca {
                 pca,
                 ranges,
                 discretization,
@@ -83,8 +88,8 @@ impl Space {
     /// How many numbers a state of the space has.
     pub fn dims(&self) -> usize {
         match self {
-            Space::Full => N_FEATURES,
-            Space::Pca { k, .. } => *k,
+            StateSpace::Full => N_FEATURES,
+            StateSpace::Pca { k, .. } => *k,
         }
     }
 }
@@ -121,10 +126,10 @@ pub struct Thought {
 /// A learning agent.
 #[derive(Clone, Debug)]
 pub struct Agent {
-    pub space: Space,
+    space: StateSpace,
     /// The episodes it learns on.
     pub episode: EpisodeConfig,
-    pub learner: QLambda,
+    learner: QLambda,
     /// The seed its streams came from.
     pub seed: u64,
     /// Reward of every episode trained, in order.
@@ -140,7 +145,7 @@ pub struct Agent {
     states: StateCache,
     /// Under the iterative schedule (`None`: fixed), the frozen tables and the switch
     /// rule; the learner's own table is the current stage's.
-    pub stages: Option<Stages>,
+    stages: Option<Stages>,
     /// The encoders of the frozen tables.
     frozen_encoders: Vec<Encoder>,
 }
@@ -148,7 +153,7 @@ pub struct Agent {
 /// A saved agent, as it is written.
 #[derive(serde::Serialize, serde::Deserialize)]
 pub(super) struct AgentFile {
-    pub space: Space,
+    pub space: StateSpace,
     pub episode: EpisodeConfig,
     pub params: QLambdaParams,
     pub table: QTableData,
@@ -161,7 +166,12 @@ pub(super) struct AgentFile {
 }
 
 impl Agent {
-    pub fn new(space: Space, params: QLambdaParams, episode: EpisodeConfig, seed: u64) -> Agent {
+    pub fn new(
+        space: StateSpace,
+        params: QLambdaParams,
+        episode: EpisodeConfig,
+        seed: u64,
+    ) -> Agent {
         let encoder = space.encoder(N_FEATURES);
         Agent {
             states: StateCache::new(encoder.tilings()),
@@ -183,12 +193,27 @@ impl Agent {
     /// first component. For an agent that has not trained yet; the full state has no
     /// components to add and stays fixed.
     pub fn with_schedule(mut self, schedule: Schedule) -> Agent {
-        if schedule == Schedule::Iterative && matches!(self.space, Space::Pca { .. }) {
+        if schedule == Schedule::Iterative && matches!(self.space, StateSpace::Pca { .. }) {
             self.stages = Some(Stages::default());
             self.encoder = self.space.encoder(1);
             self.states.clear(self.encoder.tilings());
         }
         self
+    }
+
+    /// The state space it learns in.
+    pub fn space(&self) -> &StateSpace {
+        &self.space
+    }
+
+    /// Its learner: the parameters, the table and the live traces.
+    pub fn learner(&self) -> &QLambda {
+        &self.learner
+    }
+
+    /// Under the iterative schedule, the frozen tables and the switch rule.
+    pub fn stages(&self) -> Option<&Stages> {
+        self.stages.as_ref()
     }
 
     /// Components the agent learns in now.
@@ -256,8 +281,8 @@ impl Agent {
     pub fn think(&self, f: &Features) -> Thought {
         let (values, visited) = self.values(f);
         let projected = match &self.space {
-            Space::Full => Vec::new(),
-            Space::Pca { pca, .. } => {
+            StateSpace::Full => Vec::new(),
+            StateSpace::Pca { pca, .. } => {
                 let mut y = vec![0.0; self.dims()];
                 pca.linear(self.dims()).apply(f, &mut y);
                 y
@@ -404,7 +429,7 @@ impl Agent {
         if let Some((name, message)) = file.params.problems().into_iter().next() {
             return Err(corrupted(&format!("its learner's {name} {message}")));
         }
-        if let Space::Pca {
+        if let StateSpace::Pca {
             k,
             ranges,
             discretization,
@@ -421,7 +446,8 @@ impl Agent {
             Some(data) => {
                 let stages = Stages::from_data(data)
                     .ok_or_else(|| corrupted("a frozen table is inconsistent"))?;
-                if !matches!(file.space, Space::Pca { .. }) || stages.dim() > file.space.dims() {
+                if !matches!(file.space, StateSpace::Pca { .. }) || stages.dim() > file.space.dims()
+                {
                     return Err(corrupted("its stages do not fit its state space"));
                 }
                 Some(stages)
@@ -501,7 +527,7 @@ mod tests {
     fn training_and_play_add_the_frozen_tables_in_one_order() {
         let rows = samples();
         let pca = Pca::fit(&rows, Scaling::Standard).unwrap();
-        let space = Space::pca(pca, 3, &rows, Discretization::AUTHORS);
+        let space = StateSpace::pca(pca, 3, &rows, Discretization::AUTHORS);
         let mut agent = Agent::new(space, QLambdaParams::default(), EpisodeConfig::default(), 1)
             .with_schedule(Schedule::Iterative);
         let mut env = Env::new(agent.episode.clone()).unwrap();

@@ -3,7 +3,7 @@
 
 use rand_chacha::ChaCha8Rng;
 
-use super::agent::{AgentFile, Space};
+use super::agent::{AgentFile, StateSpace};
 use super::env::EpisodeConfig;
 use super::iterative::{StagesData, SwitchRule};
 use super::qlambda::QLambdaParams;
@@ -13,7 +13,7 @@ pub const VERSION: u16 = 5;
 
 #[derive(serde::Deserialize)]
 pub struct AgentFileV5 {
-    space: Space,
+    space: StateSpace,
     episode: EpisodeConfig,
     params: QLambdaParams,
     table: TableV5,

@@ -54,10 +54,7 @@ impl<'de> serde::Deserialize<'de> for Discretization {
             })
         } else {
             let (bins, tilings) = <(u32, u32)>::deserialize(d)?;
-            Ok(match tilings {
-                1 => Discretization::Grid { bins },
-                tilings => Discretization::Tiles { tilings, bins },
-            })
+            Ok(Discretization::from_counts(bins, tilings))
         }
     }
 }
@@ -70,6 +67,15 @@ impl Discretization {
         tilings: 32,
         bins: 10,
     };
+
+    /// `bins` per component in `tilings` grids: one tiling is a plain grid. The one place
+    /// that says so, for saves and for the command line.
+    pub fn from_counts(bins: u32, tilings: u32) -> Discretization {
+        match tilings {
+            1 => Discretization::Grid { bins },
+            tilings => Discretization::Tiles { tilings, bins },
+        }
+    }
 
     pub fn tilings(&self) -> usize {
         match self {
@@ -295,6 +301,21 @@ mod tests {
         assert!(shared(a, b) > 0 && shared(a, b) < 4, "{}", shared(a, b));
         assert_eq!(shared(a, far), 0);
         assert_eq!(shared(a, keys(3)), 4);
+    }
+
+    #[test]
+    fn one_tiling_is_a_grid_and_more_are_tiles() {
+        assert_eq!(
+            Discretization::from_counts(7, 1),
+            Discretization::Grid { bins: 7 }
+        );
+        assert_eq!(
+            Discretization::from_counts(10, 32),
+            Discretization::Tiles {
+                tilings: 32,
+                bins: 10
+            }
+        );
     }
 
     #[test]

@@ -4,7 +4,7 @@
 use std::fmt;
 use std::str::FromStr;
 
-use super::agent::Space;
+use super::agent::StateSpace;
 use super::discretize::Discretization;
 use super::features::N_FEATURES;
 use super::pca::Pca;
@@ -100,10 +100,10 @@ impl<'de> serde::Deserialize<'de> for SpaceChoice {
 impl SpaceChoice {
     /// Build the space: the full state, or `pca`'s first k components binned over the
     /// range the demonstrations span.
-    pub fn build(&self, pca: &Pca, demos: &DemoSet, disc: Discretization) -> Space {
+    pub fn build(&self, pca: &Pca, demos: &DemoSet, disc: Discretization) -> StateSpace {
         match self {
-            SpaceChoice::Full => Space::Full,
-            SpaceChoice::Pca(k) => Space::pca(pca.clone(), *k, &demos.rows, disc),
+            SpaceChoice::Full => StateSpace::Full,
+            SpaceChoice::Pca(k) => StateSpace::pca(pca.clone(), *k, &demos.rows, disc),
         }
     }
 }

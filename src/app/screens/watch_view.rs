@@ -425,7 +425,7 @@ impl Viewer {
             (Choice::Agent { thought, action }, Player::Agent(agent)) => {
                 if let Some(panel) = panel {
                     AgentView {
-                        space: &agent.space,
+                        space: agent.space(),
                         features: &m.features,
                         thought,
                         action: *action,
@@ -541,7 +541,11 @@ impl Viewer {
         .render(first, buf);
         let about = match run.player() {
             Player::Agent(agent) => {
-                format!("(k {}, {} episodes)", agent.space.label(), agent.episodes())
+                format!(
+                    "(k {}, {} episodes)",
+                    agent.space().label(),
+                    agent.episodes()
+                )
             }
             Player::Expert(_) => "(plans every tick; the dots are its path)".into(),
         };

@@ -10,7 +10,7 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 use super::q_values::QValues;
 use crate::app::theme::THEME;
 use crate::learn::actions::N_ACTIONS;
-use crate::learn::agent::{Space, Thought};
+use crate::learn::agent::{StateSpace, Thought};
 use crate::learn::features::{FEATURE_NAMES, Features, N_FEATURES};
 
 /// Columns the panel wants, borders included.
@@ -21,7 +21,7 @@ pub const HEIGHT: u16 = 25;
 const SIDE_WIDTH: u16 = 36;
 
 pub struct AgentView<'a> {
-    pub space: &'a Space,
+    pub space: &'a StateSpace,
     pub features: &'a Features,
     pub thought: &'a Thought,
     pub action: usize,
@@ -79,11 +79,11 @@ impl Widget for AgentView<'_> {
 
         let t = self.thought;
         let mut lines = match self.space {
-            Space::Full => vec![Line::styled(
+            StateSpace::Full => vec![Line::styled(
                 "full state: the 9 features are the state",
                 THEME.dim,
             )],
-            Space::Pca { k, .. } => {
+            StateSpace::Pca { k, .. } => {
                 let values: Vec<String> = t.projected.iter().map(|v| format!("{v:.2}")).collect();
                 let cell: Vec<String> = t.cell.iter().map(u32::to_string).collect();
                 vec![
