@@ -53,7 +53,10 @@ fn a_session_set_up_in_the_form_trains_to_its_end_and_saves_its_agents() {
         app.ctx.training.config.experiment.spaces,
         [Space::Pca(2), Space::Pca(3), Space::Full]
     );
-    insta::assert_snapshot!("train_form", draw(&app).backend());
+    insta::assert_snapshot!(
+        "train_form",
+        folders.mask(&draw(&app).backend().to_string())
+    );
     type_keys(&mut app, "3", t0);
     for _ in 0..3 {
         press(&mut app, KeyCode::Down, t0);

@@ -14,6 +14,7 @@ use super::choice::PlayChoices;
 use super::clock::TICKS_PER_SECOND;
 use super::input::InputMode;
 use super::screens::watch::Watched;
+use super::training::AGENTS_DIR;
 use super::widgets::world_view::Zoom;
 use super::{App, AppOptions};
 
@@ -74,7 +75,10 @@ pub fn frame(o: &ShotOptions) -> Result<Buffer, String> {
             options.watch = Some((player.clone(), o.choices.clone()));
             options.watch_beside = beside.clone();
         }
-        Shot::Menu | Shot::Levels | Shot::Pca | Shot::Train => {}
+        // The form names the folder its agents would go to: the app's, though it saves
+        // nothing until a session is started.
+        Shot::Train => options.agents_dir = PathBuf::from(AGENTS_DIR),
+        Shot::Menu | Shot::Levels | Shot::Pca => {}
     }
     let t0 = Instant::now();
     let mut app = App::new(&options, InputMode::Exact, t0);

@@ -10,7 +10,7 @@ use crate::app::background::Background;
 use crate::app::choice::PcaChoices;
 use crate::app::train_stats::RunStats;
 use crate::app::widgets::learning_chart::space_name;
-use crate::experiment::live::{LiveSession, save_agents};
+use crate::experiment::live::{LiveSession, agent_file_name, save_agents};
 use crate::experiment::{ExperimentConfig, Space};
 
 /// The default folder for trained agents, relative to where the app runs.
@@ -119,6 +119,23 @@ impl Training {
             agents_dir: agents_dir.to_path_buf(),
             pca_k: PcaChoices::default().k,
         }
+    }
+
+    /// Where the next session's agents go, and the names they are saved under, space by
+    /// space and trial by trial (a name already taken gets `-2`, `-3`, …: nothing
+    /// trained before is replaced).
+    pub fn planned_files(&self) -> (&Path, Vec<String>) {
+        let e = &self.config.experiment;
+        let names = e
+            .spaces
+            .iter()
+            .flat_map(|space| {
+                (0..e.trials).map(move |trial| {
+                    agent_file_name(&space.to_string(), Some(trial), e.episodes as usize, e.seed)
+                })
+            })
+            .collect();
+        (&self.agents_dir, names)
     }
 
     /// The settings of a session with these choices of PCA; a k newly picked there joins

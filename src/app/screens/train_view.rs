@@ -117,6 +117,8 @@ impl TrainScreen {
             lines.push(Line::default());
             lines.push(Line::styled(format!("   {error}"), THEME.error));
         }
+        let free = (inner.height as usize).saturating_sub(lines.len() + 2);
+        lines.extend(saved_files(training, free, inner.width as usize));
         Paragraph::new(lines)
             .wrap(Wrap { trim: false })
             .render(inner, buf);
@@ -510,6 +512,51 @@ fn agent_row(
 }
 
 /// "1 agent", "4 agents".
+/// What the session will save, in the room left (`rows` lines of `width`): the folder,
+/// then the agents' names in columns, the last line saying how many more there are.
+fn saved_files(training: &Training, rows: usize, width: usize) -> Vec<Line<'static>> {
+    let (dir, names) = training.planned_files();
+    if rows < 2 || names.is_empty() {
+        return Vec::new();
+    }
+    let mut lines = vec![
+        Line::default(),
+        Line::from(vec![
+            Span::styled(
+                format!("   {:<w$}", "saves", w = SETTING_NAME - 3),
+                THEME.dim,
+            ),
+            Span::styled(
+                ellipsize(
+                    &format!("{}/ (a name already taken gets -2, -3, …)", dir.display()),
+                    width.saturating_sub(SETTING_NAME),
+                ),
+                THEME.text,
+            ),
+        ]),
+    ];
+    let cell = names.iter().map(|n| n.chars().count()).max().unwrap_or(0) + 3;
+    let columns = (width.saturating_sub(SETTING_NAME) / cell).max(1);
+    let room = (rows - 2) * columns;
+    let shown = if names.len() <= room {
+        names.len()
+    } else {
+        room.saturating_sub(1)
+    };
+    let mut cells: Vec<String> = names[..shown].to_vec();
+    if shown < names.len() {
+        cells.push(format!("… and {} more", names.len() - shown));
+    }
+    for row in cells.chunks(columns) {
+        let text: String = row.iter().map(|c| format!("{c:<cell$}")).collect();
+        lines.push(Line::from(vec![
+            Span::raw(" ".repeat(SETTING_NAME)),
+            Span::styled(text.trim_end().to_string(), THEME.dim),
+        ]));
+    }
+    lines
+}
+
 fn agents_count(n: u64) -> String {
     if n == 1 {
         "1 agent".to_string()
