@@ -119,10 +119,12 @@ impl StateCache {
     /// Forget every state (the rows they name, or the frozen values, changed), for
     /// states of `tilings` rows from now on.
     pub fn clear(&mut self, tilings: usize) {
-        self.keys.fill(EMPTY);
         self.len = 0;
         self.last = None;
-        if tilings != self.tilings {
+        if tilings == self.tilings {
+            self.keys.fill(EMPTY);
+        } else {
+            // Slots of another size: allocated afresh on first use.
             self.tilings = tilings;
             self.rows = Vec::new();
             self.keys = Vec::new();
