@@ -267,6 +267,7 @@ impl Agent {
             .stages
             .as_ref()
             .map(|stages| frozen_values(&self.frozen_encoders, &stages.frozen, f));
+        self.learner.fetch(&rows[..n]);
         let q = with_frozen(self.learner.values(&rows[..n]), frozen.as_ref());
         (q, rows[..n].iter().all(|&r| r != UNSEEN))
     }
@@ -356,17 +357,26 @@ impl Agent {
         let epsilon = self.learner.params().epsilon;
         self.states.trim();
         let mut s = self.state(&f);
+        self.learner.fetch(self.states.rows(s));
         let mut a = choose(&self.q(s), epsilon, &mut self.rng).action;
         loop {
             let step = env.step(a);
             if step.done() {
-                self.learn(s, a, step.reward, None);
+                self.learn(s, self.q_sa(s, a), a, step.reward, None);
                 self.learner.end_episode();
                 return step;
             }
             let next = self.state(&step.features);
-            let choice: Choice = choose(&self.q(next), epsilon, &mut self.rng);
-            self.learn(s, a, step.reward, Some(choice));
+            // Q(s, a) is read while the next state's rows are on their way; when the
+            // state stayed the same, it is one of that state's values. Nothing changes
+            // between the two reads, so it is the same number either way.
+            let q_sa = (next != s).then(|| {
+                self.learner.fetch(self.states.rows(next));
+                self.q_sa(s, a)
+            });
+            let q_next = self.q(next);
+            let choice: Choice = choose(&q_next, epsilon, &mut self.rng);
+            self.learn(s, q_sa.unwrap_or(q_next[a]), a, step.reward, Some(choice));
             s = next;
             a = choice.action;
         }
@@ -381,15 +391,22 @@ impl Agent {
         )
     }
 
-    /// The update, and under the iterative schedule its count for the switch rule:
-    /// whether the greedy action of `s` is the same after it.
-    fn learn(&mut self, s: StateId, a: usize, r: f64, next: Option<Choice>) {
-        let Some(&frozen) = self.states.frozen(s) else {
-            return self.learner.update(self.states.rows(s), 0.0, a, r, next);
-        };
+    /// `q(s)[a]`, the same sums, without the other actions.
+    #[inline]
+    fn q_sa(&self, s: StateId, a: usize) -> f64 {
+        let outside = self.states.frozen(s).map_or(0.0, |frozen| frozen[a]);
+        outside + self.learner.value(self.states.rows(s), a)
+    }
+
+    /// The update from Q(s, a) as read before it, and under the iterative schedule its
+    /// count for the switch rule: whether the greedy action of `s` is the same after it.
+    fn learn(&mut self, s: StateId, q_sa: f64, a: usize, r: f64, next: Option<Choice>) {
+        if self.states.frozen(s).is_none() {
+            return self.learner.update_from(self.states.rows(s), q_sa, a, r, next);
+        }
         let before = first_best(&self.q(s));
         self.learner
-            .update(self.states.rows(s), frozen[a], a, r, next);
+            .update_from(self.states.rows(s), q_sa, a, r, next);
         let unchanged = first_best(&self.q(s)) == before;
         if let Some(stages) = &mut self.stages {
             stages.rule.count(unchanged);

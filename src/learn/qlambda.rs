@@ -270,6 +270,18 @@ impl QLambda {
         std::mem::take(&mut self.table)
     }
 
+    /// Ask for a state's rows ahead of reading them: they are scattered over megabytes,
+    /// and asked for at once their fetches overlap with each other and with whatever
+    /// the caller does meanwhile.
+    #[inline]
+    pub fn fetch(&self, rows: &[u32]) {
+        for &r in rows {
+            if let Some(w) = self.table.get(r) {
+                prefetch(w, size_of::<Row>());
+            }
+        }
+    }
+
     /// A state's action values: the sum over its tiles (in tiling order; `UNSEEN` tiles
     /// add nothing), then the pending part of each live step, oldest first.
     #[inline]
@@ -292,12 +304,6 @@ impl QLambda {
 
     #[inline(always)]
     fn values_in_order(&self, rows: &[u32]) -> Row {
-        // The rows are scattered over megabytes: ask for all of them before adding any.
-        for &r in rows {
-            if let Some(w) = self.table.get(r) {
-                prefetch(w, size_of::<Row>());
-            }
-        }
         let mut q = [0.0; N_ACTIONS];
         for &r in rows {
             if let Some(w) = self.table.get(r) {
@@ -317,7 +323,7 @@ impl QLambda {
 
     /// `values(rows)[a]`, the same sums in the same order, without the other eleven.
     #[inline]
-    fn value(&self, rows: &[u32], a: usize) -> f64 {
+    pub fn value(&self, rows: &[u32], a: usize) -> f64 {
         let mut v = 0.0;
         for &r in rows {
             if let Some(w) = self.table.get(r) {
@@ -338,9 +344,14 @@ impl QLambda {
     /// them). `next` is the action chosen in the next state, or `None` when the episode
     /// ended (nothing to bootstrap from).
     pub fn update(&mut self, rows: &[u32], outside: f64, a: usize, r: f64, next: Option<Choice>) {
+        self.update_from(rows, outside + self.value(rows, a), a, r, next);
+    }
+
+    /// [`QLambda::update`] from Q(s, a) as read before it (`outside` included), for a
+    /// caller that read it while other rows were on their way.
+    pub fn update_from(&mut self, rows: &[u32], q_sa: f64, a: usize, r: f64, next: Option<Choice>) {
         debug_assert!(!rows.is_empty() && rows.len() <= MAX_TILINGS);
         let p = self.params;
-        let q_sa = outside + self.value(rows, a);
         let delta = r + next.map_or(0.0, |c| p.gamma * c.best) - q_sa;
         if p.traces == TraceKind::Replacing {
             self.replace(rows, a);
