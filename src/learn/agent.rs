@@ -402,7 +402,9 @@ impl Agent {
     /// count for the switch rule: whether the greedy action of `s` is the same after it.
     fn learn(&mut self, s: StateId, q_sa: f64, a: usize, r: f64, next: Option<Choice>) {
         if self.states.frozen(s).is_none() {
-            return self.learner.update_from(self.states.rows(s), q_sa, a, r, next);
+            return self
+                .learner
+                .update_from(self.states.rows(s), q_sa, a, r, next);
         }
         let before = first_best(&self.q(s));
         self.learner
