@@ -157,6 +157,7 @@ fn files_are_cut_to_the_episodes_and_states_asked_for() {
         DemoSet::choose(&DemoChoice {
             source: DemoSource::Files,
             files: &files,
+            agent: None,
             episodes,
             states,
         })

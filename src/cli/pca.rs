@@ -3,16 +3,17 @@
 use std::fmt::Write;
 use std::path::PathBuf;
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use clap::{Args, Subcommand};
 
 use crate::learn::features::FEATURE_NAMES;
 use crate::learn::pca::{Pca, Scaling};
-use crate::learn::setup::DemoSet;
+use crate::learn::setup::{DemoChoice, DemoSet, DemoSource};
 
 #[derive(Subcommand, Debug)]
 pub enum PcaCommand {
-    /// Fit a basis on demonstrations (the default set, the expert's, if none are given) and save it.
+    /// Fit a basis on demonstrations (the default set, the expert's, if none are given;
+    /// a built-in player's; or a saved agent's greedy play) and save it.
     Fit(FitArgs),
     /// Print a basis: the variance each component explains and the loadings.
     Show {
@@ -26,12 +27,50 @@ pub struct FitArgs {
     /// Demonstration files whose states to fit on; default: saves/demos/expert.demo.
     #[arg(long, num_args = 1..)]
     pub demos: Vec<PathBuf>,
+    /// Who played the demonstrations: expert, right, random, mix (right and random),
+    /// files (the --demos) or agent (the --agent's greedy play) [default: agent with
+    /// --agent, files with --demos, else expert].
+    #[arg(long, value_parser = DemoSource::parse)]
+    pub source: Option<DemoSource>,
+    /// A saved agent whose greedy play to fit on, as `[pca] agent` in a configuration.
+    #[arg(long, value_name = "FILE", conflicts_with = "demos")]
+    pub agent: Option<PathBuf>,
+    /// Episodes a built-in player or the agent plays, or the first this many of the
+    /// files [default: 30, or all of the files].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub episodes: Option<u32>,
     /// How features are scaled after centring: standard (z-scores), range or none.
     #[arg(long, default_value = "standard", value_parser = parse_scaling)]
     pub scaling: Scaling,
     /// The basis file to write.
     #[arg(long)]
     pub out: PathBuf,
+}
+
+impl FitArgs {
+    /// The demonstrations the flags choose, or why they choose none.
+    fn choice(&self) -> Result<DemoChoice<'_>> {
+        let source = match (self.source, &self.agent, self.demos.is_empty()) {
+            (Some(source), _, _) => source,
+            (None, Some(_), _) => DemoSource::Agent,
+            (None, None, false) => DemoSource::Files,
+            (None, None, true) => DemoSource::Expert,
+        };
+        let (files, agent) = (source == DemoSource::Files, source == DemoSource::Agent);
+        if files == self.demos.is_empty() {
+            bail!("--demos goes with --source files, and --source files needs --demos");
+        }
+        if agent != self.agent.is_some() {
+            bail!("--agent goes with --source agent, and --source agent needs --agent FILE");
+        }
+        Ok(DemoChoice {
+            source,
+            files: &self.demos,
+            agent: self.agent.as_deref(),
+            episodes: self.episodes.unwrap_or(0) as usize,
+            states: 0,
+        })
+    }
 }
 
 fn parse_scaling(s: &str) -> Result<Scaling, String> {
@@ -50,8 +89,12 @@ pub fn run(cmd: &PcaCommand) -> Result<()> {
 }
 
 fn fit(args: &FitArgs) -> Result<()> {
-    let demos = DemoSet::load(&args.demos)?;
-    if args.demos.is_empty() {
+    let choice = args.choice()?;
+    let demos = DemoSet::choose(&choice).context(match args.agent {
+        Some(_) => "reading --agent",
+        None => "reading the demonstrations",
+    })?;
+    if args.source.is_none() && choice.source == DemoSource::Expert {
         say!(
             "no --demos given: fitting on the default set, {}",
             demos.name

@@ -297,6 +297,7 @@ impl TrainArgs {
         if !self.demos.is_empty() {
             pca.source = DemoSource::Files;
             pca.demos = self.demos.clone();
+            pca.agent = None;
         }
 
         let e = &mut config.experiment;

@@ -126,16 +126,21 @@ pub struct PcaConfig {
     pub projection: Projection,
     /// How each variable is scaled before the eigendecomposition.
     pub scaling: Scaling,
-    /// Who played the demonstrations: a built-in player, or `files`.
+    /// Who played the demonstrations: a built-in player, `files` or `agent`.
     pub source: DemoSource,
-    /// Episodes a built-in player plays, or the first this many of the files; 0 for
-    /// the default (30 played, all of the files).
+    /// Episodes a built-in player or the agent plays, or the first this many of the
+    /// files; 0 for the default (30 played, all of the files).
     pub episodes: u32,
     /// Fit on the first this many states of those episodes only; 0 for all.
     pub states: u32,
     /// Demonstration files to fit on with `source = "files"` (paths from the working
     /// folder).
     pub demos: Vec<PathBuf>,
+    /// The saved agent whose greedy play is the demonstration, with `source = "agent"`
+    /// (a path from the working folder). Absent, it is not written at all, so the
+    /// hashes of configurations without one are those they had before it existed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub agent: Option<PathBuf>,
 }
 
 impl PcaConfig {
@@ -158,6 +163,7 @@ impl PcaConfig {
         DemoChoice {
             source: self.source,
             files: &self.demos,
+            agent: self.agent.as_deref(),
             episodes: self.episodes as usize,
             states: self.states as usize,
         }
@@ -271,24 +277,33 @@ impl ExperimentConfig {
         let level = episode.level_file.take();
         let mut pca = self.pca.clone();
         let demos = std::mem::take(&mut pca.demos);
+        let agent = pca.agent.take();
         // A file that cannot be read hashes as absent; the run then fails on reading it.
         let contents = |path: &Path| std::fs::read(path).ok().map(|b| content_hash(&b));
+        let files = (
+            level.as_deref().map(contents),
+            demos.iter().map(|d| contents(d)).collect::<Vec<_>>(),
+        );
         TrialIdentity {
             rules: crate::RULES_VERSION,
             settings: json_hash(&(self.experiment.seed, &episode, &self.learner, &pca)),
-            inputs: json_hash(&(
-                level.as_deref().map(contents),
-                demos.iter().map(|d| contents(d)).collect::<Vec<_>>(),
-            )),
+            // The agent joins only when there is one: the identities of trials without
+            // it stay what they were.
+            inputs: match agent {
+                None => json_hash(&files),
+                Some(path) => json_hash(&(files.0, files.1, contents(&path))),
+            },
         }
     }
 
-    /// The input files the identity covers: the level file, then the demonstrations.
+    /// The input files the identity covers: the level file, the demonstrations, then
+    /// the agent.
     pub fn input_files(&self) -> Vec<&Path> {
         let level = self.episode.level_file.as_deref();
         level
             .into_iter()
             .chain(self.pca.demos.iter().map(PathBuf::as_path))
+            .chain(self.pca.agent.as_deref())
             .collect()
     }
 
@@ -455,17 +470,21 @@ const DOCS: &[(&str, &str)] = &[
     ),
     (
         "pca.source",
-        "Demonstrations: \"expert\" (the A* player's), \"right\", \"random\", \"mix\" (both) or \"files\".",
+        "Demonstrations: \"expert\" (the A* player's), \"right\", \"random\", \"mix\" (both), \"files\" or \"agent\" (a saved agent's greedy play; agent = \"FILE\").",
     ),
     (
         "pca.episodes",
-        "Episodes a built-in player plays, or the first ones of the files; 0: 30, or all.",
+        "Episodes a built-in player or the agent plays, or the first ones of the files; 0: 30, or all.",
     ),
     (
         "pca.states",
         "Fit on the first this many states only; 0 for all.",
     ),
     ("pca.demos", "Demonstration files, with source = \"files\"."),
+    (
+        "pca.agent",
+        "A saved agent (a .agent file), with source = \"agent\": its greedy play on the episodes the built-in players play.",
+    ),
 ];
 
 /// Put the comment of `DOCS` above each section and key of `plain` (toml's output: one
@@ -509,9 +528,26 @@ mod tests {
             text.contains("k = [1, 2, 3, 4, 5, 6, 7, 8, 9, \"full\"]"),
             "{text}"
         );
+        // A key that is absent unless set is documented where it is printed.
+        let mut agent = default.clone();
+        agent.pca.source = DemoSource::Agent;
+        agent.pca.agent = Some("a.agent".into());
+        let with_agent = agent.to_toml();
+        assert!(with_agent.contains("agent = \"a.agent\""), "{with_agent}");
         for (key, doc) in DOCS {
-            assert!(text.contains(doc), "the comment of {key} is printed");
+            assert!(with_agent.contains(doc), "the comment of {key} is printed");
         }
+        assert_eq!(
+            with_agent.replace("\nsource = \"agent\"\n", "\nsource = \"expert\"\n"),
+            text.replace(
+                "demos = []\n",
+                &format!(
+                    "demos = []\n# {}\nagent = \"a.agent\"\n",
+                    DOCS.last().unwrap().1
+                )
+            ),
+            "the agent adds its line and nothing else"
+        );
         assert_eq!(ExperimentConfig::from_toml("", "empty").unwrap(), default);
     }
 
@@ -577,5 +613,38 @@ mod tests {
         assert_ne!(before.inputs, after.inputs);
         assert_eq!(before.settings, after.settings);
         assert_ne!(before.hash(), after.hash());
+    }
+
+    #[test]
+    fn the_agent_counts_by_its_contents_and_leaves_other_identities_alone() {
+        // Without an agent nothing of it is hashed: the identities of the trials made
+        // before the key existed are still theirs.
+        let plain = ExperimentConfig::default();
+        let json = serde_json::to_string(&plain.pca).unwrap();
+        assert!(!json.contains("agent"), "{json}");
+
+        let dir = tempfile::tempdir().unwrap();
+        let (one, two) = (dir.path().join("one.agent"), dir.path().join("two.agent"));
+        std::fs::write(&one, "same").unwrap();
+        std::fs::write(&two, "same").unwrap();
+        let with = |agent: &Path| {
+            let mut c = plain.clone();
+            c.pca.source = DemoSource::Agent;
+            c.pca.agent = Some(agent.to_path_buf());
+            c
+        };
+        let a = with(&one);
+        assert_eq!(a.input_files(), [one.as_path()]);
+        assert_eq!(
+            a.identity(),
+            with(&two).identity(),
+            "moved, the same trials"
+        );
+        assert_eq!(a.trial_hash(), plain.trial_hash(), "on the same levels");
+        let before = a.identity();
+        std::fs::write(&one, "changed").unwrap();
+        let after = a.identity();
+        assert_ne!(before.inputs, after.inputs, "changed, other trials");
+        assert_eq!(before.settings, after.settings);
     }
 }

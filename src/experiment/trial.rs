@@ -2,8 +2,8 @@
 //! configuration (a trial's, and `train --headless`'s), the trial function the CLI runs,
 //! and the PCA basis it draws as `loadings.svg`.
 //!
-//! Fitting the basis (and, for a built-in player's demonstrations, playing them) is the
-//! slow part of starting a trial, so the fits are kept in a [`Fits`] that whoever runs
+//! Fitting the basis (and, for a built-in player's or a saved agent's demonstrations,
+//! playing them) is the slow part of starting a trial, so the fits are kept in a [`Fits`] that whoever runs
 //! the trials owns and passes in: every trial of a run shares one fit, and a sweep whose
 //! variants alternate `[pca]` settings fits each once.
 

@@ -1,8 +1,10 @@
-//! Range checks of a parsed configuration, and finding the line of an offending key.
+//! Range checks of a parsed configuration (and that the agent it names loads), and
+//! finding the line of an offending key.
 
 use toml::de::{DeTable, DeValue};
 
 use crate::experiment::ExperimentConfig;
+use crate::learn::agent::Agent;
 use crate::learn::env::MAX_TIME_LIMIT;
 use crate::learn::setup::DemoSource;
 
@@ -97,9 +99,33 @@ pub fn problems(config: &ExperimentConfig) -> Vec<Problem> {
         "pca.demos",
         format!(
             "lists files, but they are only read with source = \"files\" (source is \"{}\")",
-            source_word(p.source)
+            p.source.word()
         ),
     );
+    let agent = p.source == DemoSource::Agent;
+    check(
+        !agent || p.agent.is_some(),
+        "pca.source",
+        "is \"agent\" but pca.agent names no agent file".into(),
+    );
+    check(
+        agent || p.agent.is_none(),
+        "pca.agent",
+        format!(
+            "names an agent, but it is only read with source = \"agent\" (source is \"{}\")",
+            p.source.word()
+        ),
+    );
+    // Read here, not when the PCA is fitted, so that a file missing, damaged or of
+    // another kind is reported with the configuration's name and line.
+    if let (true, Some(path)) = (agent, &p.agent) {
+        let loaded = Agent::load(path);
+        check(
+            loaded.is_ok(),
+            "pca.agent",
+            loaded.err().map(|e| e.to_string()).unwrap_or_default(),
+        );
+    }
 
     for (i, space) in e.spaces.iter().enumerate() {
         if e.spaces[..i].contains(space) {
@@ -112,14 +138,6 @@ pub fn problems(config: &ExperimentConfig) -> Vec<Problem> {
         }
     }
     out
-}
-
-/// A source as the file spells it.
-fn source_word(source: DemoSource) -> String {
-    serde_json::to_value(source)
-        .ok()
-        .and_then(|v| v.as_str().map(String::from))
-        .unwrap_or_default()
 }
 
 /// Fill in the line of each problem whose key is in `text`.

@@ -4,8 +4,10 @@
 
 use std::path::Path;
 
-use crate::engine::Buttons;
+use crate::engine::{Buttons, World};
 use crate::files::{self, FileError, Kind};
+use crate::learn::actions::buttons;
+use crate::learn::agent::Agent;
 pub use crate::learn::demonstrators::AgentKind;
 use crate::learn::demonstrators::Player;
 use crate::learn::env::{Env, EnvError, EpisodeConfig, EpisodeSpec, Info, Step};
@@ -24,7 +26,7 @@ pub enum InputMode {
     Exact,
     /// Key releases guessed (terminals that report presses only).
     Heuristic,
-    /// A built-in agent.
+    /// A program: a built-in agent, or a saved one playing greedily.
     Scripted,
 }
 
@@ -112,6 +114,33 @@ pub fn replay(ep: &DemoEpisode) -> Result<Vec<Features>, EnvError> {
 /// with the same number; the agents then play the same levels at the same seed.
 const PLAYER_SALT: u64 = 0x9e37_79b9_7f4a_7c15;
 
+/// Whoever plays a demonstration's episodes: a built-in player or a saved agent.
+trait Demonstrator {
+    fn start_episode(&mut self);
+    /// The buttons to hold this tick in `world`, whose features are `features`.
+    fn act(&mut self, world: &World, features: &Features) -> Buttons;
+}
+
+impl Demonstrator for Player {
+    fn start_episode(&mut self) {
+        Player::start_episode(self);
+    }
+
+    fn act(&mut self, world: &World, _: &Features) -> Buttons {
+        Player::act(self, world)
+    }
+}
+
+/// A saved agent plays greedily, learning nothing; its tie-breaking stream goes on
+/// from episode to episode, as in `evaluate`.
+impl Demonstrator for Agent {
+    fn start_episode(&mut self) {}
+
+    fn act(&mut self, _: &World, features: &Features) -> Buttons {
+        buttons(self.greedy(features))
+    }
+}
+
 /// Play `episodes` episodes of a built-in agent: the environment is seeded once with
 /// `seed`, so episode i is the i-th of that seed's stream. `each` sees every tick: the
 /// episode's number and start, the buttons held and what they did. Returns each
@@ -121,22 +150,34 @@ pub fn play_agent(
     episodes: usize,
     seed: u64,
     config: &EpisodeConfig,
+    each: impl FnMut(usize, &EpisodeSpec, Buttons, &Step),
+) -> Result<Vec<Info>, EnvError> {
+    let mut player = Player::new(agent, seed ^ PLAYER_SALT);
+    play(&mut player, episodes, seed, config, each)
+}
+
+/// [`play_agent`] for any player.
+fn play(
+    player: &mut impl Demonstrator,
+    episodes: usize,
+    seed: u64,
+    config: &EpisodeConfig,
     mut each: impl FnMut(usize, &EpisodeSpec, Buttons, &Step),
 ) -> Result<Vec<Info>, EnvError> {
     let mut env = Env::new(config.clone())?;
-    let mut player = Player::new(agent, seed ^ PLAYER_SALT);
     Ok((0..episodes)
         .map(|i| {
-            env.reset((i == 0).then_some(seed));
+            let (mut features, _) = env.reset((i == 0).then_some(seed));
             player.start_episode();
             // `Env::new` refuses an episode without a time limit, so each one ends.
             loop {
-                let b = player.act(env.world());
+                let b = player.act(env.world(), &features);
                 let step = env.step_buttons(b);
                 each(i, env.spec(), b, &step);
                 if step.done() {
                     break;
                 }
+                features = step.features;
             }
             *env.info()
         })
@@ -150,15 +191,42 @@ pub fn record_agent(
     seed: u64,
     config: &EpisodeConfig,
 ) -> Result<Demo, EnvError> {
+    let mut player = Player::new(agent, seed ^ PLAYER_SALT);
+    record(&mut player, agent.name(), episodes, seed, config)
+}
+
+/// Record `episodes` episodes of a saved agent's greedy play, on the episodes a built-in
+/// agent plays at `seed` (see [`play_agent`]).
+pub fn record_greedy(
+    mut agent: Agent,
+    episodes: usize,
+    seed: u64,
+    config: &EpisodeConfig,
+) -> Result<Demo, EnvError> {
+    let source = format!(
+        "greedy saved agent, k = {}, {} episodes trained",
+        agent.space().label(),
+        agent.episodes()
+    );
+    record(&mut agent, &source, episodes, seed, config)
+}
+
+fn record(
+    player: &mut impl Demonstrator,
+    source: &str,
+    episodes: usize,
+    seed: u64,
+    config: &EpisodeConfig,
+) -> Result<Demo, EnvError> {
     let mut recorded: Vec<Recorder> = Vec::with_capacity(episodes);
-    play_agent(agent, episodes, seed, config, |i, spec, b, step| {
+    play(player, episodes, seed, config, |i, spec, b, step| {
         if recorded.len() == i {
             recorded.push(Recorder::new(spec.clone()));
         }
         recorded[i].record(b, step.features);
     })?;
     Ok(Demo {
-        source: agent.name().into(),
+        source: source.into(),
         input: InputMode::Scripted,
         episodes: recorded.into_iter().map(Recorder::finish).collect(),
     })

@@ -1,11 +1,13 @@
-//! Setting up what a run learns in: the demonstrations PCA is fitted on (named files or
-//! a built-in player's, the A* expert's by default) and the state space of a given k.
+//! Setting up what a run learns in: the demonstrations PCA is fitted on (named files, a
+//! built-in player's, the A* expert's by default, or a saved agent's greedy play) and the
+//! state space of a given k.
 
 use std::path::{Path, PathBuf};
 
+use super::agent::Agent;
 use super::demo::{
     AgentKind, DEFAULT_DEMOS_NAME, DEFAULT_EPISODES, DEFAULT_SEED, Demo, DemoEpisode,
-    default_demos, expert_demos, mix_demos, record_agent,
+    default_demos, expert_demos, mix_demos, record_agent, record_greedy,
 };
 use super::env::EpisodeConfig;
 use super::features::N_FEATURES;
@@ -28,16 +30,50 @@ pub enum DemoSource {
     Mix,
     /// Demonstration files.
     Files,
+    /// A saved agent playing greedily (the authors fitted on learners' states).
+    Agent,
 }
 
 impl DemoSource {
-    pub const ALL: [DemoSource; 5] = [
+    pub const ALL: [DemoSource; 6] = [
         DemoSource::Expert,
         DemoSource::Right,
         DemoSource::Random,
         DemoSource::Mix,
         DemoSource::Files,
+        DemoSource::Agent,
     ];
+
+    /// How a configuration and the command line spell it.
+    pub fn word(self) -> &'static str {
+        match self {
+            DemoSource::Expert => "expert",
+            DemoSource::Right => "right",
+            DemoSource::Random => "random",
+            DemoSource::Mix => "mix",
+            DemoSource::Files => "files",
+            DemoSource::Agent => "agent",
+        }
+    }
+
+    pub fn parse(s: &str) -> Result<DemoSource, String> {
+        DemoSource::ALL
+            .into_iter()
+            .find(|d| d.word() == s)
+            .ok_or_else(|| {
+                let words: Vec<&str> = DemoSource::ALL.iter().map(|d| d.word()).collect();
+                format!("`{s}` is not a source: use {}", words.join(", "))
+            })
+    }
+}
+
+/// Why the chosen demonstrations cannot be had.
+#[derive(Debug, thiserror::Error)]
+pub enum DemoError {
+    #[error(transparent)]
+    File(#[from] FileError),
+    #[error("the demonstrations are a saved agent's play, but no agent file is named")]
+    NoAgent,
 }
 
 /// Which demonstrations, and how much of them.
@@ -46,8 +82,10 @@ pub struct DemoChoice<'a> {
     pub source: DemoSource,
     /// The files, for [`DemoSource::Files`].
     pub files: &'a [PathBuf],
-    /// Episodes a built-in player plays (0: 30), or the first this many of the files
-    /// (0: all).
+    /// The saved agent, for [`DemoSource::Agent`].
+    pub agent: Option<&'a Path>,
+    /// Episodes a built-in player or the agent plays (0: 30), or the first this many of
+    /// the files (0: all).
     pub episodes: usize,
     /// Only the first this many states of those episodes (0: all).
     pub states: usize,
@@ -62,7 +100,7 @@ pub struct DemoSet {
 
 impl DemoSet {
     /// The named demonstration files, or the default set when there are none.
-    pub fn load(paths: &[PathBuf]) -> Result<DemoSet, FileError> {
+    pub fn load(paths: &[PathBuf]) -> Result<DemoSet, DemoError> {
         let source = match paths {
             [] => DemoSource::Expert,
             _ => DemoSource::Files,
@@ -70,6 +108,7 @@ impl DemoSet {
         DemoSet::choose(&DemoChoice {
             source,
             files: paths,
+            agent: None,
             episodes: 0,
             states: 0,
         })
@@ -101,8 +140,9 @@ impl DemoSet {
         DemoSet::load(&[]).expect("the default set reads no file it cannot do without")
     }
 
-    /// The chosen demonstrations.
-    pub fn choose(choice: &DemoChoice) -> Result<DemoSet, FileError> {
+    /// The chosen demonstrations. A built-in player and the agent play the first
+    /// episodes of the paper's setup from [`DEFAULT_SEED`], the same ones.
+    pub fn choose(choice: &DemoChoice) -> Result<DemoSet, DemoError> {
         let n = match (choice.episodes, choice.source) {
             (0, DemoSource::Files) => usize::MAX,
             (0, _) => DEFAULT_EPISODES,
@@ -153,6 +193,13 @@ impl DemoSet {
                 }
                 (name, episodes)
             }
+            DemoSource::Agent => {
+                let path = choice.agent.ok_or(DemoError::NoAgent)?;
+                let agent = Agent::load(path)?;
+                let demo = record_greedy(agent, n, DEFAULT_SEED, &EpisodeConfig::default())
+                    .expect("the default setup is valid");
+                (from_seed(&file_name(path, &demo)), demo.episodes)
+            }
         };
         let mut rows: Vec<[f64; N_FEATURES]> = episodes
             .iter()
@@ -176,4 +223,23 @@ impl DemoSet {
 /// How a demonstration file is named in a set's name: its path and its player.
 fn file_name(path: &Path, demo: &Demo) -> String {
     format!("{} ({})", path.display(), demo.source)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sources_are_spelt_as_the_configuration_spells_them() {
+        for source in DemoSource::ALL {
+            let json = serde_json::to_value(source).unwrap();
+            assert_eq!(json.as_str(), Some(source.word()));
+            assert_eq!(DemoSource::parse(source.word()), Ok(source));
+        }
+        assert!(
+            DemoSource::parse("astar")
+                .unwrap_err()
+                .contains("expert, right")
+        );
+    }
 }
