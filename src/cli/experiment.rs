@@ -7,9 +7,11 @@ use anyhow::Result;
 use clap::{Args, Subcommand};
 
 use super::config::{Overrides, effective_config};
+use crate::experiment::claims_report::{self, CLAIMS_CSV, CLAIMS_MD};
 use crate::experiment::config::hex;
 use crate::experiment::trial::Fits;
-use crate::experiment::{self, ExperimentConfig, RunOptions, Shard, Space, paired};
+use crate::experiment::{self, ExperimentConfig, RunOptions, Shard, Space, claims, paired};
+use crate::files::write_atomic;
 
 #[derive(Args, Debug)]
 #[command(args_conflicts_with_subcommands = true)]
@@ -26,14 +28,21 @@ pub enum ExperimentCommand {
     Merge(MergeArgs),
     /// Sum up a finished run per state space: first and last window, wins, best, overall;
     /// then each space against a baseline on paired differences (also written as
-    /// `paired.csv` in the folder).
+    /// `paired.csv` in the folder); then the paper's claims judged against every
+    /// baseline the run has (the full state, k = 9, and --against's), also written as
+    /// `claims.md` and `claims.csv`.
     Report {
         /// A results folder.
         #[arg(value_name = "DIR")]
         dir: PathBuf,
-        /// The baseline space [default: full, when the run has it].
+        /// The baseline space of the paired table, and one more to judge the claims
+        /// against [default: full, when the run has it].
         #[arg(long, value_name = "K")]
         against: Option<Space>,
+        /// Also print every claim test's p-value, raw and after Holm's correction over
+        /// all of them (α = 0.05), and its decision.
+        #[arg(long)]
+        holm: bool,
     },
 }
 
@@ -76,24 +85,74 @@ pub struct MergeArgs {
 pub fn run(args: &ExperimentArgs) -> Result<()> {
     match &args.command {
         Some(ExperimentCommand::Merge(m)) => merge(m),
-        Some(ExperimentCommand::Report { dir, against }) => report(dir, *against),
+        Some(ExperimentCommand::Report { dir, against, holm }) => report(dir, *against, *holm),
         None => run_experiment(&args.run),
     }
 }
 
-fn report(dir: &Path, against: Option<Space>) -> Result<()> {
+fn report(dir: &Path, against: Option<Space>, holm: bool) -> Result<()> {
     super::put(&experiment::report::table(&experiment::report::read(dir)?))?;
     let config = ExperimentConfig::load(&dir.join(experiment::outputs::CONFIG))?;
     let base = against.unwrap_or(Space::Full);
     if against.is_none() && !config.experiment.spaces.contains(&base) {
         say!("\nno paired comparison: the run has no full state (choose one with --against K)")?;
+    } else {
+        let p = paired::compare(dir, base, paired::SPAN, config.experiment.window)?;
+        super::put(&paired::table(&p))?;
+        paired::write(dir, &p)?;
+        say!("written to {}", dir.join(paired::PAIRED).display())?;
+    }
+    let line = claims_line(dir, &config, against)?;
+    if line.against.is_empty() {
+        say!(
+            "\nno claims judged: the run has none of the baselines (choose one with --against K)"
+        )?;
         return Ok(());
     }
-    let p = paired::compare(dir, base, paired::SPAN, config.experiment.window)?;
-    super::put(&paired::table(&p))?;
-    paired::write(dir, &p)?;
-    say!("written to {}", dir.join(paired::PAIRED).display())?;
+    let lines = [line];
+    let markdown = claims_report::markdown(&lines);
+    super::put(&format!("\n{markdown}"))?;
+    if holm {
+        super::put(&claims_report::holm_table(&lines))?;
+    }
+    write_atomic(&dir.join(CLAIMS_MD), markdown.as_bytes())?;
+    write_atomic(&dir.join(CLAIMS_CSV), claims_report::csv(&lines).as_bytes())?;
+    say!(
+        "written to {} and {CLAIMS_CSV}",
+        dir.join(CLAIMS_MD).display()
+    )?;
     Ok(())
+}
+
+/// The run's claims against each baseline it has, `against`'s included; the run is
+/// named by its folder.
+fn claims_line(
+    dir: &Path,
+    config: &ExperimentConfig,
+    against: Option<Space>,
+) -> Result<claims_report::Line> {
+    let spaces = paired::read_rewards(&dir.join(experiment::outputs::EPISODES))?;
+    let window = config.experiment.window;
+    let against = claims_report::baselines(against)
+        .into_iter()
+        .filter_map(|space| {
+            let base = spaces.iter().find(|s| s.k == space)?;
+            let judged =
+                claims_report::judge_against(&spaces, base, window).map_err(|e| format!("{e:#}"));
+            Some(claims_report::Against { space, judged })
+        })
+        .collect();
+    Ok(claims_report::Line {
+        name: dir
+            .file_name()
+            .map_or("run".into(), |n| n.to_string_lossy().into_owned()),
+        planned: config.experiment.trials,
+        against,
+        claim_4: Fits::default()
+            .loadings(config)
+            .map(|l| claims::claim_4(l.as_ref()))
+            .map_err(|e| format!("{e:#}")),
+    })
 }
 
 fn run_experiment(args: &RunArgs) -> Result<()> {

@@ -11,7 +11,7 @@ use clap::{Args, Subcommand};
 use super::experiment::{Workers, run_in};
 use crate::experiment::checkpoint::recorded_rules;
 use crate::experiment::checkpoint::trial_path;
-use crate::experiment::claims_report::claims_report;
+use crate::experiment::claims_report::{CLAIMS_CSV, CLAIMS_MD, claims_report};
 use crate::experiment::jobs::jobs;
 use crate::experiment::outputs::{curves_so_far, summaries_so_far};
 use crate::experiment::paired::{self, Measure, SPAN};
@@ -352,8 +352,8 @@ fn table(dir: &Path) -> Result<()> {
     let sweep = folder_sweep(dir)?;
     let report = claims_report(&sweep, dir, &Fits::default());
     super::put(&report.markdown)?;
-    write_atomic(&dir.join("claims.md"), report.markdown.as_bytes())?;
-    write_atomic(&dir.join("claims.csv"), report.csv.as_bytes())?;
+    write_atomic(&dir.join(CLAIMS_MD), report.markdown.as_bytes())?;
+    write_atomic(&dir.join(CLAIMS_CSV), report.csv.as_bytes())?;
     let figures = dir.join(FIGURES);
     for v in &sweep.variants {
         if let Some(svg) = curves_so_far(&dir.join(&v.name), &v.config)? {
@@ -361,8 +361,8 @@ fn table(dir: &Path) -> Result<()> {
         }
     }
     say!(
-        "written to {}, claims.csv and {FIGURES}/NAME.svg (each variant's curves so far)",
-        dir.join("claims.md").display()
+        "written to {}, {CLAIMS_CSV} and {FIGURES}/NAME.svg (each variant's curves so far)",
+        dir.join(CLAIMS_MD).display()
     )?;
     Ok(())
 }

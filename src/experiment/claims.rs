@@ -1,34 +1,48 @@
-//! The paper's four claims, judged on a run against its full state with the paired
-//! statistics of `paired.rs` (differences of the mean reward per episode, space minus
-//! full, in the same trials, with 95 % bootstrap intervals over trials):
+//! The paper's four claims, judged on a run against a baseline space with the paired
+//! statistics of `paired.rs` (differences space minus baseline in the same trials, with
+//! 95 % bootstrap intervals over trials) and the per-trial convergence times of
+//! `convergence.rs`. Every claim is judged against each of [`BASELINES`] a run has: the
+//! full state, and the same reading's k = 9 (a rotation of the scaled state, nothing
+//! dropped), which asks what dropping dimensions does at a fixed representation. A
+//! space is never tested against itself.
 //!
 //! 1. *Below 4 dimensions learning converges fast to poor policies*: at each of k = 1–3,
-//!    the last [`SPAN`] episodes are below the full state's (the interval's top under
-//!    0) and the mean curve rises to 90 % of its final level sooner than the full
-//!    state's does ([`rise_time`]).
+//!    the last [`SPAN`] episodes are below the baseline's (the interval's top under 0),
+//!    and the space reaches 90 % of its own final level in fewer episodes than the
+//!    baseline reaches its own (`t90_own_diff`, the top under 0).
 //! 2. *From 4 dimensions on it beats the full state and converges faster*, "in as few
-//!    as 4": at k = 4 both the first and the last [`SPAN`] episodes are above the full
-//!    state's (the intervals' bottoms over 0). Partly, when that holds only at a
-//!    larger k.
+//!    as 4": at k = 4 the last [`SPAN`] episodes are above the baseline's (the bottom
+//!    over 0) and it reaches 90 % of its own final level in fewer episodes (as in 1).
+//!    Partly, when that holds only at a larger k.
 //! 3. *Above 5 dimensions it behaves like the full state*: at each of k = 6–9 the
 //!    intervals of the last [`SPAN`] episodes and of the whole run lie within ±10 % of
-//!    the full state's final level ([`LIKE_FULL`]), an equivalence test.
+//!    the baseline's final level ([`LIKE_BASELINE`]), an equivalence test.
 //! 4. *Jump, ground and direction load the first components, the close enemies the
 //!    last* ("entirely in the last few"): a feature's weight is spread over the 9
 //!    components (its squared loadings, summing to 1); the claim holds when can-jump,
 //!    on-ground and direction each have more of theirs in components 1–3, and
 //!    enemies-close more of its in components 7–9, than an even spread would put there
-//!    ([`EVEN_SHARE`]). It is about the basis, so it has no interval; random directions
-//!    have none.
+//!    ([`EVEN_SHARE`]). It is about the basis, so it has no baseline and no interval;
+//!    random directions have none.
+//!
+//! The earlier statistics stay in `claims.csv` as rows shown but not tested: claim 1's
+//! rise time of the mean curve ([`rise_time`]) and claim 2's first [`SPAN`] episodes.
+//! Each tested row has a p-value (`significance.rs`) for Holm's correction.
 
 use std::fmt::Write;
+use std::ops::RangeInclusive;
 
 use crate::experiment::Space;
-use crate::experiment::paired::{Comparison, Interval, Paired, SPAN, SpaceValues};
+use crate::experiment::paired::{Comparison, Estimate, Interval, Paired, SPAN, SpaceValues};
+use crate::experiment::significance::Test;
 use crate::experiment::svg::loadings::Loadings;
 
-/// The equivalence margin of claim 3, as a share of the full state's final level.
-pub const LIKE_FULL: f64 = 0.10;
+/// The baselines every claim is judged against, in the order reports give them; those
+/// a run lacks are skipped. The one list: `sweep table` and `experiment report` read it.
+pub const BASELINES: &[Space] = &[Space::Full, Space::Pca(9)];
+
+/// The equivalence margin of claim 3, as a share of the baseline's final level.
+pub const LIKE_BASELINE: f64 = 0.10;
 
 /// How far a claim holds in one run.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -61,27 +75,67 @@ impl Holds {
     }
 }
 
-/// One claim in one run: how far it holds, and the numbers that say so.
+/// One claim in one run: how far it holds, where, and the numbers that say so.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Verdict {
     pub holds: Holds,
+    /// The spaces at which every one of the claim's tests passes: what `holds` and the
+    /// words "holds at" in `detail` are both made from.
+    pub at: Vec<Space>,
     pub detail: String,
-    /// One row per space and statistic tested, for `claims.csv`.
+    /// One row per space and statistic, for `claims.csv`.
     pub rows: Vec<Row>,
 }
 
-/// A statistic of one space: the paired difference (or a rise time), and the test.
+/// A statistic of one space: a paired difference (or a time, or a share), and the test
+/// it is put to, if any.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Row {
     pub k: Space,
     pub statistic: &'static str,
     pub value: Interval,
-    pub pass: bool,
+    /// Whether the test passes; `None` for a statistic shown, not tested.
+    pub pass: Option<bool>,
+    /// The test and the per-trial values its p-value comes from; `None` for one with no
+    /// interval over trials (claim 4) or none tested.
+    pub sample: Option<(Test, Vec<f64>)>,
+}
+
+impl Row {
+    fn tested(k: Space, statistic: &'static str, e: &Estimate, test: Test) -> Row {
+        Row {
+            k,
+            statistic,
+            value: e.interval,
+            pass: Some(test.passes(&e.interval)),
+            sample: Some((test, e.per_trial.clone())),
+        }
+    }
+
+    fn shown(k: Space, statistic: &'static str, value: Interval) -> Row {
+        Row {
+            k,
+            statistic,
+            value,
+            pass: None,
+            sample: None,
+        }
+    }
+
+    /// The test's p-value (`significance.rs`), when it has one.
+    pub fn p(&self) -> Option<f64> {
+        self.sample.as_ref().map(|(test, d)| test.p_value(d))
+    }
+
+    fn passes(&self) -> bool {
+        self.pass == Some(true)
+    }
 }
 
 /// The episodes until a space's mean curve (means over trials of `window`-episode
 /// windows) first reaches 90 % of its rise from the first window to the mean of the last
-/// `span` episodes; `None` if it never rises.
+/// `span` episodes; `None` if it never rises. The statistic claim 1 tested before the
+/// per-trial times; shown in `claims.csv`.
 pub fn rise_time(space: &SpaceValues, window: u32, span: u32) -> Option<u32> {
     let episodes = space.trials.first()?.1.len();
     let (window, span) = (window.max(1) as usize, (span.max(1) as usize).min(episodes));
@@ -104,8 +158,12 @@ pub fn rise_time(space: &SpaceValues, window: u32, span: u32) -> Option<u32> {
     })
 }
 
-fn row(paired: &Paired, k: usize) -> Option<&Comparison> {
-    paired.rows.iter().find(|r| r.k == Space::Pca(k))
+/// The comparisons of the k in `ks`, the baseline's own space left out.
+fn compared(paired: &Paired, ks: RangeInclusive<usize>) -> impl Iterator<Item = &Comparison> {
+    paired
+        .rows
+        .iter()
+        .filter(move |r| r.k != paired.against && matches!(r.k, Space::Pca(k) if ks.contains(&k)))
 }
 
 fn interval(i: &Interval) -> String {
@@ -121,137 +179,212 @@ fn point(v: Option<u32>) -> Interval {
     }
 }
 
-/// Claim 1. `rise` gives a space's [`rise_time`].
-pub fn claim_1(paired: &Paired, rise: &dyn Fn(Space) -> Option<u32>) -> Verdict {
-    let full_rise = rise(Space::Full);
-    let (mut rows, mut tests, mut parts) = (Vec::new(), Vec::new(), Vec::new());
-    for k in 1..=3 {
-        let Some(c) = row(paired, k) else { continue };
-        let poor = c.last.high < 0.0;
-        let time = rise(Space::Pca(k));
-        let fast = matches!((time, full_rise), (Some(t), Some(f)) if t < f);
-        rows.push(Row {
-            k: c.k,
-            statistic: "last",
-            value: c.last,
-            pass: poor,
-        });
-        rows.push(Row {
-            k: c.k,
-            statistic: "rise_time",
-            value: point(time),
-            pass: fast,
-        });
-        tests.push(poor && fast);
-        let time = time.map_or("never".into(), |t| t.to_string());
-        parts.push(format!("k{k} last {}, 90% in {time}", interval(&c.last)));
+fn count(n: usize) -> Interval {
+    point(Some(n as u32))
+}
+
+/// "90% in T vs B: D [L, H]": a space's mean episodes to its own 90 % level, the
+/// baseline's, and their paired difference, with the trials that never get there.
+fn t90(c: &Comparison, paired: &Paired) -> String {
+    let never = |n: usize| match n {
+        0 => String::new(),
+        n => format!(" ({n} never)"),
+    };
+    format!(
+        "90% in {:.0}{} vs {:.0}{}: {}",
+        c.convergence.own.interval.mean,
+        never(c.convergence.own_censored),
+        paired.base_t90.interval.mean,
+        never(paired.base_t90_censored),
+        interval(&c.convergence.own_diff.interval)
+    )
+}
+
+/// The per-trial convergence rows of a space: the tested difference, and its own time
+/// and the count censored, shown.
+fn t90_rows(c: &Comparison) -> [Row; 3] {
+    let conv = &c.convergence;
+    [
+        Row::tested(c.k, "t90_own_diff", &conv.own_diff, Test::Below(0.0)),
+        Row::shown(c.k, "t90_own", conv.own.interval),
+        Row::shown(c.k, "t90_own_censored", count(conv.own_censored)),
+    ]
+}
+
+/// The baseline's own convergence, shown in the rows of claims 1 and 2.
+fn base_rows(paired: &Paired) -> [Row; 2] {
+    [
+        Row::shown(paired.against, "t90_own", paired.base_t90.interval),
+        Row::shown(
+            paired.against,
+            "t90_own_censored",
+            count(paired.base_t90_censored),
+        ),
+    ]
+}
+
+/// Where a claim holds, in words, from the same booleans as its verdict: each tested
+/// space's failed tests named by `names`.
+fn where_it_holds(results: &[(Space, Vec<bool>)], names: &[&str]) -> String {
+    let passed: Vec<String> = results
+        .iter()
+        .filter(|(_, t)| t.iter().all(|&p| p))
+        .map(|(k, _)| k.to_string())
+        .collect();
+    let failed: Vec<String> = results
+        .iter()
+        .filter(|(_, t)| !t.iter().all(|&p| p))
+        .map(|(k, t)| {
+            let why: Vec<&str> = t
+                .iter()
+                .zip(names)
+                .filter(|(p, _)| !**p)
+                .map(|(_, n)| *n)
+                .collect();
+            format!("{k} ({})", why.join(", "))
+        })
+        .collect();
+    let mut out = match passed.as_slice() {
+        [] => "holds at no k".to_string(),
+        ks => format!("holds at k {}", ks.join(", ")),
+    };
+    if !failed.is_empty() {
+        let _ = write!(out, "; not at k {}", failed.join(", "));
     }
-    let full = full_rise.map_or("never".into(), |t| t.to_string());
-    let detail = if parts.is_empty() {
-        "no k in 1–3".into()
+    out
+}
+
+/// A verdict from its per-space results: `holds` as [`Holds::of`] unless given.
+fn verdict(
+    results: Vec<(Space, Vec<bool>)>,
+    names: &[&str],
+    parts: Vec<String>,
+    rows: Vec<Row>,
+    none: &str,
+) -> Verdict {
+    let at: Vec<Space> = results
+        .iter()
+        .filter(|(_, t)| t.iter().all(|&p| p))
+        .map(|(k, _)| *k)
+        .collect();
+    let all: Vec<bool> = results.iter().map(|(_, t)| t.iter().all(|&p| p)).collect();
+    let detail = if results.is_empty() {
+        none.to_string()
     } else {
-        format!("{}; full 90% in {full}", parts.join("; "))
+        format!("{}; {}", parts.join("; "), where_it_holds(&results, names))
     };
     Verdict {
-        holds: Holds::of(&tests),
+        holds: Holds::of(&all),
+        at,
         detail,
         rows,
     }
+}
+
+/// Claim 1. `rise` gives a space's [`rise_time`] (shown, not tested).
+pub fn claim_1(paired: &Paired, rise: &dyn Fn(Space) -> Option<u32>) -> Verdict {
+    let (mut rows, mut results, mut parts) = (Vec::new(), Vec::new(), Vec::new());
+    for c in compared(paired, 1..=3) {
+        let poor = Row::tested(c.k, "last", &c.last, Test::Below(0.0));
+        let [fast, own, censored] = t90_rows(c);
+        results.push((c.k, vec![poor.passes(), fast.passes()]));
+        parts.push(format!(
+            "k{} last {}, {}",
+            c.k,
+            interval(&c.last.interval),
+            t90(c, paired)
+        ));
+        let old = Row::shown(c.k, "rise_time", point(rise(c.k)));
+        rows.extend([poor, fast, own, censored, old]);
+    }
+    if !results.is_empty() {
+        rows.extend(base_rows(paired));
+        rows.push(Row::shown(
+            paired.against,
+            "rise_time",
+            point(rise(paired.against)),
+        ));
+    }
+    verdict(
+        results,
+        &["not below", "not faster"],
+        parts,
+        rows,
+        "no k in 1–3",
+    )
 }
 
 /// Claim 2.
 pub fn claim_2(paired: &Paired) -> Verdict {
-    let mut rows = Vec::new();
-    let mut wins = Vec::new();
-    for k in 4..=9 {
-        let Some(c) = row(paired, k) else { continue };
-        let (early, late) = (c.first.low > 0.0, c.last.low > 0.0);
-        rows.push(Row {
-            k: c.k,
-            statistic: "first",
-            value: c.first,
-            pass: early,
-        });
-        rows.push(Row {
-            k: c.k,
-            statistic: "last",
-            value: c.last,
-            pass: late,
-        });
-        if early && late {
-            wins.push(k);
+    let (mut rows, mut results, mut parts) = (Vec::new(), Vec::new(), Vec::new());
+    for c in compared(paired, 4..=9) {
+        let better = Row::tested(c.k, "last", &c.last, Test::Above(0.0));
+        let [faster, own, censored] = t90_rows(c);
+        results.push((c.k, vec![better.passes(), faster.passes()]));
+        if c.k == Space::Pca(4) {
+            parts.push(format!(
+                "k4 last {}, {}; first {SPAN} {}",
+                interval(&c.last.interval),
+                t90(c, paired),
+                interval(&c.first.interval)
+            ));
         }
+        let conv = &c.convergence;
+        rows.extend([
+            better,
+            faster,
+            own,
+            censored,
+            Row::shown(c.k, "first", c.first.interval),
+            Row::shown(c.k, "t90_base_diff", conv.to_base_diff.interval),
+            Row::shown(c.k, "t90_base_censored", count(conv.to_base_censored)),
+        ]);
     }
-    let Some(four) = row(paired, 4) else {
-        return Verdict {
-            holds: Holds::Untested,
-            detail: "no k = 4".into(),
-            rows,
-        };
-    };
-    let holds = match wins.first() {
-        Some(4) => Holds::Yes,
+    if !results.is_empty() {
+        rows.extend(base_rows(paired));
+    }
+    let mut v = verdict(
+        results,
+        &["not above", "not faster"],
+        parts,
+        rows,
+        "no k in 4–9",
+    );
+    // "In as few as 4": yes when it holds at k = 4, partly when only at a larger k.
+    let four = v.rows.iter().any(|r| r.k == Space::Pca(4));
+    v.holds = match v.at.first() {
+        _ if !four => Holds::Untested,
+        Some(Space::Pca(4)) => Holds::Yes,
         Some(_) => Holds::Partly,
         None => Holds::No,
     };
-    let others = match wins.as_slice() {
-        [] => "at no k".to_string(),
-        ks => format!(
-            "at k {}",
-            ks.iter()
-                .map(|k| k.to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
-    };
-    Verdict {
-        holds,
-        detail: format!(
-            "k4 first {}, last {}; ahead at both {others}",
-            interval(&four.first),
-            interval(&four.last)
-        ),
-        rows,
+    if !four {
+        v.detail = "no k = 4".into();
     }
+    v
 }
 
-/// Claim 3, its margin from the full state's final level.
+/// Claim 3, its margin from the baseline's final level.
 pub fn claim_3(paired: &Paired) -> Verdict {
-    let margin = LIKE_FULL * paired.final_level.abs();
-    let within = |i: &Interval| i.low >= -margin && i.high <= margin;
-    let (mut rows, mut tests, mut like) = (Vec::new(), Vec::new(), Vec::new());
-    for k in 6..=9 {
-        let Some(c) = row(paired, k) else { continue };
-        let pass = within(&c.last) && within(&c.whole);
-        for (statistic, value) in [("last", c.last), ("whole", c.whole)] {
-            rows.push(Row {
-                k: c.k,
-                statistic,
-                value,
-                pass: within(&value),
-            });
-        }
-        tests.push(pass);
-        if pass {
-            like.push(k.to_string());
-        }
+    let margin = LIKE_BASELINE * paired.final_level.abs();
+    let test = Test::Within(margin);
+    let (mut rows, mut results) = (Vec::new(), Vec::new());
+    for c in compared(paired, 6..=9) {
+        let last = Row::tested(c.k, "last", &c.last, test);
+        let whole = Row::tested(c.k, "whole", &c.whole, test);
+        results.push((c.k, vec![last.passes(), whole.passes()]));
+        rows.extend([last, whole]);
     }
-    let detail = match (tests.len(), like.is_empty()) {
-        (0, _) => "no k in 6–9".into(),
-        (n, true) => format!("0 of {n} within ±{margin:.0}"),
-        (n, false) => format!(
-            "{} of {n} within ±{margin:.0} (k {})",
-            like.len(),
-            like.join(", ")
-        ),
-    };
-    Verdict {
-        holds: Holds::of(&tests),
-        detail,
+    let like = results.iter().filter(|(_, t)| t.iter().all(|&p| p)).count();
+    let parts = vec![format!("{like} of {} within ±{margin:.0}", results.len())];
+    verdict(
+        results,
+        &["last not within", "whole not within"],
+        parts,
         rows,
-    }
+        "no k in 6–9",
+    )
 }
-
 /// How much of feature `f`'s weight (its squared loadings, which sum to 1 over the
 /// components) lies in components `from..=to` (numbered from 1).
 pub fn share(l: &Loadings, f: usize, from: usize, to: usize) -> f64 {
@@ -275,6 +408,7 @@ pub fn claim_4(loadings: Option<&Loadings>) -> Verdict {
     let Some(l) = loadings else {
         return Verdict {
             holds: Holds::Untested,
+            at: Vec::new(),
             detail: "no basis".into(),
             rows: Vec::new(),
         };
@@ -284,21 +418,24 @@ pub fn claim_4(loadings: Option<&Loadings>) -> Verdict {
         .map(|&(f, from, to, statistic)| {
             let v = share(l, f, from, to);
             Row {
-                k: Space::Pca(to),
-                statistic,
-                value: Interval {
-                    mean: v,
-                    low: v,
-                    high: v,
-                },
-                pass: v > EVEN_SHARE,
+                pass: Some(v > EVEN_SHARE),
+                ..Row::shown(
+                    Space::Pca(to),
+                    statistic,
+                    Interval {
+                        mean: v,
+                        low: v,
+                        high: v,
+                    },
+                )
             }
         })
         .collect();
-    let passes: Vec<bool> = rows.iter().map(|r| r.pass).collect();
+    let passes: Vec<bool> = rows.iter().map(Row::passes).collect();
     let v = |i: usize| rows[i].value.mean;
     Verdict {
         holds: Holds::of(&passes),
+        at: rows.iter().filter(|r| r.passes()).map(|r| r.k).collect(),
         detail: format!(
             "in PC1–3: jump {:.2}, ground {:.2}, direction {:.2}; enemies close in PC7–9: {:.2}",
             v(0),
@@ -310,51 +447,52 @@ pub fn claim_4(loadings: Option<&Loadings>) -> Verdict {
     }
 }
 
-/// The four verdicts of one run: `paired` against its full state, whose rewards are
-/// `full`; `spaces` the run's own.
+/// Claims 1–3 of one run against one baseline: `paired` against it, whose rewards are
+/// `base`; `spaces` the run's own (for the mean curves' rise times).
 pub fn judge(
     paired: &Paired,
     spaces: &[SpaceValues],
-    full: &SpaceValues,
+    base: &SpaceValues,
     window: u32,
-    loadings: Option<&Loadings>,
-) -> [Verdict; 4] {
+) -> [Verdict; 3] {
     let rise = |k: Space| {
-        let s = if k == Space::Full {
-            Some(full)
+        let s = if k == base.k {
+            Some(base)
         } else {
             spaces.iter().find(|s| s.k == k)
         };
         s.and_then(|s| rise_time(s, window, SPAN))
     };
-    [
-        claim_1(paired, &rise),
-        claim_2(paired),
-        claim_3(paired),
-        claim_4(loadings),
-    ]
+    [claim_1(paired, &rise), claim_2(paired), claim_3(paired)]
 }
 
-/// The columns of `claims.csv`.
-pub const CSV_HEADER: &str = "variant,claim,holds,k,statistic,value,low,high,pass";
+/// The columns of `claims.csv`: `against` is empty for claim 4, `pass` for a statistic
+/// shown, not tested; `p` is the test's p-value (`significance.rs`), empty without one.
+pub const CSV_HEADER: &str = "variant,against,claim,holds,k,statistic,value,low,high,pass,p";
 
-/// Append a variant's verdicts to `claims.csv`'s text.
-pub fn csv_rows(out: &mut String, variant: &str, verdicts: &[Verdict; 4]) {
-    for (i, v) in verdicts.iter().enumerate() {
-        for r in &v.rows {
-            let _ = writeln!(
-                out,
-                "{variant},{},{},{},{},{},{},{},{}",
-                i + 1,
-                v.holds.word(),
-                r.k,
-                r.statistic,
-                r.value.mean,
-                r.value.low,
-                r.value.high,
-                u8::from(r.pass)
-            );
-        }
+/// Append verdict `claim` (numbered from 1) of a variant, against `against`, to
+/// `claims.csv`'s text.
+pub fn csv_rows(
+    out: &mut String,
+    variant: &str,
+    against: Option<Space>,
+    claim: usize,
+    v: &Verdict,
+) {
+    let against = against.map_or(String::new(), |s| s.to_string());
+    for r in &v.rows {
+        let pass = r.pass.map_or(String::new(), |p| u8::from(p).to_string());
+        let p = r.p().map_or(String::new(), |p| p.to_string());
+        let _ = writeln!(
+            out,
+            "{variant},{against},{claim},{},{},{},{},{},{},{pass},{p}",
+            v.holds.word(),
+            r.k,
+            r.statistic,
+            r.value.mean,
+            r.value.low,
+            r.value.high,
+        );
     }
 }
 
@@ -388,23 +526,51 @@ mod tests {
         assert_eq!(rise_time(&flat, 50, 200), None);
     }
 
-    #[test]
-    fn the_paper_s_shape_passes_claims_one_to_three_and_its_opposite_fails() {
-        // The paper's picture: k ≤ 3 rises fast to a low level, k = 4 fast to above the
-        // full state, k ≥ 6 like it; the full state slowly to 500.
+    /// The paper's picture: k ≤ 3 rises fast to a low level (k = 3 is flat and poor
+    /// from the start: converged at once), k = 4 fast to above the full state, k ≥ 6
+    /// like it; the full state slowly to 500.
+    fn paper_shape() -> (Vec<SpaceValues>, SpaceValues) {
         let full = space(Space::Full, 5, ramp(-500.0, 500.0, 900));
         let mut spaces = Vec::new();
-        for k in 1..=3 {
+        for k in 1..=2 {
             spaces.push(space(Space::Pca(k), 5, ramp(-500.0, 0.0, 100)));
         }
+        spaces.push(space(Space::Pca(3), 5, |_| -600.0));
         spaces.push(space(Space::Pca(4), 5, ramp(-300.0, 700.0, 200)));
         for k in 6..=9 {
             spaces.push(space(Space::Pca(k), 5, ramp(-500.0, 500.0, 900)));
         }
+        (spaces, full)
+    }
+
+    fn holds(v: &[Verdict]) -> Vec<Holds> {
+        v.iter().map(|v| v.holds).collect()
+    }
+
+    #[test]
+    fn the_paper_s_shape_passes_claims_one_to_three_and_its_opposite_fails() {
+        let (spaces, full) = paper_shape();
         let paired = compare_with(&spaces, &full, Measure::Reward, 100, 50).unwrap();
-        let v = judge(&paired, &spaces, &full, 50, None);
-        let holds: Vec<Holds> = v.iter().map(|v| v.holds).collect();
-        assert_eq!(holds, [Holds::Yes, Holds::Yes, Holds::Yes, Holds::Untested]);
+        let v = judge(&paired, &spaces, &full, 50);
+        assert_eq!(holds(&v), [Holds::Yes; 3], "{v:#?}");
+        assert_eq!(v[0].at, [Space::Pca(1), Space::Pca(2), Space::Pca(3)]);
+        assert!(
+            v[0].detail.ends_with("; holds at k 1, 2, 3"),
+            "{}",
+            v[0].detail
+        );
+        // The flat k = 3 never rises, so the mean curve's rise time (shown) is none; its
+        // per-trial time is the first window's end.
+        let k3 = |stat: &str| {
+            v[0].rows
+                .iter()
+                .find(|r| r.k == Space::Pca(3) && r.statistic == stat)
+                .unwrap()
+                .clone()
+        };
+        assert!(k3("rise_time").value.mean.is_nan());
+        assert_eq!(k3("t90_own").value.mean, 20.0);
+        assert_eq!(k3("t90_own_diff").pass, Some(true));
         assert!(
             v[2].detail.starts_with("4 of 4 within ±50"),
             "{}",
@@ -420,12 +586,93 @@ mod tests {
         spaces.push(space(Space::Pca(6), 5, ramp(-500.0, 500.0, 900)));
         spaces.push(space(Space::Pca(7), 5, ramp(-600.0, 900.0, 900)));
         let paired = compare_with(&spaces, &full, Measure::Reward, 100, 50).unwrap();
-        let v = judge(&paired, &spaces, &full, 50, None);
-        let holds: Vec<Holds> = v.iter().map(|v| v.holds).collect();
-        assert_eq!(
-            holds,
-            [Holds::No, Holds::No, Holds::Partly, Holds::Untested]
+        let v = judge(&paired, &spaces, &full, 50);
+        assert_eq!(holds(&v), [Holds::No, Holds::No, Holds::Partly]);
+        assert!(
+            v[2].detail
+                .ends_with("holds at k 6; not at k 7 (last not within, whole not within)"),
+            "{}",
+            v[2].detail
         );
+    }
+
+    #[test]
+    fn against_k_nine_the_claims_leave_k_nine_out() {
+        let (spaces, _) = paper_shape();
+        let nine = spaces
+            .iter()
+            .find(|s| s.k == Space::Pca(9))
+            .unwrap()
+            .clone();
+        let paired = compare_with(&spaces, &nine, Measure::Reward, 100, 50).unwrap();
+        let v = judge(&paired, &spaces, &nine, 50);
+        assert_eq!(holds(&v), [Holds::Yes; 3], "{v:#?}");
+        assert!(v[2].detail.starts_with("3 of 3 within"), "{}", v[2].detail);
+        let tested: Vec<Space> = v
+            .iter()
+            .flat_map(|v| &v.rows)
+            .filter(|r| r.pass.is_some())
+            .map(|r| r.k)
+            .collect();
+        assert!(
+            !tested.contains(&Space::Pca(9)),
+            "not tested against itself"
+        );
+        // The baseline's own time is shown under its name.
+        assert!(
+            v[0].rows
+                .iter()
+                .any(|r| r.k == Space::Pca(9) && r.statistic == "t90_own")
+        );
+    }
+
+    #[test]
+    fn the_words_say_where_the_claim_holds_from_the_verdict_s_own_tests() {
+        // k = 1 ends poor but is still rising at the end, slower than the full state
+        // (the `demos-random` case: poor, but not fast); k = 2 fast to poor.
+        let full = space(Space::Full, 5, ramp(-500.0, 500.0, 300));
+        let spaces = vec![
+            space(Space::Pca(1), 5, ramp(-900.0, -100.0, 1000)),
+            space(Space::Pca(2), 5, ramp(-500.0, 0.0, 50)),
+        ];
+        let paired = compare_with(&spaces, &full, Measure::Reward, 100, 50).unwrap();
+        let v = claim_1(&paired, &|_| None);
+        assert_eq!((v.holds, &v.at[..]), (Holds::Partly, &[Space::Pca(2)][..]));
+        assert!(
+            v.detail
+                .ends_with("; holds at k 2; not at k 1 (not faster)"),
+            "{}",
+            v.detail
+        );
+        let fast = |k| {
+            v.rows
+                .iter()
+                .find(|r| r.k == Space::Pca(k) && r.statistic == "t90_own_diff")
+                .unwrap()
+                .pass
+        };
+        assert_eq!((fast(1), fast(2)), (Some(false), Some(true)));
+    }
+
+    #[test]
+    fn a_tested_row_s_p_value_decides_as_its_interval_does() {
+        let (spaces, full) = paper_shape();
+        let paired = compare_with(&spaces, &full, Measure::Reward, 100, 50).unwrap();
+        let mut tested = 0;
+        for v in judge(&paired, &spaces, &full, 50) {
+            for r in &v.rows {
+                match (r.pass, r.p()) {
+                    (Some(pass), Some(p)) => {
+                        assert_eq!(pass, p <= crate::experiment::significance::ALPHA, "{r:?}");
+                        tested += 1;
+                    }
+                    (None, None) => {}
+                    _ => panic!("a row tested without a p-value, or the reverse: {r:?}"),
+                }
+            }
+        }
+        // Claim 1: 2 tests at each of k 1–3; claim 2: 2 at k 4, 6–9; claim 3: 2 at 6–9.
+        assert_eq!(tested, 6 + 10 + 8);
     }
 
     #[test]

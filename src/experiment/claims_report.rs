@@ -1,17 +1,27 @@
-//! A sweep's claims report: the paper's four claims judged on every variant over the
-//! trials finished so far (`claims.md` and `claims.csv` of `sweep table`), with what
-//! each variant's runs took.
+//! The paper's claims as reports give them: every line (a sweep's variant, or one run)
+//! judged against each baseline of `claims::BASELINES` it has, as a table, as CSV and in
+//! words generated from the same verdicts; a sweep's (`claims.md` and `claims.csv` of
+//! `sweep table`) adds what each variant's runs took; `experiment report --holm` the
+//! tests' p-values with Holm's correction.
 
+use std::fmt::Write;
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
 
 use crate::experiment::Space;
-use crate::experiment::claims::{self, Verdict};
-use crate::experiment::paired::{self, Measure, SPAN};
+use crate::experiment::claims::{self, BASELINES, Holds, Verdict};
+use crate::experiment::convergence;
+use crate::experiment::paired::{self, Measure, RESAMPLES, SPAN, SpaceValues};
+use crate::experiment::significance::{ALPHA, holm};
 use crate::experiment::sittings::{Sitting, recorded};
 use crate::experiment::sweep::Sweep;
 use crate::experiment::trial::Fits;
+
+/// The files a report is written to: in a sweep's folder by `sweep table`, in a run's
+/// by `experiment report`.
+pub const CLAIMS_MD: &str = "claims.md";
+pub const CLAIMS_CSV: &str = "claims.csv";
 
 /// The report as `claims.md` and `claims.csv` hold it.
 pub struct ClaimsReport {
@@ -19,75 +29,318 @@ pub struct ClaimsReport {
     pub csv: String,
 }
 
-/// Judge every variant of `sweep`, whose folders are in `dir`; a variant that cannot be
-/// judged yet says why in its row. Bases are fitted into `fits`.
-pub fn claims_report(sweep: &Sweep, dir: &Path, fits: &Fits) -> ClaimsReport {
-    let mut md = String::from(
-        "| variant | trials | 1. below 4: fast, to poor | 2. from 4: better, faster | \
-         3. above 5: like full | 4. loadings |\n| --- | ---: | --- | --- | --- | --- |\n",
-    );
-    let mut csv = format!("{}\n", claims::CSV_HEADER);
-    for (i, v) in sweep.variants.iter().enumerate() {
-        let judged = verdicts(sweep, dir, i, fits);
-        let finished = judged.as_ref().map_or(0, |(trials, _)| *trials);
-        let planned = v.config.experiment.trials;
-        let trials = if finished as u32 >= planned {
-            finished.to_string()
-        } else {
-            format!("{finished} of {planned}")
-        };
-        let name = &v.name;
-        match judged {
-            Ok((_, verdicts)) => {
-                let cells: Vec<String> = verdicts
-                    .iter()
-                    .map(|v| format!("**{}**: {}", v.holds.word(), v.detail))
-                    .collect();
-                md += &format!("| {name} | {trials} | {} |\n", cells.join(" | "));
-                claims::csv_rows(&mut csv, name, &verdicts);
-            }
-            Err(e) => {
-                md += &format!("| {name} | {trials} | not judged: {e:#} | | | |\n");
-            }
-        }
-    }
-    md += &format!(
-        "\nPaired differences (space − full state) of the mean reward per episode over the \
-         first and last {SPAN} episodes, with 95% percentile-bootstrap intervals over trials; \
-         \"90% in\": episodes until the mean curve reaches 90% of its rise; claim 3's margin \
-         is ±{:.0}% of the full state's final level; claim 4 weighs the share of each \
-         feature's squared loadings in components 1–3 (7–9 for enemies close) against an \
-         even spread's third.\n",
-        claims::LIKE_FULL * 100.0
-    );
-    md += &wall_times(sweep, dir);
-    ClaimsReport { markdown: md, csv }
+/// Claims 1–3 against one baseline: the trials judged on and the verdicts, or why there
+/// are none.
+pub struct Against {
+    pub space: Space,
+    pub judged: Result<(usize, [Verdict; 3]), String>,
 }
 
-/// Variant `i`'s verdicts, and the trials they are judged on: those finished in every
-/// space, the full state's included. One set of trials for every statistic: a variant
-/// judged against another's full state may have fewer trials than that one, and the
-/// full state's rise time and final level are then over the variant's trials alone.
-fn verdicts(sweep: &Sweep, dir: &Path, i: usize, fits: &Fits) -> Result<(usize, [Verdict; 4])> {
-    let v = &sweep.variants[i];
-    let mut spaces = paired::read_trials(&dir.join(&v.name), &v.config, Measure::Reward)?;
-    let Some(b) = sweep.baseline(i) else {
-        bail!("no variant has the full state for its trials");
-    };
-    let base = &sweep.variants[b];
-    let mut full = paired::read_trials(&dir.join(&base.name), &base.config, Measure::Reward)?
-        .into_iter()
-        .find(|s| s.k == Space::Full && !s.trials.is_empty())
-        .with_context(|| format!("no finished full-state trial in `{}` yet", base.name))?;
-    let trials = paired::keep_common_trials(&mut spaces, &mut full);
+/// One line of a report: a variant or a run, judged against each of its baselines.
+pub struct Line {
+    pub name: String,
+    /// The trials the configuration plans.
+    pub planned: u32,
+    pub against: Vec<Against>,
+    /// Claim 4, or why it cannot be judged (no basis could be fitted).
+    pub claim_4: Result<Verdict, String>,
+}
+
+/// The baselines to judge against: [`BASELINES`], then `extra` if it is not among them.
+pub fn baselines(extra: Option<Space>) -> Vec<Space> {
+    let mut all = BASELINES.to_vec();
+    all.extend(extra.filter(|s| !all.contains(s)));
+    all
+}
+
+/// Claims 1–3 of `spaces` against `base` (which may come from another run of the same
+/// trials), over the trials all of them have, and how many those are.
+pub fn judge_against(
+    spaces: &[SpaceValues],
+    base: &SpaceValues,
+    window: u32,
+) -> Result<(usize, [Verdict; 3])> {
+    let (mut spaces, mut base) = (spaces.to_vec(), base.clone());
+    let trials = paired::keep_common_trials(&mut spaces, &mut base);
     if trials == 0 {
         bail!("no trial finished in every space yet");
     }
+    let compared = paired::compare_with(&spaces, &base, Measure::Reward, SPAN, window)?;
+    Ok((trials, claims::judge(&compared, &spaces, &base, window)))
+}
+
+/// Judge every variant of `sweep`, whose folders are in `dir`; a variant that cannot be
+/// judged yet says why in its row. Bases are fitted into `fits`.
+pub fn claims_report(sweep: &Sweep, dir: &Path, fits: &Fits) -> ClaimsReport {
+    let lines: Vec<Line> = (0..sweep.variants.len())
+        .map(|i| variant_line(sweep, dir, i, fits))
+        .collect();
+    let mut md = markdown(&lines);
+    md += &wall_times(sweep, dir);
+    ClaimsReport {
+        markdown: md,
+        csv: csv(&lines),
+    }
+}
+
+/// Variant `i`'s line. Each baseline is the variant's own space, or, for the full state,
+/// that of the first variant that plays the same full-state trials (`Sweep::baseline`);
+/// a baseline it has neither way is left out.
+fn variant_line(sweep: &Sweep, dir: &Path, i: usize, fits: &Fits) -> Line {
+    let v = &sweep.variants[i];
     let window = v.config.experiment.window;
-    let compared = paired::compare_with(&spaces, &full, Measure::Reward, SPAN, window)?;
-    let loadings = fits.loadings(&v.config)?;
-    let verdicts = claims::judge(&compared, &spaces, &full, window, loadings.as_ref());
-    Ok((trials, verdicts))
+    let spaces = paired::read_trials(&dir.join(&v.name), &v.config, Measure::Reward)
+        .map_err(|e| format!("{e:#}"));
+    let mut against = Vec::new();
+    for space in baselines(None) {
+        let source = if v.config.experiment.spaces.contains(&space) {
+            Some(i)
+        } else if space == Space::Full {
+            sweep.baseline(i)
+        } else {
+            None
+        };
+        let Some(b) = source else { continue };
+        let judged = spaces.as_ref().map_err(Clone::clone).and_then(|spaces| {
+            base_trials(sweep, dir, b, space)
+                .and_then(|base| judge_against(spaces, &base, window))
+                .map_err(|e| format!("{e:#}"))
+        });
+        against.push(Against { space, judged });
+    }
+    if against.is_empty() {
+        against.push(Against {
+            space: Space::Full,
+            judged: Err("no variant has the full state for its trials".into()),
+        });
+    }
+    Line {
+        name: v.name.clone(),
+        planned: v.config.experiment.trials,
+        against,
+        claim_4: fits
+            .loadings(&v.config)
+            .map(|l| claims::claim_4(l.as_ref()))
+            .map_err(|e| format!("{e:#}")),
+    }
+}
+
+/// The finished trials of `space` in variant `b`.
+fn base_trials(sweep: &Sweep, dir: &Path, b: usize, space: Space) -> Result<SpaceValues> {
+    let base = &sweep.variants[b];
+    paired::read_trials(&dir.join(&base.name), &base.config, Measure::Reward)?
+        .into_iter()
+        .find(|s| s.k == space && !s.trials.is_empty())
+        .with_context(|| format!("no finished trial of {space} in `{}` yet", base.name))
+}
+
+/// A baseline as a table names it.
+fn baseline_name(space: Space) -> String {
+    match space {
+        Space::Pca(k) => format!("k = {k}"),
+        other => other.to_string(),
+    }
+}
+
+/// The lines as a table, the words generated from the same verdicts, and what the tests
+/// are.
+pub fn markdown(lines: &[Line]) -> String {
+    let mut md = String::from(
+        "| variant | against | trials | 1. below 4: fast, to poor | 2. from 4: better, faster | \
+         3. above 5: like the baseline | 4. loadings |\n| --- | --- | ---: | --- | --- | --- | --- |\n",
+    );
+    let cell = |v: &Verdict| format!("**{}**: {}", v.holds.word(), v.detail);
+    for line in lines {
+        for (row, a) in line.against.iter().enumerate() {
+            let claim_4 = match (row, &line.claim_4) {
+                (0, Ok(v)) => cell(v),
+                (0, Err(e)) => format!("not judged: {e}"),
+                _ => "″".to_string(),
+            };
+            let (name, against) = (&line.name, baseline_name(a.space));
+            match &a.judged {
+                Ok((trials, verdicts)) => {
+                    let trials = if *trials as u32 >= line.planned {
+                        trials.to_string()
+                    } else {
+                        format!("{trials} of {}", line.planned)
+                    };
+                    let cells: Vec<String> = verdicts.iter().map(cell).collect();
+                    let _ = writeln!(
+                        md,
+                        "| {name} | {against} | {trials} | {} | {claim_4} |",
+                        cells.join(" | ")
+                    );
+                }
+                Err(e) => {
+                    let _ = writeln!(
+                        md,
+                        "| {name} | {against} | 0 of {} | not judged: {e} | | | {claim_4} |",
+                        line.planned
+                    );
+                }
+            }
+        }
+    }
+    md += &in_words(lines);
+    let _ = write!(
+        md,
+        "\nEach claim against each baseline (the full state, and the same variant's k = 9), \
+         never a space against itself. Paired differences (space − baseline) of the mean reward \
+         per episode over the first and last {SPAN} episodes, with 95% percentile-bootstrap \
+         intervals over trials ({RESAMPLES} resamples); \"90% in T vs B: D\": the mean over \
+         trials of the episodes until a trial's {}-episode moving mean first reaches 90% of the \
+         way from its first {0} episodes to its final level (its mean over the last {SPAN}), \
+         the space's T and the baseline's B, and their paired difference D with its interval; \
+         \"N never\": trials that do not get there, counted as the run's length. Claim 1: \
+         last below and D under 0 at each of k = 1–3; claim 2: last above and D under 0 at k = 4 \
+         (partly: only at a larger k); claim 3: last and whole run within ±{:.0}% of the \
+         baseline's final level at each of k = 6–9; claim 4 weighs the share of each feature's \
+         squared loadings in components 1–3 (7–9 for enemies close) against an even spread's \
+         third. \"Holds at\" names the spaces where every test of the claim passes.\n",
+        convergence::WINDOW,
+        claims::LIKE_BASELINE * 100.0
+    );
+    md
+}
+
+/// The verdicts in words, against each baseline: in which lines each claim holds,
+/// partly (and at which k), not, or is not tested; made from the verdicts' own `holds`
+/// and `at`, so the words cannot say what a row does not.
+fn in_words(lines: &[Line]) -> String {
+    let mut out = String::from("\nIn words (generated from the verdicts above):\n\n");
+    let mut spaces: Vec<Space> = Vec::new();
+    for a in lines.iter().flat_map(|l| &l.against) {
+        if !spaces.contains(&a.space) {
+            spaces.push(a.space);
+        }
+    }
+    for space in spaces {
+        let mut sentences = Vec::new();
+        for claim in 0..3 {
+            let verdicts: Vec<(&str, &Verdict)> = lines
+                .iter()
+                .flat_map(|l| {
+                    l.against
+                        .iter()
+                        .filter(|a| a.space == space)
+                        .filter_map(|a| a.judged.as_ref().ok())
+                        .map(|(_, v)| (l.name.as_str(), &v[claim]))
+                })
+                .collect();
+            sentences.push(format!("claim {} {}", claim + 1, grouped(&verdicts)));
+        }
+        let _ = writeln!(
+            out,
+            "- Against {}: {}.",
+            baseline_name(space),
+            sentences.join("; ")
+        );
+    }
+    let fourth: Vec<(&str, &Verdict)> = lines
+        .iter()
+        .filter_map(|l| l.claim_4.as_ref().ok().map(|v| (l.name.as_str(), v)))
+        .collect();
+    let _ = writeln!(out, "- Claim 4 {}.", grouped(&fourth));
+    out
+}
+
+/// "holds in a, b; partly in c (at k 1); not in d; untested in e".
+fn grouped(verdicts: &[(&str, &Verdict)]) -> String {
+    let mut parts = Vec::new();
+    for (holds, words) in [
+        (Holds::Yes, "holds in"),
+        (Holds::Partly, "holds partly in"),
+        (Holds::No, "does not hold in"),
+        (Holds::Untested, "is not tested in"),
+    ] {
+        let names: Vec<String> = verdicts
+            .iter()
+            .filter(|(_, v)| v.holds == holds)
+            .map(|(name, v)| match holds {
+                Holds::Partly => {
+                    let at: Vec<String> = v.at.iter().map(|k| k.to_string()).collect();
+                    format!("{name} (at k {})", at.join(", "))
+                }
+                _ => name.to_string(),
+            })
+            .collect();
+        if !names.is_empty() {
+            parts.push(format!("{words} {}", names.join(", ")));
+        }
+    }
+    if parts.is_empty() {
+        "is judged nowhere".to_string()
+    } else {
+        parts.join(", ")
+    }
+}
+
+/// The lines as `claims.csv`.
+pub fn csv(lines: &[Line]) -> String {
+    let mut csv = format!("{}\n", claims::CSV_HEADER);
+    for line in lines {
+        for a in &line.against {
+            if let Ok((_, verdicts)) = &a.judged {
+                for (i, v) in verdicts.iter().enumerate() {
+                    claims::csv_rows(&mut csv, &line.name, Some(a.space), i + 1, v);
+                }
+            }
+        }
+        if let Ok(v) = &line.claim_4 {
+            claims::csv_rows(&mut csv, &line.name, None, 4, v);
+        }
+    }
+    csv
+}
+
+/// Every tested row of the lines' claims 1–3 with its p-value, Holm-adjusted over all of
+/// them as one family at [`ALPHA`], as a table.
+pub fn holm_table(lines: &[Line]) -> String {
+    let mut tests = Vec::new();
+    for line in lines {
+        for a in &line.against {
+            let Ok((_, verdicts)) = &a.judged else {
+                continue;
+            };
+            for (claim, v) in verdicts.iter().enumerate() {
+                for r in &v.rows {
+                    if let (Some(p), Some((test, _))) = (r.p(), &r.sample) {
+                        tests.push((&line.name, a.space, claim + 1, r, *test, p));
+                    }
+                }
+            }
+        }
+    }
+    let p: Vec<f64> = tests.iter().map(|t| t.5).collect();
+    let adjusted = holm(&p, ALPHA);
+    let mut out = format!(
+        "\nHolm's correction over the {} tests of claims 1–3 above, as one family at α = {ALPHA}: \
+         p = 2 × the share of the {RESAMPLES} bootstrap means on the wrong side of the test's \
+         bound (for \"within ±m\", the larger of the two sides), capped at 1, so p ≤ {ALPHA} \
+         exactly when the 95% interval passes; Holm's p multiplies the i-th smallest of m by \
+         m − i + 1, made non-decreasing; a test passes when Holm's p ≤ {ALPHA}. Claim 4 has \
+         no interval and is not in the family.\n",
+        tests.len()
+    );
+    let _ = writeln!(
+        out,
+        "{:<12} {:<9} {:>5}  {:>2}  {:<18} {:<14} {:>8}  {:>8}  decision",
+        "line", "against", "claim", "k", "statistic", "test", "p", "Holm p"
+    );
+    for ((name, against, claim, r, test, p), a) in tests.iter().zip(&adjusted) {
+        let _ = writeln!(
+            out,
+            "{name:<12} {:<9} {claim:>5}  {:>2}  {:<18} {:<14} {p:>8.4}  {:>8.4}  {}",
+            against.to_string(),
+            r.k.to_string(),
+            r.statistic,
+            test.describe(),
+            a.p,
+            if a.reject { "passes" } else { "fails" }
+        );
+    }
+    out
 }
 
 /// What each variant's runs took, from the sittings its `run.json` lists.

@@ -9,9 +9,12 @@
 //! [`SPAN`] and the whole run; its difference from the baseline's in the same trial; the
 //! mean of those differences over the trials both spaces have, with a 95 % percentile
 //! bootstrap interval over trials ([`RESAMPLES`] resamples from a fixed seed, so the
-//! numbers are the same on every run). And the episodes each space needs to reach 90 %
-//! of the baseline's final level (its mean over the last [`SPAN`] episodes): the end of
-//! the first summary window whose mean over trials gets there.
+//! numbers are the same on every run). Convergence trial by trial (`convergence.rs`):
+//! the episodes each space takes to reach 90 % of its own final level and of the
+//! baseline's, in each trial, with intervals over trials. And, read off the mean curve,
+//! the episodes each space needs to reach 90 % of the baseline's final level (its mean
+//! over the last [`SPAN`] episodes): the end of the first summary window whose mean over
+//! trials gets there.
 
 use std::fmt::Write;
 use std::io::{BufRead, BufReader};
@@ -22,6 +25,7 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::experiment::checkpoint::{for_each_finished_under, recorded_rules};
+use crate::experiment::convergence::{self, Convergence};
 use crate::experiment::outputs::EPISODES;
 use crate::experiment::{ExperimentConfig, Space};
 use crate::files::write_atomic;
@@ -105,17 +109,36 @@ pub struct Interval {
     pub high: f64,
 }
 
+/// A statistic's value in each trial (in the order of the trials compared), and their
+/// mean with its 95 % interval.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Estimate {
+    pub per_trial: Vec<f64>,
+    pub interval: Interval,
+}
+
+impl Estimate {
+    pub fn of(per_trial: Vec<f64>) -> Estimate {
+        Estimate {
+            interval: bootstrap(&per_trial),
+            per_trial,
+        }
+    }
+}
+
 /// One space against the baseline.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Comparison {
     pub k: Space,
     /// Trials both spaces have.
     pub trials: usize,
-    pub first: Interval,
-    pub last: Interval,
-    pub whole: Interval,
-    /// Episodes to reach the target, if the space reaches it.
+    pub first: Estimate,
+    pub last: Estimate,
+    pub whole: Estimate,
+    /// Episodes to reach the target on the mean curve, if the space reaches it.
     pub episodes_to_target: Option<u32>,
+    /// Trial by trial.
+    pub convergence: Convergence,
 }
 
 /// Every space of a run against one of them.
@@ -132,6 +155,10 @@ pub struct Paired {
     /// 90 % of the baseline's final level; none when that level is not positive, where
     /// "90 % of it" would lie above it.
     pub target: Option<f64>,
+    /// The episodes the baseline takes to 90 % of its own final level, trial by trial
+    /// (`convergence.rs`), and how many of its trials never get there.
+    pub base_t90: Estimate,
+    pub base_t90_censored: usize,
     pub rows: Vec<Comparison>,
 }
 
@@ -172,7 +199,7 @@ pub fn read_trials(
 }
 
 /// Read `episodes.csv`'s space, trial and reward columns, in the file's order.
-fn read_rewards(path: &Path) -> Result<Vec<SpaceValues>> {
+pub fn read_rewards(path: &Path) -> Result<Vec<SpaceValues>> {
     let file = std::fs::File::open(path).with_context(|| {
         format!(
             "{}: cannot read it (is the run finished or merged?)",
@@ -243,19 +270,31 @@ fn mean(xs: &[f64]) -> f64 {
     xs.iter().sum::<f64>() / xs.len() as f64
 }
 
-/// The mean of `d` and its 95 % percentile bootstrap interval: the 2.5 % and 97.5 %
-/// points of the sorted means of `RESAMPLES` resamples of `d` with replacement.
-pub fn bootstrap(d: &[f64]) -> Interval {
+/// The means of `RESAMPLES` resamples of `d` with replacement, sorted: the same
+/// resamples for every `d` of the same length (one seed, [`BOOTSTRAP_SEED`]).
+pub fn resampled_means(d: &[f64]) -> Vec<f64> {
     let mut rng = ChaCha8Rng::seed_from_u64(BOOTSTRAP_SEED);
     let n = d.len();
     let mut means: Vec<f64> = (0..RESAMPLES)
         .map(|_| (0..n).map(|_| d[rng.random_range(0..n)]).sum::<f64>() / n as f64)
         .collect();
     means.sort_by(f64::total_cmp);
+    means
+}
+
+/// Where the interval's ends sit among the sorted resampled means: each has
+/// `RESAMPLES / 40` (2.5 %) of them strictly beyond it.
+pub const LOW_INDEX: usize = RESAMPLES * 25 / 1000;
+pub const HIGH_INDEX: usize = RESAMPLES * 975 / 1000 - 1;
+
+/// The mean of `d` and its 95 % percentile bootstrap interval: the 2.5 % and 97.5 %
+/// points of the sorted means of `RESAMPLES` resamples of `d` with replacement.
+pub fn bootstrap(d: &[f64]) -> Interval {
+    let means = resampled_means(d);
     Interval {
         mean: mean(d),
-        low: means[RESAMPLES * 25 / 1000],
-        high: means[RESAMPLES * 975 / 1000 - 1],
+        low: means[LOW_INDEX],
+        high: means[HIGH_INDEX],
     }
 }
 
@@ -325,11 +364,12 @@ pub fn compare_with(
                 })
                 .collect();
             let [first, last, whole] = spans.clone().map(|span| {
-                let d: Vec<f64> = pairs
-                    .iter()
-                    .map(|(r, b)| mean(&r[span.clone()]) - mean(&b[span.clone()]))
-                    .collect();
-                bootstrap(&d)
+                Estimate::of(
+                    pairs
+                        .iter()
+                        .map(|(r, b)| mean(&r[span.clone()]) - mean(&b[span.clone()]))
+                        .collect(),
+                )
             });
             let episodes_to_target = target.and_then(|target| {
                 (0..episodes.div_ceil(window)).find_map(|w| {
@@ -349,9 +389,12 @@ pub fn compare_with(
                 last,
                 whole,
                 episodes_to_target,
+                convergence: convergence::convergence(&pairs, span),
             }
         })
         .collect();
+    let base_trials: Vec<&[f64]> = shared(base, &common).map(|t| &t.1[..]).collect();
+    let (base_t90, base_t90_censored) = convergence::own_times(&base_trials, span);
     Ok(Paired {
         against,
         measure,
@@ -359,6 +402,8 @@ pub fn compare_with(
         span: span as u32,
         final_level,
         target,
+        base_t90: Estimate::of(base_t90),
+        base_t90_censored,
         rows,
     })
 }
@@ -447,9 +492,9 @@ pub fn shown_table(column: &str, rows: &[Shown]) -> String {
             r.name,
             baseline(&r.against),
             r.row.trials,
-            cell(&r.row.first),
-            cell(&r.row.last),
-            cell(&r.row.whole),
+            cell(&r.row.first.interval),
+            cell(&r.row.last.interval),
+            cell(&r.row.whole.interval),
         );
     }
     let _ = writeln!(
@@ -467,12 +512,51 @@ pub fn shown_table(column: &str, rows: &[Shown]) -> String {
             None => format!("{against}'s final level is not positive, so there is no 90% target"),
         }
     );
+    out + &convergence_table(column, width, rows, &against)
+}
+
+/// The rows' convergence, trial by trial, as a table under the paired differences.
+fn convergence_table(column: &str, width: usize, rows: &[Shown], against: &str) -> String {
+    let mut out = format!(
+        "
+convergence, trial by trial: episodes until the {}-episode moving mean first reaches \
+         90% of the way from its first {0} episodes to its final level (its own, or {against}'s \
+         in the same trial); mean over trials [95% interval], differences paired (space minus \
+         {against}'s own time); \"never\": trials that do not get there, counted as the run's \
+         length\n",
+        convergence::WINDOW
+    );
+    let _ = writeln!(
+        out,
+        "{column:>width$}  {:<30}{:<27}{:<30}{}",
+        "to its own 90%", "minus baseline's", "to the baseline's 90%", "minus baseline's"
+    );
+    let cell = |i: &Interval| format!("{:.0} [{:.0}, {:.0}]", i.mean, i.low, i.high);
+    let censored = |e: &Estimate, n: usize| match n {
+        0 => cell(&e.interval),
+        n => format!("{} ({n} never)", cell(&e.interval)),
+    };
+    for r in rows {
+        let c = &r.row.convergence;
+        let _ = writeln!(
+            out,
+            "{:>width$}  {:<30}{:<27}{:<30}{}",
+            r.name,
+            censored(&c.own, c.own_censored),
+            cell(&c.own_diff.interval),
+            censored(&c.to_base, c.to_base_censored),
+            cell(&c.to_base_diff.interval),
+        );
+    }
     out
 }
 
-/// The columns of `paired.csv` (a sweep's comparison names its first one `line`).
+/// The columns of `paired.csv` (a sweep's comparison names its first one `line`); the
+/// `t90` columns are `convergence.rs`'s, the `_censored` ones counts of trials.
 pub const CSV_HEADER: &str = "k,against,trials,span,first_diff,first_low,first_high,\
-     last_diff,last_low,last_high,whole_diff,whole_low,whole_high,target,episodes_to_target,measure";
+     last_diff,last_low,last_high,whole_diff,whole_low,whole_high,target,episodes_to_target,measure,\
+     t90_own,t90_own_low,t90_own_high,t90_own_censored,t90_own_diff,t90_own_diff_low,t90_own_diff_high,\
+     t90_base,t90_base_low,t90_base_high,t90_base_censored,t90_base_diff,t90_base_diff_low,t90_base_diff_high";
 
 /// The comparison as CSV; an empty field where there is no target or it is never reached.
 pub fn csv(p: &Paired) -> String {
@@ -488,14 +572,28 @@ pub fn shown_csv(column: &str, rows: &[Shown]) -> String {
     for r in rows {
         let (row, span) = (r.row, r.paired.span);
         let _ = write!(out, "{},{},{},{span}", r.name, r.against, row.trials);
-        for i in [&row.first, &row.last, &row.whole] {
+        let interval = |out: &mut String, e: &Estimate| {
+            let i = e.interval;
             let _ = write!(out, ",{},{},{}", i.mean, i.low, i.high);
+        };
+        for e in [&row.first, &row.last, &row.whole] {
+            interval(&mut out, e);
         }
         let target = r.paired.target.map_or(String::new(), |t| t.to_string());
         let reach = row
             .episodes_to_target
             .map_or(String::new(), |e| e.to_string());
-        let _ = writeln!(out, ",{target},{reach},{}", r.paired.measure.name());
+        let _ = write!(out, ",{target},{reach},{}", r.paired.measure.name());
+        let c = &row.convergence;
+        for (time, censored, diff) in [
+            (&c.own, c.own_censored, &c.own_diff),
+            (&c.to_base, c.to_base_censored, &c.to_base_diff),
+        ] {
+            interval(&mut out, time);
+            let _ = write!(out, ",{censored}");
+            interval(&mut out, diff);
+        }
+        out.push('\n');
     }
     out
 }
@@ -559,12 +657,16 @@ mod tests {
         };
         assert_eq!((two.k, two.trials), (Space::Pca(2), 3));
         // Trial by trial, first two episodes: 40 − 0, 30 − 0, −10 − 0.
-        assert_eq!(two.first.mean, 20.0);
-        assert!(two.first.low >= -10.0 && two.first.low < 20.0 && two.first.high > 20.0);
-        assert!(two.first.high <= 40.0);
+        assert_eq!(two.first.interval.mean, 20.0);
+        assert!(
+            two.first.interval.low >= -10.0
+                && two.first.interval.low < 20.0
+                && two.first.interval.high > 20.0
+        );
+        assert!(two.first.interval.high <= 40.0);
         // Last two: 10 − 10, 40 − 20, 30 − 30; whole run: 25 − 5, 35 − 10, 10 − 15.
-        assert!((two.last.mean - 20.0 / 3.0).abs() < 1e-12);
-        assert!((two.whole.mean - 40.0 / 3.0).abs() < 1e-12);
+        assert!((two.last.interval.mean - 20.0 / 3.0).abs() < 1e-12);
+        assert!((two.whole.interval.mean - 40.0 / 3.0).abs() < 1e-12);
         // Episode 0's mean over trials is already (40 + 30 − 10) / 3 = 20 ≥ 18; full gets
         // there at its third episode.
         assert_eq!(two.episodes_to_target, Some(1));
@@ -574,11 +676,19 @@ mod tests {
             low: 0.0,
             high: 0.0,
         };
-        assert_eq!((full.first, full.last, full.whole), (zero, zero, zero));
+        let intervals = |c: &Comparison| (c.first.interval, c.last.interval, c.whole.interval);
+        assert_eq!(intervals(full), (zero, zero, zero));
+        // A run of 4 episodes is one moving window: k = 2's first trial falls (converged at
+        // once, at episode 4), the others rise after it, so never reach 90 % of their
+        // rise (counted as 4 episodes); the full state's trials all rise after it.
+        assert_eq!(two.convergence.own.per_trial, [4.0; 3]);
+        assert_eq!((two.convergence.own_censored, p.base_t90_censored), (2, 3));
         let csv = csv(&p);
         assert!(csv.starts_with(CSV_HEADER));
         assert!(
-            csv.ends_with("\nfull,full,3,2,0,0,0,0,0,0,0,0,0,18,3,reward\n"),
+            csv.ends_with(
+                "\nfull,full,3,2,0,0,0,0,0,0,0,0,0,18,3,reward,4,4,4,3,0,0,0,4,4,4,3,0,0,0\n"
+            ),
             "{csv}"
         );
         assert!(table(&p).contains("episodes to 18.0"));
@@ -619,8 +729,13 @@ mod tests {
         let dir = run(full, [[0.0; 4]; 3]);
         let p = compare(dir.path(), Space::Full, 500, 100).unwrap();
         assert_eq!((p.span, p.target), (4, None));
-        assert_eq!(p.rows[0].whole.mean, 500.0);
+        assert_eq!(p.rows[0].whole.interval.mean, 500.0);
         assert!(p.rows.iter().all(|r| r.episodes_to_target.is_none()));
-        assert!(csv(&p).ends_with("\nfull,full,3,4,0,0,0,0,0,0,0,0,0,,,reward\n"));
+        // Flat: converged as soon as measured.
+        assert!(
+            csv(&p).ends_with(
+                "\nfull,full,3,4,0,0,0,0,0,0,0,0,0,,,reward,4,4,4,0,0,0,0,4,4,4,0,0,0,0\n"
+            )
+        );
     }
 }
