@@ -209,3 +209,63 @@ fn the_report_compares_every_space_with_the_full_state_on_paired_trials() {
     assert!(!run.status.success());
     assert!(String::from_utf8_lossy(&run.stderr).contains("no space 5"));
 }
+
+#[test]
+fn the_report_judges_the_claims_against_each_baseline_and_corrects_them_with_holm() {
+    let dir = tempfile::tempdir().unwrap();
+    let config = dir.path().join("claims.toml");
+    std::fs::write(
+        &config,
+        "[experiment]\ntrials = 3\nepisodes = 24\nk = [1, 4, 9, \"full\"]\nwindow = 4\n\n\
+         [episode]\ntime_limit = 150\n",
+    )
+    .unwrap();
+    let out = dir.path().join("run");
+    run_into(&config, &out, &[]);
+    let report = mario_pca(&["experiment", "report", out.to_str().unwrap(), "--holm"]);
+    let stderr = String::from_utf8_lossy(&report.stderr).into_owned();
+    assert!(report.status.success(), "{stderr}");
+    let said = String::from_utf8(report.stdout).unwrap();
+    // The convergence table under the paired one, then a claims row per baseline.
+    assert!(said.contains("convergence, trial by trial"), "{said}");
+    assert!(said.contains("| run | full | 3 | **"), "{said}");
+    assert!(said.contains("| run | k = 9 | 3 | **"), "{said}");
+    let md = std::fs::read_to_string(out.join("claims.md")).unwrap();
+    assert!(said.contains(&md), "claims.md is the table printed");
+
+    // Holm's table: one line per tested row of claims.csv, in its order.
+    let csv = std::fs::read_to_string(out.join("claims.csv")).unwrap();
+    let tested: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect::<Vec<_>>())
+        .filter(|r| !r[10].is_empty())
+        .collect();
+    // Claim 1 at k = 1 (2 tests), claim 2 at k = 4 and 9 (2 each; 4 alone against 9),
+    // claim 3 at k = 9 (2; none against 9): 2 + 4 + 2 against full, 2 + 2 against 9.
+    assert_eq!(tested.len(), 12, "{csv}");
+    let holm = said
+        .split("Holm's correction over the 12 tests")
+        .nth(1)
+        .unwrap_or_else(|| panic!("no Holm table: {said}"));
+    let lines: Vec<&str> = holm.lines().filter(|l| l.starts_with("run ")).collect();
+    assert_eq!(lines.len(), 12, "{holm}");
+    let mut raw_and_holm = Vec::new();
+    for (line, row) in lines.iter().zip(&tested) {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        assert_eq!((f[0], f[2], f[3]), ("run", row[2], row[4]), "{line}");
+        let n = f.len();
+        let (p, adjusted): (f64, f64) = (f[n - 3].parse().unwrap(), f[n - 2].parse().unwrap());
+        assert!(adjusted >= p, "{line}");
+        assert_eq!(f[n - 1] == "passes", adjusted <= 0.05, "{line}");
+        raw_and_holm.push((p, adjusted));
+    }
+    // Holm never lowers an order: a smaller raw p has no larger adjusted p.
+    for a in &raw_and_holm {
+        for b in &raw_and_holm {
+            if a.0 < b.0 {
+                assert!(a.1 <= b.1, "{raw_and_holm:?}");
+            }
+        }
+    }
+}

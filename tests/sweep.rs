@@ -98,12 +98,16 @@ fn a_sweep_runs_each_variant_into_its_folder_resumes_and_is_judged() {
     assert_eq!(seed("tiles"), seed("grid"));
 
     let (table, _) = ok(mario_pca(&["sweep", "table", out.to_str().unwrap()]));
-    assert!(table.contains("| tiles | 2 | **"), "{table}");
-    assert!(table.contains("| grid | 2 | **"), "{table}");
+    assert!(table.contains("| tiles | full | 2 | **"), "{table}");
+    assert!(table.contains("| grid | full | 2 | **"), "{table}");
+    assert!(
+        !table.contains("| k = 9 |"),
+        "no k = 9 to judge against: {table}"
+    );
     assert!(table.contains("no k = 4"), "claim 2 needs k = 4: {table}");
     let csv = std::fs::read_to_string(out.join("claims.csv")).unwrap();
-    assert!(csv.starts_with("variant,claim,holds,k,statistic,value,low,high,pass\n"));
-    assert!(csv.contains("\ngrid,1,"), "{csv}");
+    assert!(csv.starts_with("variant,against,claim,holds,k,statistic,value,low,high,pass,p\n"));
+    assert!(csv.contains("\ngrid,full,1,"), "{csv}");
     let md = std::fs::read_to_string(out.join("claims.md")).unwrap();
     assert!(table.starts_with(&md), "claims.md is the table printed");
     // What each variant took: two sittings played trials (the third found none to play).
@@ -301,12 +305,18 @@ fn spaces_of_different_variants_compare_on_paired_trials() {
     );
     let text = std::fs::read_to_string(&csv).unwrap();
     let rows: Vec<&str> = text.lines().collect();
-    assert!(rows[0].ends_with(",episodes_to_target,measure"), "{text}");
+    let header: Vec<&str> = rows[0].split(',').collect();
+    assert_eq!(
+        header[14..17],
+        ["episodes_to_target", "measure", "t90_own"],
+        "{text}"
+    );
     let row: Vec<&str> = rows[1].split(',').collect();
+    assert_eq!(row.len(), header.len());
     let got: f64 = row[4].parse().unwrap();
     // Distances are f32: printed to their shortest form, read back as f64.
     assert!((got - paired_mean(5)).abs() < 1e-3, "{got}");
-    assert_eq!(row.last(), Some(&"distance"));
+    assert_eq!(row[15], "distance");
     assert!(rows[2].starts_with("kills:2,tiles:2,2,4,"), "{text}");
     let bad = compare_on("score", "tiles:2", &["grid:2"]);
     assert!(String::from_utf8_lossy(&bad.stderr).contains("`score` is not a measure"));
@@ -353,4 +363,122 @@ fn a_line_is_compared_on_the_trials_it_shares_with_a_longer_baseline() {
     assert_eq!(tiles.len(), 2);
     let target: f64 = row[13].parse().unwrap();
     assert!((target - 0.9 * tiles[0]).abs() < 1e-3, "{target} {tiles:?}");
+}
+
+/// Three trials of 24 episodes at k = 1, 4, 9 and the full state, and a grid without a
+/// full state of its own.
+const TWO_BASELINES: &str = r#"
+[base.experiment]
+trials = 3
+episodes = 24
+window = 4
+k = [1, 4, 9]
+
+[base.episode]
+time_limit = 150
+
+[[variant]]
+name = "tiles"
+experiment.k = [1, 4, 9, "full"]
+
+[[variant]]
+name = "grid"
+learner.discretization = { kind = "grid", bins = 5 }
+"#;
+
+#[test]
+fn the_table_judges_every_claim_against_the_full_state_and_k_nine() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write_sweep(dir.path(), TWO_BASELINES);
+    let out = dir.path().join("out");
+    run(&file, &out, &[]);
+    let (table, _) = ok(mario_pca(&["sweep", "table", out.to_str().unwrap()]));
+    // A row per variant and baseline; the grid's full state is the tiles'.
+    let rows: Vec<&str> = table
+        .lines()
+        .filter(|l| l.starts_with("| tiles |") || l.starts_with("| grid |"))
+        .collect();
+    let heads: Vec<String> = rows
+        .iter()
+        .map(|r| r.split('|').take(4).collect::<Vec<_>>().join("|"))
+        .collect();
+    assert_eq!(
+        heads[..4],
+        [
+            "| tiles | full | 3 ",
+            "| tiles | k = 9 | 3 ",
+            "| grid | full | 3 ",
+            "| grid | k = 9 | 3 "
+        ],
+        "{table}"
+    );
+    // Each cell says where its claim holds, and claim 4 is given once per variant.
+    for row in &rows[..4] {
+        let cells: Vec<&str> = row.split(" | ").collect();
+        for claim in &cells[3..5] {
+            assert!(claim.contains("holds at "), "{row}");
+        }
+    }
+    assert!(rows[1].trim_end().ends_with("| ″ |"), "{}", rows[1]);
+    assert!(rows[1].contains("**n/a**: no k in 6–9"), "{}", rows[1]);
+    for against in ["full", "k = 9"] {
+        for claim in 1..=3 {
+            let words = format!("- Against {against}, claim {claim}: ");
+            assert!(table.contains(&words), "{words}: {table}");
+        }
+    }
+
+    let csv = std::fs::read_to_string(out.join("claims.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert!(rows.iter().all(|r| r.len() == 11), "{csv}");
+    for variant in ["tiles", "grid"] {
+        // Against k = 9, claim 3 has no k in 6–8 to test.
+        for (against, claim, has) in [
+            ("full", "1", true),
+            ("full", "2", true),
+            ("full", "3", true),
+            ("9", "1", true),
+            ("9", "2", true),
+            ("9", "3", false),
+        ] {
+            assert_eq!(
+                rows.iter().any(|r| r[..3] == [variant, against, claim]),
+                has,
+                "claim {claim} of {variant} against {against}: {csv}"
+            );
+        }
+        assert!(rows.iter().any(|r| r[..3] == [variant, "", "4"]), "{csv}");
+    }
+    // Against k = 9, k = 9 is never tested; every tested row has a p-value in [0, 1]
+    // that decides as its interval does, and every other row has none.
+    for r in &rows {
+        let (k, pass, p) = (r[4], r[9], r[10]);
+        if r[1] == "9" && !pass.is_empty() {
+            assert_ne!(k, "9", "{r:?}");
+        }
+        if r[2] == "4" {
+            continue;
+        }
+        match (pass, p) {
+            ("", "") => {}
+            (pass, p) => {
+                let p: f64 = p.parse().unwrap();
+                assert!((0.0..=1.0).contains(&p), "{r:?}");
+                assert_eq!(pass == "1", p <= 0.05, "{r:?}");
+            }
+        }
+    }
+    // The convergence statistics are there, per space and baseline.
+    assert!(
+        rows.iter()
+            .any(|r| r[..2] == ["tiles", "full"] && r[4] == "1" && r[5] == "t90_own_diff")
+    );
+    assert!(
+        rows.iter()
+            .any(|r| r[..2] == ["grid", "9"] && r[4] == "4" && r[5] == "t90_own_diff")
+    );
 }

@@ -80,7 +80,8 @@ impl Holds {
 pub struct Verdict {
     pub holds: Holds,
     /// The spaces at which every one of the claim's tests passes: what `holds` and the
-    /// words "holds at" in `detail` are both made from.
+    /// words "holds at" in `detail` are both made from (empty for claim 4, whose tests
+    /// are features, not spaces).
     pub at: Vec<Space>,
     pub detail: String,
     /// One row per space and statistic, for `claims.csv`.
@@ -323,9 +324,10 @@ pub fn claim_2(paired: &Paired) -> Verdict {
         results.push((c.k, vec![better.passes(), faster.passes()]));
         if c.k == Space::Pca(4) {
             parts.push(format!(
-                "k4 last {}, {}; first {SPAN} {}",
+                "k4 last {}, {}; first {} {}",
                 interval(&c.last.interval),
                 t90(c, paired),
+                paired.span,
                 interval(&c.first.interval)
             ));
         }
@@ -435,7 +437,7 @@ pub fn claim_4(loadings: Option<&Loadings>) -> Verdict {
     let v = |i: usize| rows[i].value.mean;
     Verdict {
         holds: Holds::of(&passes),
-        at: rows.iter().filter(|r| r.passes()).map(|r| r.k).collect(),
+        at: Vec::new(),
         detail: format!(
             "in PC1–3: jump {:.2}, ground {:.2}, direction {:.2}; enemies close in PC7–9: {:.2}",
             v(0),

@@ -185,19 +185,24 @@ pub fn markdown(lines: &[Line]) -> String {
     md += &in_words(lines);
     let _ = write!(
         md,
-        "\nEach claim against each baseline (the full state, and the same variant's k = 9), \
-         never a space against itself. Paired differences (space − baseline) of the mean reward \
+        "\nEach claim against each baseline ({}; k = 9 the same variant's), never a space \
+         against itself. Paired differences (space − baseline) of the mean reward \
          per episode over the first and last {SPAN} episodes, with 95% percentile-bootstrap \
          intervals over trials ({RESAMPLES} resamples); \"90% in T vs B: D\": the mean over \
          trials of the episodes until a trial's {}-episode moving mean first reaches 90% of the \
-         way from its first {0} episodes to its final level (its mean over the last {SPAN}), \
+         way from its first {1} episodes to its final level (its mean over the last {SPAN}), \
          the space's T and the baseline's B, and their paired difference D with its interval; \
          \"N never\": trials that do not get there, counted as the run's length. Claim 1: \
          last below and D under 0 at each of k = 1–3; claim 2: last above and D under 0 at k = 4 \
-         (partly: only at a larger k); claim 3: last and whole run within ±{:.0}% of the \
+         (partly: only at a larger k); claim 3: last and whole run within ±{2:.0}% of the \
          baseline's final level at each of k = 6–9; claim 4 weighs the share of each feature's \
          squared loadings in components 1–3 (7–9 for enemies close) against an even spread's \
          third. \"Holds at\" names the spaces where every test of the claim passes.\n",
+        BASELINES
+            .iter()
+            .map(|&b| baseline_name(b))
+            .collect::<Vec<_>>()
+            .join(", "),
         convergence::WINDOW,
         claims::LIKE_BASELINE * 100.0
     );
@@ -216,7 +221,6 @@ fn in_words(lines: &[Line]) -> String {
         }
     }
     for space in spaces {
-        let mut sentences = Vec::new();
         for claim in 0..3 {
             let verdicts: Vec<(&str, &Verdict)> = lines
                 .iter()
@@ -228,24 +232,24 @@ fn in_words(lines: &[Line]) -> String {
                         .map(|(_, v)| (l.name.as_str(), &v[claim]))
                 })
                 .collect();
-            sentences.push(format!("claim {} {}", claim + 1, grouped(&verdicts)));
+            let _ = writeln!(
+                out,
+                "- Against {}, claim {}: {}.",
+                baseline_name(space),
+                claim + 1,
+                grouped(&verdicts)
+            );
         }
-        let _ = writeln!(
-            out,
-            "- Against {}: {}.",
-            baseline_name(space),
-            sentences.join("; ")
-        );
     }
     let fourth: Vec<(&str, &Verdict)> = lines
         .iter()
         .filter_map(|l| l.claim_4.as_ref().ok().map(|v| (l.name.as_str(), v)))
         .collect();
-    let _ = writeln!(out, "- Claim 4 {}.", grouped(&fourth));
+    let _ = writeln!(out, "- Claim 4: {}.", grouped(&fourth));
     out
 }
 
-/// "holds in a, b; partly in c (at k 1); not in d; untested in e".
+/// "holds in a, b; holds partly in c (at k 1); does not hold in d; is not tested in e".
 fn grouped(verdicts: &[(&str, &Verdict)]) -> String {
     let mut parts = Vec::new();
     for (holds, words) in [
@@ -257,12 +261,12 @@ fn grouped(verdicts: &[(&str, &Verdict)]) -> String {
         let names: Vec<String> = verdicts
             .iter()
             .filter(|(_, v)| v.holds == holds)
-            .map(|(name, v)| match holds {
-                Holds::Partly => {
-                    let at: Vec<String> = v.at.iter().map(|k| k.to_string()).collect();
-                    format!("{name} (at k {})", at.join(", "))
+            .map(|(name, v)| {
+                let at: Vec<String> = v.at.iter().map(|k| k.to_string()).collect();
+                match holds {
+                    Holds::Partly if !at.is_empty() => format!("{name} (at k {})", at.join(", ")),
+                    _ => name.to_string(),
                 }
-                _ => name.to_string(),
             })
             .collect();
         if !names.is_empty() {
@@ -270,9 +274,9 @@ fn grouped(verdicts: &[(&str, &Verdict)]) -> String {
         }
     }
     if parts.is_empty() {
-        "is judged nowhere".to_string()
+        "judged nowhere".to_string()
     } else {
-        parts.join(", ")
+        parts.join("; ")
     }
 }
 
@@ -384,4 +388,41 @@ fn wall_times(sweep: &Sweep, dir: &Path) -> String {
     md + "\nWall time: the sittings that played trials (`run.json`'s history), added up; \
           \"N of M\": M trials are in the folder, of which M − N were played before run.json \
           kept a history.\n"
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn verdict(holds: Holds, at: &[usize]) -> Verdict {
+        Verdict {
+            holds,
+            at: at.iter().map(|&k| Space::Pca(k)).collect(),
+            detail: String::new(),
+            rows: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn the_words_name_each_line_under_its_verdict_and_where_it_holds() {
+        let (yes, partly, no, untested) = (
+            verdict(Holds::Yes, &[1, 2, 3]),
+            verdict(Holds::Partly, &[2]),
+            verdict(Holds::No, &[]),
+            verdict(Holds::Untested, &[]),
+        );
+        let words = grouped(&[
+            ("grid-10", &yes),
+            ("demos-random", &partly),
+            ("scaling-range", &no),
+            ("authors", &partly),
+            ("iterative", &untested),
+        ]);
+        assert_eq!(
+            words,
+            "holds in grid-10; holds partly in demos-random (at k 2), authors (at k 2); \
+             does not hold in scaling-range; is not tested in iterative"
+        );
+        assert_eq!(grouped(&[]), "judged nowhere");
+    }
 }

@@ -528,8 +528,8 @@ convergence, trial by trial: episodes until the {}-episode moving mean first rea
     );
     let _ = writeln!(
         out,
-        "{column:>width$}  {:<30}{:<27}{:<30}{}",
-        "to its own 90%", "minus baseline's", "to the baseline's 90%", "minus baseline's"
+        "{column:>width$}  {:<30}{:<27}{:<30}{1}",
+        "to its own 90%", "minus baseline's", "to the baseline's 90%"
     );
     let cell = |i: &Interval| format!("{:.0} [{:.0}, {:.0}]", i.mean, i.low, i.high);
     let censored = |e: &Estimate, n: usize| match n {
