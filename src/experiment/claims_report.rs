@@ -102,7 +102,9 @@ fn variant_line(sweep: &Sweep, dir: &Path, i: usize, fits: &Fits) -> Line {
         };
         let Some(b) = source else { continue };
         let judged = spaces.as_ref().map_err(Clone::clone).and_then(|spaces| {
-            base_trials(sweep, dir, b, space)
+            // The variant's own baseline is among the spaces already read.
+            let own = if b == i { Some(&spaces[..]) } else { None };
+            base_trials(sweep, dir, b, space, own)
                 .and_then(|base| judge_against(spaces, &base, window))
                 .map_err(|e| format!("{e:#}"))
         });
@@ -125,12 +127,24 @@ fn variant_line(sweep: &Sweep, dir: &Path, i: usize, fits: &Fits) -> Line {
     }
 }
 
-/// The finished trials of `space` in variant `b`.
-fn base_trials(sweep: &Sweep, dir: &Path, b: usize, space: Space) -> Result<SpaceValues> {
+/// The finished trials of `space` in variant `b`, from `read` (its spaces, when already
+/// read) or its folder.
+fn base_trials(
+    sweep: &Sweep,
+    dir: &Path,
+    b: usize,
+    space: Space,
+    read: Option<&[SpaceValues]>,
+) -> Result<SpaceValues> {
     let base = &sweep.variants[b];
-    paired::read_trials(&dir.join(&base.name), &base.config, Measure::Reward)?
-        .into_iter()
-        .find(|s| s.k == space && !s.trials.is_empty())
+    let found = match read {
+        Some(spaces) => spaces.iter().find(|s| s.k == space).cloned(),
+        None => paired::read_trials(&dir.join(&base.name), &base.config, Measure::Reward)?
+            .into_iter()
+            .find(|s| s.k == space),
+    };
+    found
+        .filter(|s| !s.trials.is_empty())
         .with_context(|| format!("no finished trial of {space} in `{}` yet", base.name))
 }
 
