@@ -224,17 +224,19 @@ fn base_rows(paired: &Paired) -> [Row; 2] {
     ]
 }
 
-/// Where a claim holds, in words, from the same booleans as its verdict: each tested
-/// space's failed tests named by `names`.
-fn where_it_holds(results: &[(Space, Vec<bool>)], names: &[&str]) -> String {
-    let passed: Vec<String> = results
-        .iter()
-        .filter(|(_, t)| t.iter().all(|&p| p))
-        .map(|(k, _)| k.to_string())
-        .collect();
+/// Where a claim holds, in words: `at`, the spaces where all its tests pass, and the
+/// others with their failed tests named by `names`.
+fn where_it_holds(at: &[Space], results: &[(Space, Vec<bool>)], names: &[&str]) -> String {
+    let mut out = match at {
+        [] => "holds at no k".to_string(),
+        ks => {
+            let ks: Vec<String> = ks.iter().map(|k| k.to_string()).collect();
+            format!("holds at k {}", ks.join(", "))
+        }
+    };
     let failed: Vec<String> = results
         .iter()
-        .filter(|(_, t)| !t.iter().all(|&p| p))
+        .filter(|(k, _)| !at.contains(k))
         .map(|(k, t)| {
             let why: Vec<&str> = t
                 .iter()
@@ -245,17 +247,15 @@ fn where_it_holds(results: &[(Space, Vec<bool>)], names: &[&str]) -> String {
             format!("{k} ({})", why.join(", "))
         })
         .collect();
-    let mut out = match passed.as_slice() {
-        [] => "holds at no k".to_string(),
-        ks => format!("holds at k {}", ks.join(", ")),
-    };
     if !failed.is_empty() {
         let _ = write!(out, "; not at k {}", failed.join(", "));
     }
     out
 }
 
-/// A verdict from its per-space results: `holds` as [`Holds::of`] unless given.
+/// A verdict from each tested space's test results (named by `names`), the numbers
+/// `parts` to show, and its rows; `none` is its detail when no space was tested. Its
+/// `holds`, `at` and the words "holds at" all come from `results`.
 fn verdict(
     results: Vec<(Space, Vec<bool>)>,
     names: &[&str],
@@ -263,16 +263,21 @@ fn verdict(
     rows: Vec<Row>,
     none: &str,
 ) -> Verdict {
+    let all: Vec<bool> = results.iter().map(|(_, t)| t.iter().all(|&p| p)).collect();
     let at: Vec<Space> = results
         .iter()
-        .filter(|(_, t)| t.iter().all(|&p| p))
-        .map(|(k, _)| *k)
+        .zip(&all)
+        .filter(|(_, all)| **all)
+        .map(|((k, _), _)| *k)
         .collect();
-    let all: Vec<bool> = results.iter().map(|(_, t)| t.iter().all(|&p| p)).collect();
     let detail = if results.is_empty() {
         none.to_string()
     } else {
-        format!("{}; {}", parts.join("; "), where_it_holds(&results, names))
+        format!(
+            "{}; {}",
+            parts.join("; "),
+            where_it_holds(&at, &results, names)
+        )
     };
     Verdict {
         holds: Holds::of(&all),
