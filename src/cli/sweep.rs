@@ -75,7 +75,8 @@ pub enum SweepCommand {
         measure: Measure,
     },
     /// Judge the paper's four claims on every variant of a sweep folder (finished trials
-    /// only, so also while it runs): print the table, write claims.md and claims.csv.
+    /// only, so also while it runs) against each baseline it has (the full state, its own
+    /// k = 9): print the table, write claims.md and claims.csv.
     Table {
         /// A sweep folder.
         #[arg(value_name = "DIR")]
