@@ -1,11 +1,14 @@
 //! `mario-pca train --headless`, run as a user would: resuming a saved agent continues
 //! its run exactly, and options that would change the agent are refused; an agent
-//! trained under the iterative schedule moves up a component and keeps its schedule.
+//! trained under the iterative schedule moves up a component and keeps its schedule; an
+//! identity agent is saved under its name and plays.
 
 use std::path::Path;
 use std::process::{Command, Output};
 
 use mario_pca::learn::agent::Agent;
+use mario_pca::learn::discretize::Discretization;
+use mario_pca::learn::pca::Scaling;
 
 fn run(dir: &Path, args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_mario-pca"))
@@ -20,6 +23,13 @@ fn ok(dir: &Path, args: &[&str]) -> String {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{args:?} failed: {stderr}");
     String::from_utf8(out.stdout).unwrap()
+}
+
+/// The error output of a command that must fail.
+fn fails(dir: &Path, args: &[&str]) -> String {
+    let out = run(dir, args);
+    assert!(!out.status.success(), "{args:?} succeeded");
+    String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
 /// Train `episodes` of a new agent, or of `resume`, into `out`.
@@ -40,6 +50,7 @@ fn n_episodes_then_a_resume_for_m_is_the_n_plus_m_run_byte_for_byte() {
     for space in [
         &["--full"][..],
         &["--k", "3", "--tilings", "2"][..],
+        &["--k", "identity", "--tilings", "2"][..],
         &iterative,
     ] {
         train(d, space, "4", None, "first.agent");
@@ -190,9 +201,7 @@ fn an_iterative_agent_moves_up_a_component_and_a_resume_keeps_its_schedule() {
         "--episodes",
         "1",
     ];
-    let out = run(d, &[&resume[..], &["--schedule", "fixed"]].concat());
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success());
+    let stderr = fails(d, &[&resume[..], &["--schedule", "fixed"]].concat());
     assert!(
         stderr.contains("--schedule fixed (the agent's: iterative)"),
         "{stderr}"
@@ -237,6 +246,49 @@ fn a_schedule_that_is_not_one_or_has_no_components_to_add_is_refused() {
         "{stderr}"
     );
     assert!(!dir.path().join("saves").exists(), "nothing was trained");
+}
+
+#[test]
+fn an_identity_agent_is_trained_saved_under_its_name_and_plays() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let args = ["train", "--headless", "--k", "identity", "--episodes", "3"];
+    let said = ok(d, &[&args[..], &["--seed", "4"]].concat());
+    assert!(said.contains("trained k=identity for 3 episodes"), "{said}");
+    let path = d.join("saves/agents/kidentity-3ep-s4.agent");
+    let agent = Agent::load(&path).unwrap();
+    assert_eq!(
+        (agent.space().label(), agent.space().dims()),
+        ("identity".into(), 9)
+    );
+    let Some((scaled, _, discretization)) = agent.space().binned() else {
+        panic!("identity is discretized");
+    };
+    assert_eq!(discretization, Discretization::AUTHORS);
+    assert_eq!(scaled.scaling, Scaling::Standard, "z-scored by default");
+    assert!(agent.learner().table().len() > 0);
+    let played = ok(d, &["evaluate", path.to_str().unwrap(), "--episodes", "2"]);
+    assert!(
+        played.contains("(k=identity, 3 episodes trained), 2 greedy"),
+        "{played}"
+    );
+    // It has no components to bring in one at a time, and a resume keeps it.
+    let stderr = fails(d, &[&args[..], &["--schedule", "iterative"]].concat());
+    assert!(
+        stderr.contains("identity keeps the 9 variables whole"),
+        "{stderr}"
+    );
+    let resume = ["train", "--headless", "--resume", path.to_str().unwrap()];
+    let stderr = fails(d, &[&resume[..], &["--k", "9", "--episodes", "1"]].concat());
+    assert!(stderr.contains("--k 9 (the agent's: identity)"), "{stderr}");
+    let stderr = fails(d, &[&resume[..], &["--full", "--episodes", "1"]].concat());
+    assert!(
+        stderr.contains("--full (the agent's: identity)"),
+        "{stderr}"
+    );
+    // A word that is not a space is refused, naming the ones there are.
+    let stderr = fails(d, &["train", "--headless", "--k", "identy"]);
+    assert!(stderr.contains("\"identity\""), "{stderr}");
 }
 
 /// The demonstrations shipped with the repository, as a `--config` file names them.

@@ -33,6 +33,7 @@ fn fake_trial(
     let mut rng = ChaCha8Rng::seed_from_u64(job.seed);
     let k = match job.space {
         Space::Pca(k) => k as f64,
+        Space::Identity => 9.5,
         Space::Full => 10.0,
     };
     for episode in 0..config.experiment.episodes {

@@ -10,12 +10,13 @@ fn mario_pca(args: &[&str]) -> Output {
         .unwrap()
 }
 
-/// A short configuration: 2 trials × 3 episodes of at most 300 ticks, k = 2 and full.
+/// A short configuration: 2 trials × 3 episodes of at most 300 ticks, k = 2, identity
+/// and full.
 fn tiny_config(dir: &Path) -> PathBuf {
     let path = dir.join("tiny.toml");
     std::fs::write(
         &path,
-        "[experiment]\ntrials = 2\nepisodes = 3\nk = [2, \"full\"]\nwindow = 1\n\n[episode]\ntime_limit = 300\n",
+        "[experiment]\ntrials = 2\nepisodes = 3\nk = [2, \"identity\", \"full\"]\nwindow = 1\n\n[episode]\ntime_limit = 300\n",
     )
     .unwrap();
     path
@@ -62,7 +63,7 @@ fn the_real_learner_gives_the_same_results_whatever_the_threads_shards_or_interr
     let one = dir.path().join("one");
     run_into(&config, &one, &["--threads", "1"]);
     let episodes = std::fs::read_to_string(one.join("episodes.csv")).unwrap();
-    assert_eq!(episodes.lines().count(), 1 + 2 * 2 * 3);
+    assert_eq!(episodes.lines().count(), 1 + 3 * 2 * 3);
     assert!(
         episodes.starts_with("k,trial,episode,reward,win,distance,kills,coins,ticks,states,dims\n")
     );
@@ -164,11 +165,25 @@ fn merging_what_is_not_a_results_folder_fails_clearly() {
 }
 
 #[test]
-fn the_report_compares_every_space_with_the_full_state_on_paired_trials() {
+fn the_report_compares_every_space_with_the_full_state_or_identity_on_paired_trials() {
     let dir = tempfile::tempdir().unwrap();
     let config = tiny_config(dir.path());
     let out = dir.path().join("run");
-    run_into(&config, &out, &[]);
+    let spaces = [
+        "--k",
+        "4,identity,full",
+        "--trials",
+        "2",
+        "--episodes",
+        "20",
+    ];
+    run_into(&config, &out, &spaces);
+    for trial in ["t00000", "t00001"] {
+        let file = out.join(format!("trials/kidentity-{trial}.csv"));
+        assert!(file.exists(), "{}", file.display());
+    }
+    let curves = std::fs::read_to_string(out.join("curves.svg")).unwrap();
+    assert!(curves.contains(">identity</text>"), "identity has a legend");
     let report = |extra: &[&str]| {
         let args = [&["experiment", "report", out.to_str().unwrap()][..], extra].concat();
         let run = mario_pca(&args);
@@ -181,13 +196,25 @@ fn the_report_compares_every_space_with_the_full_state_on_paired_trials() {
     assert!(said.contains("bootstrap"), "says which interval: {said}");
     let csv = std::fs::read_to_string(out.join("paired.csv")).unwrap();
     let rows: Vec<&str> = csv.lines().collect();
-    assert_eq!(rows.len(), 3, "{csv}");
+    assert_eq!(rows.len(), 4, "{csv}");
     assert!(rows[0].starts_with("k,against,trials,span,first_diff,"));
-    assert!(rows[1].starts_with("2,full,2,3,"), "{csv}");
-    assert!(rows[2].starts_with("full,full,2,3,0,0,0,"), "{csv}");
-    // Against k = 2 instead: full's difference is k = 2's, negated.
-    report(&["--against", "2"]);
-    let against_two = std::fs::read_to_string(out.join("paired.csv")).unwrap();
+    assert!(rows[1].starts_with("4,full,2,20,"), "{csv}");
+    assert!(rows[2].starts_with("identity,full,2,20,"), "{csv}");
+    assert!(rows[3].starts_with("full,full,2,20,0,0,0,"), "{csv}");
+    // Against identity, the authors' full-state baseline: full's difference is
+    // identity's, negated.
+    let said = report(&["--against", "identity"]);
+    assert!(said.contains("paired differences from identity"), "{said}");
+    let against_identity = std::fs::read_to_string(out.join("paired.csv")).unwrap();
+    let rows: Vec<&str> = against_identity.lines().collect();
+    assert!(
+        rows[1].starts_with("4,identity,2,20,"),
+        "{against_identity}"
+    );
+    assert!(
+        rows[2].starts_with("identity,identity,2,20,0,0,0,"),
+        "{against_identity}"
+    );
     let diff = |csv: &str, row: usize| -> f64 {
         csv.lines()
             .nth(row)
@@ -198,7 +225,8 @@ fn the_report_compares_every_space_with_the_full_state_on_paired_trials() {
             .parse()
             .unwrap()
     };
-    assert_eq!(diff(&against_two, 2), -diff(&csv, 1));
+    assert_eq!(diff(&against_identity, 3), -diff(&csv, 2));
+    assert_ne!(diff(&csv, 2), 0.0, "identity is not the exact table");
     let run = mario_pca(&[
         "experiment",
         "report",

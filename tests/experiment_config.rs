@@ -4,8 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use mario_pca::experiment::ExperimentConfig;
 use mario_pca::experiment::jobs::jobs;
+use mario_pca::experiment::{ExperimentConfig, Space};
 use mario_pca::learn::setup::{DemoSet, DemoSource};
 
 fn fixtures(kind: &str) -> Vec<PathBuf> {
@@ -81,21 +81,46 @@ fn the_printed_default_parses_back() {
         ExperimentConfig::default()
     );
     assert!(text.contains("# "), "with comments");
+    let listing = text
+        .lines()
+        .find(|l| l.starts_with("# State spaces"))
+        .expect("the spaces are described");
+    assert!(
+        listing.contains("\"identity\"") && listing.contains("\"full\""),
+        "{listing}"
+    );
 }
 
 #[test]
 fn command_line_overrides_apply_and_are_checked() {
-    let out = mario_pca(&["config", "--trials", "5", "--k", "1,4,full", "--seed", "9"]);
+    let args = [
+        "config",
+        "--trials",
+        "5",
+        "--k",
+        "1,4,identity,full",
+        "--seed",
+        "9",
+    ];
+    let out = mario_pca(&args);
     assert!(out.status.success());
-    let config =
-        ExperimentConfig::from_toml(&String::from_utf8(out.stdout).unwrap(), "printed").unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("k = [1, 4, \"identity\", \"full\"]"),
+        "{text}"
+    );
+    let config = ExperimentConfig::from_toml(&text, "printed").unwrap();
     assert_eq!(config.experiment.trials, 5);
     assert_eq!(config.experiment.seed, 9);
-    assert_eq!(config.experiment.spaces.len(), 3);
+    assert_eq!(
+        config.experiment.spaces,
+        [Space::Pca(1), Space::Pca(4), Space::Identity, Space::Full]
+    );
 
     for bad in [
         &["config", "--k", "1,1"][..],
         &["config", "--k", "0"],
+        &["config", "--k", "4,ident"],
         &["config", "--trials", "0"],
         &["experiment", "--shard", "4/4"],
     ] {

@@ -20,8 +20,8 @@ fn ok(out: Output) -> (String, String) {
     (stdout, stderr)
 }
 
-/// Two variants of 2 trials × 4 short episodes: the default tile coding with its full
-/// state, and a grid compared with that full state.
+/// Two variants of 2 trials × 4 short episodes: the default tile coding with its two
+/// baselines (identity and the full state), and a grid compared with that full state.
 const SWEEP: &str = r#"
 [base.experiment]
 trials = 2
@@ -35,7 +35,7 @@ time_limit = 200
 [[variant]]
 name = "tiles"
 note = "the defaults"
-experiment.k = [1, 2, "full"]
+experiment.k = [1, 2, "identity", "full"]
 
 [[variant]]
 name = "grid"
@@ -64,7 +64,7 @@ fn a_sweep_runs_each_variant_into_its_folder_resumes_and_is_judged() {
     let first = run(&file, &out, &["--trials", "1", "--threads", "2"]);
     assert!(first.contains("variant 2 of 2: grid"), "{first}");
     let rest = run(&file, &out, &[]);
-    assert!(rest.contains("played 3 trials"), "{rest}");
+    assert!(rest.contains("played 4 trials"), "{rest}");
     assert!(rest.contains("played 2 trials"), "{rest}");
     for name in ["tiles", "grid"] {
         let episodes = std::fs::read_to_string(out.join(name).join("episodes.csv")).unwrap();
@@ -107,7 +107,7 @@ fn a_sweep_runs_each_variant_into_its_folder_resumes_and_is_judged() {
     let md = std::fs::read_to_string(out.join("claims.md")).unwrap();
     assert!(table.starts_with(&md), "claims.md is the table printed");
     // What each variant took: two sittings played trials (the third found none to play).
-    for (name, trials) in [("tiles", "6"), ("grid", "4")] {
+    for (name, trials) in [("tiles", "8"), ("grid", "4")] {
         let row = md
             .lines()
             .find(|l| l.starts_with(&format!("| {name} | {trials} | ")))
@@ -139,11 +139,23 @@ fn a_sweep_runs_each_variant_into_its_folder_resumes_and_is_judged() {
         args.extend(["--out", svg.to_str().unwrap()]);
         mario_pca(&args)
     };
-    ok(figure(&["tiles:2", "grid:2", "tiles:full"]));
+    ok(figure(&[
+        "tiles:2",
+        "grid:2",
+        "tiles:identity",
+        "tiles:full",
+    ]));
     let text = std::fs::read_to_string(&svg).unwrap();
-    for label in ["tiles, k = 2", "grid, k = 2", "tiles, full"] {
+    for label in [
+        "tiles, k = 2",
+        "grid, k = 2",
+        "tiles, identity",
+        "tiles, full",
+    ] {
         assert!(text.contains(label), "{label}");
     }
+    // The baselines keep their own colours.
+    assert!(text.contains(r##"stroke="#7f7f7f""##) && text.contains(r##"stroke="#222222""##));
     let bad = figure(&["grid:full"]);
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("no finished trial of full in `grid`"));
@@ -319,6 +331,14 @@ fn spaces_of_different_variants_compare_on_paired_trials() {
         err.contains("--line longer:2: its trials play other levels"),
         "{err}"
     );
+    // Against identity, the authors' baseline.
+    let (table, _) = ok(compare("tiles:identity", &["tiles:2", "tiles:full"]));
+    assert!(
+        table.contains("paired differences from tiles:identity"),
+        "{table}"
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.contains("\ntiles:full,tiles:identity,2,4,"), "{text}");
     let bad = compare("tiles:2", &["grid:full"]);
     assert!(String::from_utf8_lossy(&bad.stderr).contains("no finished trial of full in `grid`"));
 }

@@ -26,7 +26,7 @@ pub struct Overrides {
     /// Episodes per trial.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
     pub episodes: Option<u32>,
-    /// State spaces, e.g. `1,2,4,full`.
+    /// State spaces, e.g. `1,2,4,identity,full`.
     #[arg(long, value_name = "LIST", value_delimiter = ',')]
     pub k: Option<Vec<Space>>,
     /// Master seed.

@@ -45,7 +45,8 @@ pub enum SweepCommand {
         /// A sweep folder.
         #[arg(value_name = "DIR")]
         dir: PathBuf,
-        /// A variant and one of its spaces, `NAME:K` (K is 1–9 or full); in legend order.
+        /// A variant and one of its spaces, `NAME:K` (K is 1–9, identity or full); in
+        /// legend order.
         #[arg(long = "line", required = true, value_name = "NAME:K")]
         lines: Vec<String>,
         /// The SVG file to write.
@@ -134,7 +135,11 @@ fn folder_sweep(dir: &Path) -> Result<Sweep> {
 
 /// The variant and space a `--FLAG NAME:K` names.
 fn line<'a>(sweep: &'a Sweep, flag: &str, spec: &str) -> Result<(&'a Variant, Space)> {
-    let bad = || format!("--{flag} {spec}: expected NAME:K, e.g. authors:4 or authors:full");
+    let bad = || {
+        format!(
+            "--{flag} {spec}: expected NAME:K, e.g. authors:4, authors:identity or authors:full"
+        )
+    };
     let (name, k) = spec.split_once(':').with_context(bad)?;
     let space: Space = k
         .parse()
@@ -158,8 +163,8 @@ fn figure(dir: &Path, specs: &[String], out: &Path) -> Result<()> {
             .with_context(|| format!("--line {spec}: no finished trial of {space} in `{name}`"))?;
         episodes = episodes.max(v.config.experiment.episodes);
         let label = match space {
-            Space::Full => format!("{name}, full"),
             Space::Pca(k) => format!("{name}, k = {k}"),
+            baseline => format!("{name}, {baseline}"),
         };
         curves.push((label, summary));
     }
@@ -167,7 +172,7 @@ fn figure(dir: &Path, specs: &[String], out: &Path) -> Result<()> {
         .iter()
         .scan(0, |pca_lines, (label, summary)| {
             let colour = chosen_colour(summary.space, *pca_lines);
-            *pca_lines += usize::from(summary.space != Space::Full);
+            *pca_lines += usize::from(matches!(summary.space, Space::Pca(_)));
             Some(Line {
                 label: label.clone(),
                 colour,

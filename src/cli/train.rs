@@ -16,7 +16,7 @@ use crate::experiment::config::ExperimentSection;
 use crate::experiment::live::{agent_file_name, unused_path};
 use crate::experiment::trial::Fits;
 use crate::experiment::{ExperimentConfig, Job, LearnerConfig};
-use crate::learn::agent::{Agent, StateSpace};
+use crate::learn::agent::Agent;
 use crate::learn::discretize::Discretization;
 use crate::learn::iterative::Schedule;
 use crate::learn::pca::Scaling;
@@ -30,10 +30,11 @@ const DEFAULT_SEED: u64 = 1;
 
 #[derive(Args, Debug)]
 pub struct TrainArgs {
-    /// Learn in the first K principal components (1–9).
-    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=9), conflicts_with = "full", required_unless_present_any = ["full", "resume"])]
-    pub k: Option<u8>,
-    /// Learn in the full 9-variable state.
+    /// Learn in the first K principal components (1–9), or in `identity`: the 9
+    /// variables scaled as for PCA and discretized as the components are.
+    #[arg(long, value_name = "K", conflicts_with = "full", required_unless_present_any = ["full", "resume"])]
+    pub k: Option<SpaceChoice>,
+    /// Learn in the full 9-variable state, an exact table.
     #[arg(long)]
     pub full: bool,
     /// Episodes to train.
@@ -79,7 +80,7 @@ pub struct TrainArgs {
     pub tilings: Option<u32>,
     #[arg(long, value_parser = parse_schedule, help = with_default(
         "`fixed`: learn in all K components from the start; `iterative`: start in one and \
-         add one at each switch, up to K (the full state is always fixed)",
+         add one at each switch, up to K (identity and the full state are always fixed)",
         learner().schedule.name(),
     ))]
     pub schedule: Option<Schedule>,
@@ -143,7 +144,7 @@ impl TrainArgs {
 
     fn choice(&self) -> SpaceChoice {
         match self.k {
-            Some(k) if !self.full => SpaceChoice::Pca(k as usize),
+            Some(k) if !self.full => k,
             _ => SpaceChoice::Full,
         }
     }
@@ -181,15 +182,12 @@ impl TrainArgs {
             "traces".into(),
             format!("{:?} traces", p.traces).to_lowercase(),
         );
-        let space = match agent.space() {
-            StateSpace::Full => "full".to_string(),
-            StateSpace::Pca { k, .. } => format!("k {k}"),
-        };
+        let space = agent.space().phrase();
         match self.k {
             Some(k) => differs(true, "k", k.to_string(), space.replace("k ", "")),
             None => differs(self.full, "full", String::new(), space.replace("full", "")),
         }
-        if let StateSpace::Pca { discretization, .. } = agent.space() {
+        if let Some((_, _, discretization)) = agent.space().binned() {
             let given = |v: Option<u32>| v.map(|v| v.to_string()).unwrap_or_default();
             differs(
                 self.bins.is_some(),
@@ -285,10 +283,14 @@ impl TrainArgs {
         if let Some((name, message)) = l.params().problems().into_iter().next() {
             bail!("--{name} {message}");
         }
-        if self.choice() == SpaceChoice::Full && l.schedule == Schedule::Iterative {
+        if !matches!(self.choice(), SpaceChoice::Pca(_)) && l.schedule == Schedule::Iterative {
+            let space = match self.choice() {
+                SpaceChoice::Identity => "identity keeps the 9 variables whole",
+                _ => "the full state has none",
+            };
             bail!(
                 "--schedule iterative brings a PCA space's components in one at a time; \
-                 the full state has none: use it with --k"
+                 {space}: use it with --k 1 to 9"
             );
         }
 

@@ -52,7 +52,7 @@ impl Default for ExperimentSection {
             seed: 2015,
             trials: 100,
             episodes: 5000,
-            spaces: Space::all(),
+            spaces: Space::paper(),
             window: 100,
         }
     }
@@ -79,8 +79,8 @@ pub struct LearnerConfig {
     /// `fixed`: learn in the k components from the start; `iterative`: start in one and
     /// add one at a time up to k, the lower tables frozen (the paper's future work).
     pub schedule: Schedule,
-    /// How a projected state becomes table entries (the full state keys on its 9
-    /// integers as they are).
+    /// How a projected (or identity's scaled) state becomes table entries (the full
+    /// state keys on its 9 integers as they are).
     pub discretization: Discretization,
 }
 
@@ -399,7 +399,7 @@ const DOCS: &[(&str, &str)] = &[
     ),
     (
         "experiment.k",
-        "State spaces: PCA dimensions 1 to 9, and \"full\" for the 9 variables as they are.",
+        "State spaces: PCA dimensions 1 to 9; \"identity\", the 9 variables scaled as for PCA and discretized as the projections are (the authors' full-state baseline); \"full\", the 9 variables as they are, an exact table.",
     ),
     (
         "experiment.window",

@@ -98,13 +98,16 @@ pub fn read(dir: &Path) -> Result<Vec<SpaceReport>> {
 
 /// The reports as a table.
 pub fn table(reports: &[SpaceReport]) -> String {
-    let mut out = String::from(
-        "    k  trials   first window        last window         wins   best window           overall\n",
+    // As wide as `identity` when it is there.
+    let width = reports.iter().map(|r| r.k.len()).max().unwrap_or(0).max(5);
+    let mut out = format!(
+        "{:>width$}  trials   first window        last window         wins   best window           overall\n",
+        "k"
     );
     for r in reports {
         let _ = writeln!(
             out,
-            "{:>5}  {:>6}   {:>8.1} ± {:<7.1}  {:>8.1} ± {:<7.1}  {:>4.0}%  {:>8.1} (from {:<5})  {:>8.1}",
+            "{:>width$}  {:>6}   {:>8.1} ± {:<7.1}  {:>8.1} ± {:<7.1}  {:>4.0}%  {:>8.1} (from {:<5})  {:>8.1}",
             r.k,
             r.trials,
             r.first.0,
@@ -147,6 +150,15 @@ mod tests {
         assert_eq!(r[0].last_win_rate, 0.2);
         assert_eq!((r[1].k.as_str(), r[1].overall), ("full", -125.0));
         assert!(table(&r).contains("full"));
+        // A longer name widens the first column: the trials still line up.
+        let mut wide = r.clone();
+        wide[1].k = "identity".into();
+        let t = table(&wide);
+        let lines: Vec<&str> = t.lines().collect();
+        let end = lines[0].find("trials").unwrap() + "trials".len();
+        for row in &lines[1..3] {
+            assert_eq!(&row[end - 1..end], "3", "{t}");
+        }
         assert!(read(&dir.path().join("nowhere")).is_err());
     }
 }

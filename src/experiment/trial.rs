@@ -57,13 +57,16 @@ impl Fits {
     pub fn new_agent(&self, config: &ExperimentConfig, job: &Job) -> Result<Agent> {
         let space = match job.space {
             Space::Full => agent::StateSpace::Full,
-            Space::Pca(_) => {
+            Space::Pca(_) | Space::Identity => {
                 let f = self.fitted(&config.pca)?;
-                let basis = match config.pca.projection {
-                    Projection::Pca => Cow::Borrowed(&f.1),
+                let basis = match (job.space, config.pca.projection) {
                     // Drawn from the trial's seed: trial t has the same directions at
                     // every k, and each trial its own.
-                    Projection::Random => Cow::Owned(f.1.random_directions(&f.0.rows, job.seed)),
+                    (Space::Pca(_), Projection::Random) => {
+                        Cow::Owned(f.1.random_directions(&f.0.rows, job.seed))
+                    }
+                    // Identity keeps the fit's scaling only, whatever the directions.
+                    _ => Cow::Borrowed(&f.1),
                 };
                 job.space.build(&basis, &f.0, config.learner.discretization)
             }
@@ -95,9 +98,14 @@ impl Fits {
     }
 
     /// Which demonstrations PCA is fitted on, and how many states they hold; `None` when
-    /// the run has no PCA space.
+    /// the run has no space that needs them (only the full state).
     pub fn demonstrations(&self, config: &ExperimentConfig) -> Result<Option<(String, usize)>> {
-        if !has_pca_space(config) {
+        if !config
+            .experiment
+            .spaces
+            .iter()
+            .any(Space::needs_demonstrations)
+        {
             return Ok(None);
         }
         let f = self.fitted(&config.pca)?;
@@ -105,7 +113,8 @@ impl Fits {
     }
 
     /// The PCA basis the trials learn in, fitted as `config.pca` says; `None` when the
-    /// run has no PCA space (only the full state) or projects on random directions.
+    /// run has no PCA space (only identity or the full state) or projects on random
+    /// directions.
     pub fn loadings(&self, config: &ExperimentConfig) -> Result<Option<Loadings>> {
         // Random directions are each trial's own: there is no one basis to draw.
         if !has_pca_space(config) || config.pca.projection == Projection::Random {
@@ -172,5 +181,34 @@ mod tests {
             first.space(),
             "random directions are not the principal components"
         );
+        // Identity keeps the fit's scaling, whichever directions the projections take.
+        let identity = Job {
+            space: Space::Identity,
+            ..job
+        };
+        let scaled = fits.new_agent(&standard, &identity).unwrap();
+        assert_eq!(scaled.space().label(), "identity");
+        assert_eq!(
+            fits.new_agent(&random, &identity).unwrap().space(),
+            scaled.space()
+        );
+        assert_eq!(fits.len(), 2, "and shares the fit");
+    }
+
+    #[test]
+    fn identity_needs_the_demonstrations_and_draws_no_loadings() {
+        let fits = Fits::default();
+        let mut config = ExperimentConfig::default();
+        let mut with = |spaces: &[Space]| {
+            config.experiment.spaces = spaces.to_vec();
+            (
+                fits.demonstrations(&config).unwrap().is_some(),
+                fits.loadings(&config).unwrap().is_some(),
+            )
+        };
+        assert_eq!(with(&[Space::Full]), (false, false));
+        assert_eq!(with(&[Space::Identity, Space::Full]), (true, false));
+        assert_eq!(with(&[Space::Pca(2), Space::Identity]), (true, true));
+        assert_eq!(fits.len(), 1, "fitted once");
     }
 }

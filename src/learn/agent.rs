@@ -1,5 +1,5 @@
-//! A learning agent: its state space (the full 9-variable state, or a k-dimensional PCA
-//! projection discretized), its Q(λ) learner and exploration stream, and what it has
+//! A learning agent: its state space (the full 9-variable state, a k-dimensional PCA
+//! projection discretized, or the 9 scaled variables discretized alike), its Q(λ) learner and exploration stream, and what it has
 //! learned so far. A saved agent holds everything needed to act and to go on training.
 
 use std::path::Path;
@@ -23,10 +23,14 @@ const KIND: Kind = Kind {
     tag: *b"AGNT",
     // 2: the reward's reading; 3: the episode stream; 4: action values in f64 (and all
     // three: two lines of work numbered 2 and 3 differently); 5: the iterative schedule;
-    // 6: no visit counts in the tables (format 5 still loads: `agent_v5`).
-    version: 6,
+    // 6: no visit counts in the tables (format 5 still loads: `agent_v5`); 7: the
+    // identity space (a variant added at the end, so format 6 reads as 7 does).
+    version: 7,
     name: "saved agent",
 };
+
+/// The first format whose agents load as the current one's.
+const SAME_AS_CURRENT: u16 = 6;
 
 /// The state an agent learns in.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -38,6 +42,15 @@ pub enum StateSpace {
     Pca {
         k: usize,
         pca: Box<Pca>,
+        ranges: Vec<(f64, f64)>,
+        discretization: Discretization,
+    },
+    /// The 9 features centred and scaled as PCA's input is, kept whole: `scaled` is the
+    /// fitted basis with identity directions ([`Pca::identity`]), binned over `ranges`
+    /// as a projection is. Last, so that saves of the two spaces before it read as
+    /// they did.
+    Identity {
+        scaled: Box<Pca>,
         ranges: Vec<(f64, f64)>,
         discretization: Discretization,
     },
@@ -61,36 +74,72 @@ impl StateSpace {
         }
     }
 
-    /// `"full"` or the number of components.
+    /// The 9 features scaled as `fitted` scales PCA's input, binned over the range
+    /// `samples` span in each.
+    pub fn identity(
+        fitted: &Pca,
+        samples: &[[f64; N_FEATURES]],
+        disc: Discretization,
+    ) -> StateSpace {
+        let scaled = fitted.identity(samples);
+        StateSpace::Identity {
+            ranges: scaled.ranges(samples, N_FEATURES),
+            scaled: Box::new(scaled),
+            discretization: disc,
+        }
+    }
+
+    /// The number of components, `"identity"` or `"full"`: as the space is chosen.
     pub fn label(&self) -> String {
         match self {
             StateSpace::Full => "full".into(),
             StateSpace::Pca { k, .. } => k.to_string(),
+            StateSpace::Identity { .. } => "identity".into(),
         }
     }
 
-    /// The encoder of the space's first `dims` components (the full state has one).
-    fn encoder(&self, dims: usize) -> Encoder {
+    /// The space in a sentence: `k 4`, `identity` or `full`.
+    pub fn phrase(&self) -> String {
         match self {
-            StateSpace::Full => Encoder::Full,
+            StateSpace::Pca { k, .. } => format!("k {k}"),
+            other => other.label(),
+        }
+    }
+
+    /// What a discretized space bins: the basis, the ranges of the directions it keeps
+    /// (one each) and how; `None` for the exact table.
+    pub fn binned(&self) -> Option<(&Pca, &[(f64, f64)], Discretization)> {
+        match self {
+            StateSpace::Full => None,
             StateSpace::Pca {
                 pca,
                 ranges,
                 discretization,
                 ..
-            } => {
+            } => Some((pca, ranges, *discretization)),
+            StateSpace::Identity {
+                scaled,
+                ranges,
+                discretization,
+            } => Some((scaled, ranges, *discretization)),
+        }
+    }
+
+    /// The encoder of the space's first `dims` components (the full state has one).
+    fn encoder(&self, dims: usize) -> Encoder {
+        match self.binned() {
+            None => Encoder::Full,
+            Some((pca, ranges, discretization)) => {
                 let dims = dims.min(ranges.len());
-                Encoder::projected(&pca.linear(dims), &ranges[..dims], *discretization)
+                Encoder::projected(&pca.linear(dims), &ranges[..dims], discretization)
             }
         }
     }
 
     /// How many numbers a state of the space has.
     pub fn dims(&self) -> usize {
-        match self {
-            StateSpace::Full => N_FEATURES,
-            StateSpace::Pca { k, .. } => *k,
-        }
+        self.binned()
+            .map_or(N_FEATURES, |(_, ranges, _)| ranges.len())
     }
 }
 
@@ -114,7 +163,7 @@ pub struct EpisodeOutcome {
 /// What the agent makes of a moment: its state, the values there, what it would do.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Thought {
-    /// The projected coordinates (empty for the full state).
+    /// The projected (for identity, scaled) coordinates; empty for the full state.
     pub projected: Vec<f64>,
     /// The discrete cell (of the first tiling).
     pub cell: Vec<u32>,
@@ -281,9 +330,9 @@ impl Agent {
     /// Everything the agent makes of `f`, for display.
     pub fn think(&self, f: &Features) -> Thought {
         let (values, visited) = self.values(f);
-        let projected = match &self.space {
-            StateSpace::Full => Vec::new(),
-            StateSpace::Pca { pca, .. } => {
+        let projected = match self.space.binned() {
+            None => Vec::new(),
+            Some((pca, ..)) => {
                 let mut y = vec![0.0; self.dims()];
                 pca.linear(self.dims()).apply(f, &mut y);
                 y
@@ -433,7 +482,7 @@ impl Agent {
 
     pub fn load(path: &Path) -> Result<Agent, FileError> {
         let (_, file) = files::load_versions(path, KIND, agent_v5::VERSION, |version, body| {
-            if version == agent_v5::VERSION {
+            if version < SAME_AS_CURRENT {
                 postcard::from_bytes::<agent_v5::AgentFileV5>(body).map(AgentFile::from)
             } else {
                 postcard::from_bytes::<AgentFile>(body)
@@ -448,15 +497,12 @@ impl Agent {
         if let Some((name, message)) = file.params.problems().into_iter().next() {
             return Err(corrupted(&format!("its learner's {name} {message}")));
         }
-        if let StateSpace::Pca {
-            k,
-            ranges,
-            discretization,
-            ..
-        } = &file.space
-            && (!(1..=N_FEATURES).contains(k)
-                || ranges.len() != *k
-                || discretization.problem().is_some())
+        let expected_dims = match &file.space {
+            StateSpace::Pca { k, .. } => (1..=N_FEATURES).contains(k).then_some(*k),
+            _ => Some(N_FEATURES),
+        };
+        if let Some((_, ranges, discretization)) = file.space.binned()
+            && (expected_dims != Some(ranges.len()) || discretization.problem().is_some())
         {
             return Err(corrupted("its state space is inconsistent"));
         }
@@ -570,20 +616,118 @@ mod tests {
         }
     }
 
-    /// An agent saved in format 5 (its tables counted visits) still loads and plays.
+    /// The identity space is the 9 features z-scored with the fit's mean and standard
+    /// deviation, then binned exactly as a projection is: the same encoder as a k = 9
+    /// projection whose directions are the features themselves, over the ranges the
+    /// samples span.
     #[test]
-    fn a_format_5_agent_loads() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("tests/fixtures/agents/format5-k2-100ep-s1.agent");
-        let agent = Agent::load(&path).unwrap();
-        assert_eq!((agent.episodes(), agent.space.label()), (100, "2".into()));
-        assert!(!agent.learner.table().is_empty());
-        let played = crate::learn::train::evaluate(&agent, 1, 5).unwrap();
-        assert!(played[0].ticks > 0);
+    fn identity_is_the_scaled_state_discretized_as_a_projection_is() {
+        let rows = samples();
+        let pca = Pca::fit(&rows, Scaling::Standard).unwrap();
+        let disc = Discretization::AUTHORS;
+        let space = StateSpace::identity(&pca, &rows, disc);
+        assert_eq!(
+            (space.label(), space.dims()),
+            ("identity".into(), N_FEATURES)
+        );
+        // Mean and sample standard deviation by hand, not from the fit.
+        let n = rows.len() as f64;
+        let mean: [f64; N_FEATURES] =
+            std::array::from_fn(|j| rows.iter().map(|r| r[j]).sum::<f64>() / n);
+        let sd: [f64; N_FEATURES] = std::array::from_fn(|j| {
+            let sq: f64 = rows.iter().map(|r| (r[j] - mean[j]).powi(2)).sum();
+            (sq / (n - 1.0)).sqrt()
+        });
+        let z = |x: &[f64; N_FEATURES]| -> [f64; N_FEATURES] {
+            std::array::from_fn(|j| (x[j] - mean[j]) / sd[j])
+        };
+        let (_, ranges, binned) = space.binned().unwrap();
+        let ranges = ranges.to_vec();
+        assert_eq!(binned, disc);
+        for (j, &(lo, hi)) in ranges.iter().enumerate() {
+            let (want_lo, want_hi) = rows
+                .iter()
+                .map(|r| z(r)[j])
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+                    (l.min(v), h.max(v))
+                });
+            assert!(
+                (lo - want_lo).abs() < 1e-9 && (hi - want_hi).abs() < 1e-9,
+                "{j}"
+            );
+        }
+        // Tile coding the scaled state as every projection is.
+        let as_projection = StateSpace::pca(pca.identity(&rows), N_FEATURES, &rows, disc);
+        assert_eq!(space.encoder(N_FEATURES), as_projection.encoder(N_FEATURES));
+        let agent = Agent::new(space, QLambdaParams::default(), EpisodeConfig::default(), 1);
+        let nine = StateSpace::pca(pca.clone(), N_FEATURES, &rows, disc);
+        let mut rotated = 0;
+        for x in &rows[..50] {
+            let f = Features(x.map(|v| v as u8));
+            let thought = agent.think(&f);
+            let want = z(x);
+            for j in 0..N_FEATURES {
+                assert!((thought.projected[j] - want[j]).abs() < 1e-9, "{j}");
+                // The first tiling is not shifted: its cell is the bin the scaled value
+                // falls in, the top of the range in the last one (unless a round-off
+                // away from a bin's edge).
+                let (lo, hi) = ranges[j];
+                let u = (want[j] - lo) / ((hi - lo) / 10.0);
+                if (u - u.round()).abs() > 1e-6 {
+                    assert_eq!(thought.cell[j], (u.floor() as u32).min(10), "{j}");
+                }
+            }
+            rotated += usize::from(nine.encoder(N_FEATURES).cell(&f) != thought.cell);
+        }
+        assert!(rotated > 0, "k = 9 is a rotation of it, other cells");
+    }
+
+    /// An identity agent saves and loads as the space it is.
+    #[test]
+    fn an_identity_agent_saves_and_loads() {
+        let rows = samples();
+        let pca = Pca::fit(&rows, Scaling::Range).unwrap();
+        let space = StateSpace::identity(&pca, &rows, Discretization::Grid { bins: 4 });
+        let mut agent = Agent::new(space, QLambdaParams::default(), EpisodeConfig::default(), 2);
+        let mut env = Env::new(agent.episode.clone()).unwrap();
+        agent.run_episode(&mut env, true);
         let dir = tempfile::tempdir().unwrap();
-        let again = dir.path().join("again.agent");
-        agent.save(&again).unwrap();
-        let back = Agent::load(&again).unwrap();
+        let path = dir.path().join("identity.agent");
+        agent.save(&path).unwrap();
+        let back = Agent::load(&path).unwrap();
+        assert_eq!(back.space, agent.space);
         assert_eq!(back.learner.table(), agent.learner.table());
+        assert_eq!(back.encoder, agent.encoder);
+        let StateSpace::Identity { scaled, .. } = &back.space else {
+            panic!("{:?}", back.space.label());
+        };
+        assert_eq!((scaled.mean, scaled.scale), (pca.mean, pca.scale));
+    }
+
+    /// Agents saved in format 5 (their tables counted visits) and 6 (before the
+    /// identity space) still load, play and save again.
+    #[test]
+    fn agents_of_formats_5_and_6_load() {
+        for (file, episodes, space) in [
+            ("format5-k2-100ep-s1.agent", 100, "2"),
+            ("format6-k3-5ep-s1.agent", 5, "3"),
+        ] {
+            let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("tests/fixtures/agents")
+                .join(file);
+            let agent = Agent::load(&path).unwrap();
+            assert_eq!(
+                (agent.episodes(), agent.space.label()),
+                (episodes, space.into())
+            );
+            assert!(!agent.learner.table().is_empty());
+            let played = crate::learn::train::evaluate(&agent, 1, 5).unwrap();
+            assert!(played[0].ticks > 0);
+            let dir = tempfile::tempdir().unwrap();
+            let again = dir.path().join("again.agent");
+            agent.save(&again).unwrap();
+            let back = Agent::load(&again).unwrap();
+            assert_eq!(back.learner.table(), agent.learner.table());
+        }
     }
 }

@@ -190,10 +190,31 @@ impl Pca {
                 i += 1;
             }
         }
+        let source = format!("random directions (seed {seed}), scaled as {}", self.source);
+        self.with_directions(components, samples, source)
+    }
+
+    /// The same centring and scaling with the identity for directions: direction i is
+    /// feature i, scaled (z-scored under [`Scaling::Standard`]) and nothing else; each
+    /// one's variance over `samples`, for display.
+    pub fn identity(&self, samples: &[[f64; N]]) -> Pca {
+        let components = std::array::from_fn(|i| std::array::from_fn(|j| f64::from(i == j)));
+        let source = format!("the 9 variables, scaled as {}", self.source);
+        self.with_directions(components, samples, source)
+    }
+
+    /// This centring and scaling with `components` for directions, and each one's
+    /// variance over `samples`.
+    fn with_directions(
+        &self,
+        components: [[f64; N]; N],
+        samples: &[[f64; N]],
+        source: String,
+    ) -> Pca {
         let mut out = Pca {
             components,
             variances: [0.0; N],
-            source: format!("random directions (seed {seed}), scaled as {}", self.source),
+            source,
             ..self.clone()
         };
         let linear = out.linear(N);
@@ -318,7 +339,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn random_directions_are_orthonormal_seeded_and_keep_the_scaling() {
+    fn random_directions_are_orthonormal_and_seeded_and_both_they_and_identity_keep_the_scaling() {
         let samples: Vec<[f64; N]> = (0..50)
             .map(|i| std::array::from_fn(|j| ((i * (j + 3)) % 7) as f64 + j as f64))
             .collect();
@@ -341,5 +362,13 @@ mod tests {
         // z-scored features: the total variance is the same along any orthonormal basis.
         let total = |p: &Pca| p.variances.iter().sum::<f64>();
         assert!((total(&a) - total(&pca)).abs() < 1e-6 * total(&pca));
+        // The identity directions: each feature z-scored, variance 1 (0 if constant).
+        let identity = pca.identity(&samples);
+        assert_eq!((identity.mean, identity.scale), (pca.mean, pca.scale));
+        for (j, v) in identity.variances.iter().enumerate() {
+            let constant = samples.iter().all(|r| r[j] == samples[0][j]);
+            let want = if constant { 0.0 } else { 1.0 };
+            assert!((v - want).abs() < 1e-9, "{j}: {v}");
+        }
     }
 }

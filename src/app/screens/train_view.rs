@@ -132,10 +132,7 @@ impl TrainScreen {
             .enumerate()
             .map(|(i, space)| {
                 let chosen = config.experiment.spaces.contains(&space);
-                let name = match space {
-                    crate::experiment::Space::Full => "full".to_string(),
-                    crate::experiment::Space::Pca(k) => k.to_string(),
-                };
+                let name = space.to_string();
                 let text = if chosen {
                     format!("[{name}]")
                 } else {

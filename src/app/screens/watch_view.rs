@@ -542,8 +542,8 @@ impl Viewer {
         let about = match run.player() {
             Player::Agent(agent) => {
                 format!(
-                    "(k {}, {} episodes)",
-                    agent.space().label(),
+                    "({}, {} episodes)",
+                    agent.space().phrase(),
                     agent.episodes()
                 )
             }

@@ -1,6 +1,6 @@
 //! What an agent makes of the moment: the 9 features, their projection onto its k
-//! components and the discrete cell they fall in, whether training ever saw this
-//! state, and the values of the actions with the one it takes.
+//! components (for identity, the 9 scaled) and the discrete cell they fall in, whether
+//! training ever saw this state, and the values of the actions with the one it takes.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -78,25 +78,27 @@ impl Widget for AgentView<'_> {
         Paragraph::new(lines).render(features, buf);
 
         let t = self.thought;
+        let binned = |what: String| {
+            let values: Vec<String> = t.projected.iter().map(|v| format!("{v:.2}")).collect();
+            let cell: Vec<String> = t.cell.iter().map(u32::to_string).collect();
+            vec![
+                Line::from(vec![
+                    Span::styled(what, THEME.dim),
+                    Span::styled(values.join(" "), THEME.text),
+                ]),
+                Line::from(vec![
+                    Span::styled("cell ", THEME.dim),
+                    Span::styled(format!("[{}]", cell.join(", ")), THEME.text),
+                ]),
+            ]
+        };
         let mut lines = match self.space {
             StateSpace::Full => vec![Line::styled(
                 "full state: the 9 features are the state",
                 THEME.dim,
             )],
-            StateSpace::Pca { k, .. } => {
-                let values: Vec<String> = t.projected.iter().map(|v| format!("{v:.2}")).collect();
-                let cell: Vec<String> = t.cell.iter().map(u32::to_string).collect();
-                vec![
-                    Line::from(vec![
-                        Span::styled(format!("projected (k={k}) "), THEME.dim),
-                        Span::styled(values.join(" "), THEME.text),
-                    ]),
-                    Line::from(vec![
-                        Span::styled("cell ", THEME.dim),
-                        Span::styled(format!("[{}]", cell.join(", ")), THEME.text),
-                    ]),
-                ]
-            }
+            StateSpace::Pca { k, .. } => binned(format!("projected (k={k}) ")),
+            StateSpace::Identity { .. } => binned("identity: the 9 scaled ".into()),
         };
         lines.push(if t.visited {
             Line::styled("✓ this state was seen in training", THEME.good)

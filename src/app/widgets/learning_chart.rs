@@ -14,8 +14,8 @@ use crate::app::theme::THEME;
 use crate::app::train_stats::CurvePoint;
 use crate::experiment::Space;
 
-/// k = 1…9, then the full state.
-const COLORS: [(u8, u8, u8); 10] = [
+/// k = 1…9, identity, then the full state.
+const COLORS: [(u8, u8, u8); 11] = [
     (255, 120, 120),
     (252, 188, 60),
     (240, 240, 100),
@@ -25,6 +25,7 @@ const COLORS: [(u8, u8, u8); 10] = [
     (190, 140, 255),
     (255, 140, 220),
     (200, 200, 200),
+    (230, 160, 110),
     (255, 255, 255),
 ];
 
@@ -32,7 +33,8 @@ const COLORS: [(u8, u8, u8); 10] = [
 pub fn space_color(space: Space) -> Color {
     let (r, g, b) = COLORS[match space {
         Space::Pca(k) => k.clamp(1, 9) - 1,
-        Space::Full => 9,
+        Space::Identity => 9,
+        Space::Full => 10,
     }];
     Color::Rgb(r, g, b)
 }
@@ -44,11 +46,11 @@ fn band_color(space: Space) -> Color {
     }
 }
 
-/// Short name: `k4` or `full`.
+/// Short name: `k4`, `identity` or `full`.
 pub fn space_name(space: Space) -> String {
     match space {
-        Space::Full => "full".into(),
         Space::Pca(k) => format!("k{k}"),
+        other => other.to_string(),
     }
 }
 

@@ -145,10 +145,11 @@ pub fn lines_svg(lines: &[Line], episodes: u32) -> String {
             );
             let _ = write!(line, "{px:.1},{:.1} ", sy(m));
         }
-        let width = if l.summary.space == Space::Full {
-            2.5
-        } else {
+        // The baselines, thicker: what the projections are read against.
+        let width = if matches!(l.summary.space, Space::Pca(_)) {
             1.8
+        } else {
+            2.5
         };
         let _ = writeln!(
             out,
@@ -183,6 +184,7 @@ pub fn lines_svg(lines: &[Line], episodes: u32) -> String {
 fn name(space: Space) -> String {
     match space {
         Space::Full => "full state".into(),
+        Space::Identity => "identity".into(),
         Space::Pca(k) => format!("k = {k}"),
     }
 }

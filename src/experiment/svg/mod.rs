@@ -7,18 +7,19 @@ pub mod loadings;
 
 use crate::experiment::Space;
 
-/// Tableau 10, one colour per k; the full state is drawn in near-black, as the reference.
+/// Tableau 10, one colour per k; the baselines in greys: the full state in near-black,
+/// identity in Tableau's grey.
 const PALETTE: [&str; 9] = [
     "#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f", "#edc948", "#b07aa1", "#ff9da7",
     "#9c755f",
 ];
 
-/// The colour of the `i`-th PCA line of a figure of chosen lines; a full state keeps its
+/// The colour of the `i`-th PCA line of a figure of chosen lines; a baseline keeps its
 /// reference colour.
 pub fn chosen_colour(space: Space, i: usize) -> &'static str {
     match space {
-        Space::Full => colour(space),
         Space::Pca(_) => PALETTE[i % PALETTE.len()],
+        baseline => colour(baseline),
     }
 }
 
@@ -26,6 +27,7 @@ pub fn chosen_colour(space: Space, i: usize) -> &'static str {
 fn colour(space: Space) -> &'static str {
     match space {
         Space::Pca(k) => PALETTE[(k - 1) % PALETTE.len()],
+        Space::Identity => "#7f7f7f",
         Space::Full => "#222222",
     }
 }
