@@ -7,6 +7,7 @@ mod app_support;
 use std::time::{Duration, Instant};
 
 use app_support::{Folders, app, buffer, draw, press, settle, text, type_keys};
+use mario_pca::app::App;
 use mario_pca::app::screens::train::TrainScreen;
 use mario_pca::app::screens::watch::WatchState;
 use mario_pca::app::widgets::learning_chart::space_color;
@@ -26,6 +27,13 @@ fn quick(episodes: u32) -> ExperimentConfig {
     c
 }
 
+/// The app on the Train screen, its form set to `config`.
+fn train_screen(folders: &Folders, config: ExperimentConfig, t0: Instant) -> App {
+    let mut app = app(&folders.options(config), t0);
+    press(&mut app, KeyCode::Char('t'), t0);
+    app
+}
+
 fn saved_names(folders: &Folders) -> Vec<String> {
     let mut names: Vec<String> = std::fs::read_dir(folders.agents())
         .map(|d| {
@@ -39,10 +47,8 @@ fn saved_names(folders: &Folders) -> Vec<String> {
 
 #[test]
 fn a_session_set_up_in_the_form_trains_to_its_end_and_saves_its_agents() {
-    let folders = Folders::new();
-    let t0 = Instant::now();
-    let mut app = app(&folders.options(quick(1000)), t0);
-    press(&mut app, KeyCode::Char('t'), t0);
+    let (folders, t0) = (Folders::new(), Instant::now());
+    let mut app = train_screen(&folders, quick(1000), t0);
     assert!(app.screen.is::<TrainScreen>());
     // To the spaces: add k = 3 and take it out again; episodes typed as 30.
     for _ in 0..5 {
@@ -113,11 +119,51 @@ fn a_session_set_up_in_the_form_trains_to_its_end_and_saves_its_agents() {
 }
 
 #[test]
+fn identity_is_chosen_in_the_form_and_trained_as_any_space_is() {
+    let (folders, t0) = (Folders::new(), Instant::now());
+    let mut app = train_screen(&folders, quick(1000), t0);
+    let spaces = |app: &App| app.ctx.training.config.experiment.spaces.clone();
+    // I adds it after the k's and before full, and takes it out again.
+    press(&mut app, KeyCode::Char('i'), t0);
+    assert_eq!(spaces(&app), [Space::Pca(2), Space::Identity, Space::Full]);
+    press(&mut app, KeyCode::Char('i'), t0);
+    assert_eq!(spaces(&app), [Space::Pca(2), Space::Full]);
+    // On the row of spaces it comes after 9: Space there adds it.
+    for _ in 0..5 {
+        press(&mut app, KeyCode::Up, t0);
+    }
+    for _ in 0..9 {
+        press(&mut app, KeyCode::Right, t0);
+    }
+    press(&mut app, KeyCode::Char(' '), t0);
+    assert!(text(&app).contains(" 9 [identity][full]"), "{}", text(&app));
+    // Identity alone, 30 episodes.
+    type_keys(&mut app, "2", t0);
+    press(&mut app, KeyCode::Char('f'), t0);
+    assert_eq!(spaces(&app), [Space::Identity]);
+    for _ in 0..3 {
+        press(&mut app, KeyCode::Down, t0);
+    }
+    type_keys(&mut app, "30", t0);
+    press(&mut app, KeyCode::Enter, t0);
+    settle(&mut app, t0 + Duration::from_secs(10), |a| {
+        !a.ctx.training.active()
+    });
+    assert_eq!(
+        saved_names(&folders),
+        ["kidentity-t0-30ep-s7.agent", "kidentity-t1-30ep-s7.agent"]
+    );
+    let agent = Agent::load(&folders.agents().join("kidentity-t1-30ep-s7.agent")).unwrap();
+    assert_eq!(
+        (agent.episodes(), agent.space().label()),
+        (30, "identity".to_string())
+    );
+}
+
+#[test]
 fn an_iterative_session_set_in_the_form_marks_its_switches_on_the_curve() {
-    let folders = Folders::new();
-    let t0 = Instant::now();
-    let mut app = app(&folders.options(quick(1000)), t0);
-    press(&mut app, KeyCode::Char('t'), t0);
+    let (folders, t0) = (Folders::new(), Instant::now());
+    let mut app = train_screen(&folders, quick(1000), t0);
     // Up from "train" to the schedule; → makes it iterative, → again fixed, ← iterative.
     for _ in 0..4 {
         press(&mut app, KeyCode::Up, t0);
@@ -245,10 +291,8 @@ fn quitting_mid_session_stops_the_workers_and_saves_their_agents() {
 
 #[test]
 fn a_session_that_cannot_start_says_why_in_the_form() {
-    let folders = Folders::new();
-    let t0 = Instant::now();
-    let mut app = app(&folders.options(quick(10)), t0);
-    press(&mut app, KeyCode::Char('t'), t0);
+    let (folders, t0) = (Folders::new(), Instant::now());
+    let mut app = train_screen(&folders, quick(10), t0);
     // Spaces: take out k = 2 and the full state.
     for _ in 0..5 {
         press(&mut app, KeyCode::Up, t0);

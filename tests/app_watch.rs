@@ -23,9 +23,14 @@ use ratatui::crossterm::event::KeyCode;
 
 /// A k = 2 agent from a quick session, saved in the agents folder.
 fn trained_agent(folders: &Folders) -> PathBuf {
+    trained_in(folders, Space::Pca(2))
+}
+
+/// An agent of `space` from a quick session, saved in the agents folder.
+fn trained_in(folders: &Folders, space: Space) -> PathBuf {
     let mut c = ExperimentConfig::default();
     c.episode.time_limit = 400;
-    c.experiment.spaces = vec![Space::Pca(2)];
+    c.experiment.spaces = vec![space];
     c.experiment.trials = 1;
     c.experiment.episodes = 40;
     c.experiment.seed = 3;
@@ -48,6 +53,25 @@ fn touch(path: &PathBuf) {
 
 fn watch_ready(app: &App) -> bool {
     app.shown::<WatchState>().is_some_and(|w| !w.busy())
+}
+
+/// The app on the Watch screen's list of the agents folder, read to the end.
+fn watch_list(folders: &Folders, t0: Instant) -> App {
+    let mut app = app(&folders.options(ExperimentConfig::default()), t0);
+    press(&mut app, KeyCode::Char('w'), t0);
+    settle(&mut app, t0, watch_ready);
+    app
+}
+
+/// The app opened on `agent`, paused after `ticks` of play.
+fn paused_watching(folders: &Folders, agent: PathBuf, ticks: u32, t0: Instant) -> App {
+    let mut options = folders.options(ExperimentConfig::default());
+    options.watch = Some((Watched::Saved(agent), PlayChoices::default()));
+    let mut app = app(&options, t0);
+    settle(&mut app, t0, watch_ready);
+    let now = play_for(&mut app, t0, ticks);
+    press(&mut app, KeyCode::Char('p'), now);
+    app
 }
 
 /// The tick and Mario's x, as the HUD shows them.
@@ -76,9 +100,7 @@ fn watch_an_agent_step_and_rewind_it_and_see_its_episode_summary() {
     touch(&agent);
     touch(&broken);
     let t0 = Instant::now();
-    let mut app = app(&folders.options(ExperimentConfig::default()), t0);
-    press(&mut app, KeyCode::Char('w'), t0);
-    settle(&mut app, t0, watch_ready);
+    let mut app = watch_list(&folders, t0);
     insta::assert_snapshot!(
         "watch_list",
         folders.mask(&draw(&app).backend().to_string())
@@ -133,13 +155,7 @@ fn watch_an_agent_step_and_rewind_it_and_see_its_episode_summary() {
 fn the_action_taken_is_marked_and_its_bar_coloured() {
     let folders = Folders::new();
     let agent = trained_agent(&folders);
-    let t0 = Instant::now();
-    let mut options = folders.options(ExperimentConfig::default());
-    options.watch = Some((Watched::Saved(agent), PlayChoices::default()));
-    let mut app = app(&options, t0);
-    settle(&mut app, t0, watch_ready);
-    let now = play_for(&mut app, t0, 30);
-    press(&mut app, KeyCode::Char('p'), now);
+    let app = paused_watching(&folders, agent, 30, Instant::now());
     let buf = buffer(&app);
     let screen = text(&app);
     let mut chosen_rows = 0;
@@ -164,6 +180,28 @@ fn the_action_taken_is_marked_and_its_bar_coloured() {
         }
     }
     assert_eq!(chosen_rows, 1, "{screen}");
+}
+
+#[test]
+fn an_identity_agent_is_listed_and_watched_as_what_it_is() {
+    let folders = Folders::new();
+    let agent = trained_in(&folders, Space::Identity);
+    let t0 = Instant::now();
+    // Its space in the k column, which widens to hold the word.
+    let list = text(&watch_list(&folders, t0));
+    let end = |line: &str, word: &str| line.find(word).map(|i| i + word.len());
+    let header = list.lines().find(|l| l.contains("episodes")).unwrap();
+    let row = list.lines().find(|l| l.contains("kidentity-t0")).unwrap();
+    assert_eq!(end(row, "identity "), end(header, "k "), "{list}");
+
+    let screen = text(&paused_watching(&folders, agent, 10, t0));
+    for shown in [
+        "(identity, 40 episodes)",
+        "identity: the 9 scaled",
+        "cell [",
+    ] {
+        assert!(screen.contains(shown), "{shown}: {screen}");
+    }
 }
 
 #[test]
@@ -193,9 +231,7 @@ fn a_bad_agent_file_shows_its_error_in_the_screen() {
 fn the_expert_is_offered_first_and_runs_right_along_the_path_it_draws() {
     let folders = Folders::new();
     let t0 = Instant::now();
-    let mut app = app(&folders.options(ExperimentConfig::default()), t0);
-    press(&mut app, KeyCode::Char('w'), t0);
-    settle(&mut app, t0, watch_ready);
+    let mut app = watch_list(&folders, t0);
     let list = text(&app);
     assert!(list.contains("▶ A* expert (built-in)"), "{list}");
     assert!(list.contains("No saved agents yet."), "{list}");

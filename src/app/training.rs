@@ -282,9 +282,9 @@ impl Training {
             spaces.remove(i);
         } else {
             spaces.push(space);
-            // k = 1…9 then full, as the curves and the files list them.
-            let order = Space::all();
-            spaces.sort_by_key(|s| order.iter().position(|x| x == s));
+            // k = 1…9, identity, then full (the spaces' order), as the curves and the
+            // files list them.
+            spaces.sort();
         }
         self.error = None;
     }

@@ -1,8 +1,8 @@
-//! The Train screen: choose state spaces (any of k = 1…9 and the full state), the
-//! schedule (all k components from the start, or n → n+1), trials, episodes and seed;
-//! train them all (the app's [`Training`] session, which goes on
-//! behind the other screens) and follow each agent and each space's mean learning
-//! curve; pause, resume or stop.
+//! The Train screen: choose state spaces (any of k = 1…9, identity and the full state),
+//! the schedule (all k components from the start, or n → n+1), trials, episodes and
+//! seed; train them all (the app's [`Training`] session, which goes on behind the other
+//! screens) and follow each agent and each space's mean learning curve; pause, resume or
+//! stop.
 
 use std::time::Instant;
 
@@ -68,7 +68,7 @@ pub const KEYS: &[Hint] = &[
     ("← →", "change the value; on spaces, move"),
     ("← → on schedule", "fixed, or iterative n → n+1 up to k"),
     ("Space", "add / remove the space under the cursor"),
-    ("1-9 F", "add / remove k = 1…9, the full state"),
+    ("1-9 I F", "add / remove k = 1…9, identity, the full state"),
     ("0-9 Backspace", "type trials, episodes, seed"),
     ("Enter", "start training"),
     ("P Space", "pause / resume (while training)"),
@@ -141,6 +141,7 @@ impl TrainScreen {
                 training.toggle(Space::all()[self.space_cursor])
             }
             KeyCode::Char('f') => training.toggle(Space::Full),
+            KeyCode::Char('i') => training.toggle(Space::Identity),
             KeyCode::Char(c @ '1'..='9') if self.focus == Field::Spaces => {
                 training.toggle(Space::Pca(c as usize - '0' as usize))
             }

@@ -308,11 +308,16 @@ impl WatchState {
             Constraint::Fill(1),
             Constraint::Length(3),
         ]));
-        // The name takes what the numbers leave, 16 to 32 columns.
-        let w = (inner.width as usize).saturating_sub(58).clamp(16, 32);
+        // The space's column is as wide as `identity` when one is listed; the name takes
+        // what the numbers leave, 16 to 32 columns.
+        let kw = (self.agents.files.iter())
+            .filter_map(|f| f.summary.as_ref()?.as_ref().ok())
+            .map(|s| s.space.len())
+            .fold(5, usize::max);
+        let w = (inner.width as usize).saturating_sub(53 + kw).clamp(16, 32);
         Line::styled(
             format!(
-                "  {:<w$} {:>5} {:>9} {:>13} {:>6}   {}",
+                "  {:<w$} {:>kw$} {:>9} {:>13} {:>6}   {}",
                 "file", "k", "episodes", "mean reward", "wins", "saved (UTC)"
             ),
             THEME.dim,
@@ -344,7 +349,7 @@ impl WatchState {
                 ]),
                 Some(Ok(s)) => Line::styled(
                     format!(
-                        "{name:<w$} {:>5} {:>9} {:>13.1} {:>6}   {when}",
+                        "{name:<w$} {:>kw$} {:>9} {:>13.1} {:>6}   {when}",
                         s.space, s.episodes, s.mean_reward, s.wins
                     ),
                     style,
