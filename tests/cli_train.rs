@@ -261,12 +261,14 @@ fn an_identity_agent_is_trained_saved_under_its_name_and_plays() {
         (agent.space().label(), agent.space().dims()),
         ("identity".into(), 9)
     );
-    let Some((scaled, _, discretization)) = agent.space().binned() else {
-        panic!("identity is discretized");
-    };
-    assert_eq!(discretization, Discretization::AUTHORS);
-    assert_eq!(scaled.scaling, Scaling::Standard, "z-scored by default");
-    assert!(agent.learner().table().len() > 0);
+    let binned = agent.space().binned().expect("identity is discretized");
+    assert_eq!(binned.discretization, Discretization::AUTHORS);
+    assert_eq!(
+        binned.basis.scaling,
+        Scaling::Standard,
+        "z-scored by default"
+    );
+    assert!(!agent.learner().table().is_empty());
     let played = ok(d, &["evaluate", path.to_str().unwrap(), "--episodes", "2"]);
     assert!(
         played.contains("(k=identity, 3 episodes trained), 2 greedy"),

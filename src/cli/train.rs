@@ -187,7 +187,7 @@ impl TrainArgs {
             Some(k) => differs(true, "k", k.to_string(), space.replace("k ", "")),
             None => differs(self.full, "full", String::new(), space.replace("full", "")),
         }
-        if let Some((_, _, discretization)) = agent.space().binned() {
+        if let Some(discretization) = agent.space().binned().map(|b| b.discretization) {
             let given = |v: Option<u32>| v.map(|v| v.to_string()).unwrap_or_default();
             differs(
                 self.bins.is_some(),

@@ -106,9 +106,8 @@ impl StateSpace {
         }
     }
 
-    /// What a discretized space bins: the basis, the ranges of the directions it keeps
-    /// (one each) and how; `None` for the exact table.
-    pub fn binned(&self) -> Option<(&Pca, &[(f64, f64)], Discretization)> {
+    /// What a discretized space bins; `None` for the exact table.
+    pub fn binned(&self) -> Option<Binned<'_>> {
         match self {
             StateSpace::Full => None,
             StateSpace::Pca {
@@ -116,12 +115,20 @@ impl StateSpace {
                 ranges,
                 discretization,
                 ..
-            } => Some((pca, ranges, *discretization)),
+            } => Some(Binned {
+                basis: pca,
+                ranges,
+                discretization: *discretization,
+            }),
             StateSpace::Identity {
                 scaled,
                 ranges,
                 discretization,
-            } => Some((scaled, ranges, *discretization)),
+            } => Some(Binned {
+                basis: scaled,
+                ranges,
+                discretization: *discretization,
+            }),
         }
     }
 
@@ -129,18 +136,27 @@ impl StateSpace {
     fn encoder(&self, dims: usize) -> Encoder {
         match self.binned() {
             None => Encoder::Full,
-            Some((pca, ranges, discretization)) => {
-                let dims = dims.min(ranges.len());
-                Encoder::projected(&pca.linear(dims), &ranges[..dims], discretization)
+            Some(b) => {
+                let dims = dims.min(b.ranges.len());
+                Encoder::projected(&b.basis.linear(dims), &b.ranges[..dims], b.discretization)
             }
         }
     }
 
     /// How many numbers a state of the space has.
     pub fn dims(&self) -> usize {
-        self.binned()
-            .map_or(N_FEATURES, |(_, ranges, _)| ranges.len())
+        self.binned().map_or(N_FEATURES, |b| b.ranges.len())
     }
+}
+
+/// What a discretized space (a projection, or identity) bins.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Binned<'a> {
+    /// The directions, first the kept ones, with the centring and scaling.
+    pub basis: &'a Pca,
+    /// Each kept direction's range over the demonstrations.
+    pub ranges: &'a [(f64, f64)],
+    pub discretization: Discretization,
 }
 
 /// How one episode went.
@@ -332,9 +348,9 @@ impl Agent {
         let (values, visited) = self.values(f);
         let projected = match self.space.binned() {
             None => Vec::new(),
-            Some((pca, ..)) => {
+            Some(b) => {
                 let mut y = vec![0.0; self.dims()];
-                pca.linear(self.dims()).apply(f, &mut y);
+                b.basis.linear(self.dims()).apply(f, &mut y);
                 y
             }
         };
@@ -501,8 +517,8 @@ impl Agent {
             StateSpace::Pca { k, .. } => (1..=N_FEATURES).contains(k).then_some(*k),
             _ => Some(N_FEATURES),
         };
-        if let Some((_, ranges, discretization)) = file.space.binned()
-            && (expected_dims != Some(ranges.len()) || discretization.problem().is_some())
+        if let Some(b) = file.space.binned()
+            && (expected_dims != Some(b.ranges.len()) || b.discretization.problem().is_some())
         {
             return Err(corrupted("its state space is inconsistent"));
         }
@@ -641,9 +657,9 @@ mod tests {
         let z = |x: &[f64; N_FEATURES]| -> [f64; N_FEATURES] {
             std::array::from_fn(|j| (x[j] - mean[j]) / sd[j])
         };
-        let (_, ranges, binned) = space.binned().unwrap();
-        let ranges = ranges.to_vec();
-        assert_eq!(binned, disc);
+        let binned = space.binned().unwrap();
+        let ranges = binned.ranges.to_vec();
+        assert_eq!(binned.discretization, disc);
         for (j, &(lo, hi)) in ranges.iter().enumerate() {
             let (want_lo, want_hi) = rows
                 .iter()
