@@ -29,7 +29,7 @@ pub enum ExperimentCommand {
     /// Sum up a finished run per state space: first and last window, wins, best, overall;
     /// then each space against a baseline on paired differences (also written as
     /// `paired.csv` in the folder); then the paper's claims judged against every
-    /// baseline the run has (the full state, k = 9, and --against's), also written as
+    /// baseline the run has (the full state, identity, k = 9, and --against's), also written as
     /// `claims.md` and `claims.csv`.
     Report {
         /// A results folder.

@@ -39,7 +39,7 @@ use crate::experiment::svg::loadings::Loadings;
 
 /// The baselines every claim is judged against, in the order reports give them; those
 /// a run lacks are skipped. The one list: `sweep table` and `experiment report` read it.
-pub const BASELINES: &[Space] = &[Space::Full, Space::Pca(9)];
+pub const BASELINES: &[Space] = &[Space::Full, Space::Identity, Space::Pca(9)];
 
 /// The equivalence margin of claim 3, as a share of the baseline's final level.
 pub const LIKE_BASELINE: f64 = 0.10;
