@@ -502,3 +502,46 @@ fn the_table_judges_every_claim_against_the_full_state_and_k_nine() {
             .any(|r| r[..2] == ["grid", "9"] && r[4] == "4" && r[5] == "t90_own_diff")
     );
 }
+
+/// `configs/confirmatory.toml` is the run `docs/preregistration.md` fixes: its seed,
+/// trials, episodes, spaces and readings may not drift from what was registered.
+#[test]
+fn the_confirmatory_run_is_the_one_preregistered() {
+    use mario_pca::experiment::{ExperimentConfig, Space, sweep::Sweep};
+    use mario_pca::learn::discretize::Discretization;
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let sweep = Sweep::load(&root.join("configs/confirmatory.toml")).unwrap();
+    let names: Vec<&str> = sweep.variants.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(names, ["authors", "grid-10"]);
+    let defaults = ExperimentConfig::default();
+    for v in &sweep.variants {
+        let e = &v.config.experiment;
+        assert_eq!(
+            (e.seed, e.trials, e.episodes),
+            (20261220, 100, 5000),
+            "{}",
+            v.name
+        );
+        assert_ne!(
+            e.seed, defaults.experiment.seed,
+            "a seed no exploratory run used"
+        );
+        assert_eq!(
+            e.spaces,
+            Space::all(),
+            "{}: k = 1…9, identity, full",
+            v.name
+        );
+        assert_eq!(v.config.learner.params(), defaults.learner.params());
+        assert_eq!(v.config.pca, defaults.pca);
+        assert_eq!(v.config.episode, defaults.episode);
+    }
+    assert_eq!(
+        sweep.variants[0].config.learner.discretization,
+        defaults.learner.discretization
+    );
+    assert_eq!(
+        sweep.variants[1].config.learner.discretization,
+        Discretization::Grid { bins: 10 }
+    );
+}
