@@ -545,3 +545,24 @@ fn the_confirmatory_run_is_the_one_preregistered() {
         Discretization::Grid { bins: 10 }
     );
 }
+
+/// Every sweep file shipped in `configs/` reads, and names its variants uniquely.
+#[test]
+fn every_shipped_sweep_file_reads() {
+    use mario_pca::experiment::sweep::Sweep;
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs");
+    let mut read = 0;
+    for entry in std::fs::read_dir(&root).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let sweep = Sweep::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
+            let mut names: Vec<&str> = sweep.variants.iter().map(|v| v.name.as_str()).collect();
+            let n = names.len();
+            names.sort();
+            names.dedup();
+            assert_eq!(names.len(), n, "{}: variant names repeat", path.display());
+            read += 1;
+        }
+    }
+    assert!(read >= 5, "configs/ holds the shipped sweep files");
+}
