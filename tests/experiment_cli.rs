@@ -276,6 +276,9 @@ fn the_report_judges_the_claims_against_each_baseline_and_corrects_them_with_hol
         .split("Holm's correction over the 12 tests")
         .nth(1)
         .unwrap_or_else(|| panic!("no Holm table: {said}"));
+    let (holm, corrected) = holm
+        .split_once("The claims after Holm's correction")
+        .unwrap_or_else(|| panic!("no corrected claims: {holm}"));
     let lines: Vec<&str> = holm.lines().filter(|l| l.starts_with("run ")).collect();
     assert_eq!(lines.len(), 12, "{holm}");
     let mut raw_and_holm = Vec::new();
@@ -287,6 +290,49 @@ fn the_report_judges_the_claims_against_each_baseline_and_corrects_them_with_hol
         assert!(adjusted >= p, "{line}");
         assert_eq!(f[n - 1] == "passes", adjusted <= 0.05, "{line}");
         raw_and_holm.push((p, adjusted));
+    }
+    // The corrected claims: a line per baseline and claim, a space passing where all
+    // its corrected tests pass, claim 2 holding at k = 4 (partly above it).
+    let verdicts: Vec<Vec<&str>> = corrected
+        .lines()
+        .filter(|l| l.starts_with("run "))
+        .map(|l| l.split_whitespace().collect())
+        .collect();
+    // Claims 1–3 against full, 1–2 against 9 (claim 3 tests none of k = 6–8 here).
+    assert_eq!(verdicts.len(), 5, "{corrected}");
+    for v in &verdicts {
+        let tests: Vec<Vec<&str>> = lines
+            .iter()
+            .map(|l| l.split_whitespace().collect::<Vec<_>>())
+            .filter(|f| (f[1], f[2]) == (v[1], v[2]))
+            .collect();
+        let mut ks: Vec<&str> = tests.iter().map(|f| f[3]).collect();
+        ks.dedup();
+        let at: Vec<&str> = ks
+            .iter()
+            .copied()
+            .filter(|k| {
+                tests
+                    .iter()
+                    .filter(|f| f[3] == *k)
+                    .all(|f| f[f.len() - 1] == "passes")
+            })
+            .collect();
+        let expected = match (v[2], at.first()) {
+            ("2", Some(&"4")) => "yes",
+            ("2", Some(_)) => "partly",
+            ("2", None) => "no",
+            _ if at.len() == ks.len() => "yes",
+            _ if at.is_empty() => "no",
+            _ => "partly",
+        };
+        assert_eq!(v[3], expected, "{corrected}");
+        let named = if at.is_empty() {
+            "none".to_string()
+        } else {
+            at.join(", ")
+        };
+        assert_eq!(v[4..].join(" "), named, "{corrected}");
     }
     // Holm never lowers an order: a smaller raw p has no larger adjusted p.
     for a in &raw_and_holm {

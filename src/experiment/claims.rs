@@ -287,6 +287,23 @@ fn verdict(
     }
 }
 
+/// How far claim `claim` (1–3) holds when, of the spaces it tested (`tested`, in
+/// order), every test passes at those of `at`: claims 1 and 3 need every tested space,
+/// claim 2 ("in as few as 4") holds at k = 4, partly when only at a larger k. The one
+/// statement of the rule, for the verdicts and for their Holm-corrected reading alike.
+pub fn holds_at(claim: usize, tested: &[Space], at: &[Space]) -> Holds {
+    if claim != 2 {
+        let all: Vec<bool> = tested.iter().map(|k| at.contains(k)).collect();
+        return Holds::of(&all);
+    }
+    match at.first() {
+        _ if !tested.contains(&Space::Pca(4)) => Holds::Untested,
+        Some(Space::Pca(4)) => Holds::Yes,
+        Some(_) => Holds::Partly,
+        None => Holds::No,
+    }
+}
+
 /// Claim 1. `rise` gives a space's [`rise_time`] (shown, not tested).
 pub fn claim_1(paired: &Paired, rise: &dyn Fn(Space) -> Option<u32>) -> Verdict {
     let (mut rows, mut results, mut parts) = (Vec::new(), Vec::new(), Vec::new());
@@ -350,6 +367,7 @@ pub fn claim_2(paired: &Paired) -> Verdict {
     if !results.is_empty() {
         rows.extend(base_rows(paired));
     }
+    let tested: Vec<Space> = results.iter().map(|(k, _)| *k).collect();
     let mut v = verdict(
         results,
         &["not above", "not faster"],
@@ -357,15 +375,8 @@ pub fn claim_2(paired: &Paired) -> Verdict {
         rows,
         "no k in 4–9",
     );
-    // "In as few as 4": yes when it holds at k = 4, partly when only at a larger k.
-    let four = v.rows.iter().any(|r| r.k == Space::Pca(4));
-    v.holds = match v.at.first() {
-        _ if !four => Holds::Untested,
-        Some(Space::Pca(4)) => Holds::Yes,
-        Some(_) => Holds::Partly,
-        None => Holds::No,
-    };
-    if !four {
+    v.holds = holds_at(2, &tested, &v.at);
+    if v.holds == Holds::Untested {
         v.detail = "no k = 4".into();
     }
     v
@@ -505,6 +516,23 @@ pub fn csv_rows(
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_claim_holds_as_far_as_its_rule_reads_the_spaces_that_pass() {
+        let ks = |v: &[usize]| v.iter().map(|&k| Space::Pca(k)).collect::<Vec<_>>();
+        let (low, high) = (ks(&[1, 2, 3]), ks(&[4, 5, 6, 7, 8, 9]));
+        assert_eq!(holds_at(1, &low, &low), Holds::Yes);
+        assert_eq!(holds_at(1, &low, &ks(&[1])), Holds::Partly);
+        assert_eq!(holds_at(3, &ks(&[6, 7]), &[]), Holds::No);
+        assert_eq!(holds_at(2, &high, &ks(&[4])), Holds::Yes, "in as few as 4");
+        assert_eq!(holds_at(2, &high, &ks(&[5, 6])), Holds::Partly);
+        assert_eq!(holds_at(2, &high, &[]), Holds::No);
+        assert_eq!(
+            holds_at(2, &ks(&[5, 6]), &ks(&[5])),
+            Holds::Untested,
+            "no k = 4"
+        );
+    }
+
     use super::*;
     use crate::experiment::paired::{Measure, compare_with};
 

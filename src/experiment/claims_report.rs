@@ -13,7 +13,7 @@ use crate::experiment::Space;
 use crate::experiment::claims::{self, BASELINES, Holds, Verdict};
 use crate::experiment::convergence;
 use crate::experiment::paired::{self, Measure, RESAMPLES, SPAN, SpaceValues};
-use crate::experiment::significance::{ALPHA, holm};
+use crate::experiment::significance::{ALPHA, Adjusted, Test, holm};
 use crate::experiment::sittings::{Sitting, recorded};
 use crate::experiment::sweep::Sweep;
 use crate::experiment::trial::Fits;
@@ -312,10 +312,13 @@ pub fn csv(lines: &[Line]) -> String {
     csv
 }
 
+/// A test of the family: the line, its baseline, the claim, the row, the test, its p.
+type HolmTest<'a> = (&'a String, Space, usize, &'a claims::Row, Test, f64);
+
 /// Every tested row of the lines' claims 1–3 with its p-value, Holm-adjusted over all of
 /// them as one family at [`ALPHA`], as a table.
 pub fn holm_table(lines: &[Line]) -> String {
-    let mut tests = Vec::new();
+    let mut tests: Vec<HolmTest> = Vec::new();
     for line in lines {
         for a in &line.against {
             let Ok((_, verdicts)) = &a.judged else {
@@ -356,6 +359,58 @@ pub fn holm_table(lines: &[Line]) -> String {
             test.describe(),
             a.p,
             if a.reject { "passes" } else { "fails" }
+        );
+    }
+    out.push_str(&holm_verdicts(&tests, &adjusted));
+    out
+}
+
+/// The claims as the corrected decisions judge them: a space passes a claim when each
+/// of its tests of it is rejected after the correction, and the claim's rule
+/// ([`claims::holds_at`]) reads how far it holds from those spaces.
+fn holm_verdicts(tests: &[HolmTest], adjusted: &[Adjusted]) -> String {
+    let mut out = format!(
+        "\nThe claims after Holm's correction (a space passes a claim when every one of its tests of it passes above):\n{:<12} {:<9} {:>5}  {:<8} holds at k\n",
+        "line", "against", "claim", "holds"
+    );
+    let mut groups: Vec<(&String, Space, usize)> = Vec::new();
+    for t in tests {
+        if !groups.contains(&(t.0, t.1, t.2)) {
+            groups.push((t.0, t.1, t.2));
+        }
+    }
+    for (name, against, claim) in groups {
+        let mut tested: Vec<Space> = Vec::new();
+        let mut at: Vec<Space> = Vec::new();
+        let in_group = tests
+            .iter()
+            .zip(adjusted)
+            .filter(|(t, _)| (t.0, t.1, t.2) == (name, against, claim));
+        for (t, _) in in_group.clone() {
+            if !tested.contains(&t.3.k) {
+                tested.push(t.3.k);
+            }
+        }
+        for &k in &tested {
+            if in_group
+                .clone()
+                .filter(|(t, _)| t.3.k == k)
+                .all(|(_, a)| a.reject)
+            {
+                at.push(k);
+            }
+        }
+        let ks: Vec<String> = at.iter().map(|k| k.to_string()).collect();
+        let _ = writeln!(
+            out,
+            "{name:<12} {:<9} {claim:>5}  {:<8} {}",
+            against.to_string(),
+            claims::holds_at(claim, &tested, &at).word(),
+            if ks.is_empty() {
+                "none".to_string()
+            } else {
+                ks.join(", ")
+            }
         );
     }
     out
