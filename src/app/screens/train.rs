@@ -41,7 +41,7 @@ pub(super) const FIELDS: [Field; 6] = [
 pub const FORM_HINTS: &[Hint] = &[
     ("↑↓", "field"),
     ("←→", "change"),
-    ("Space 1-9 F", "spaces"),
+    ("Space 1-9 I F", "spaces"),
     ("Enter", "train"),
     ("?", "keys"),
     ("Esc", "back"),
