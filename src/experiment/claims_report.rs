@@ -83,9 +83,9 @@ pub fn claims_report(sweep: &Sweep, dir: &Path, fits: &Fits) -> ClaimsReport {
     }
 }
 
-/// Variant `i`'s line. Each baseline is the variant's own space, or, for the full state,
-/// that of the first variant that plays the same full-state trials (`Sweep::baseline`);
-/// a baseline it has neither way is left out.
+/// Variant `i`'s line. Each baseline is the variant's own space, or, for the full state
+/// and identity, that of the first variant that plays the same trials of it
+/// (`Sweep::baseline`); a baseline it has neither way is left out.
 fn variant_line(sweep: &Sweep, dir: &Path, i: usize, fits: &Fits) -> Line {
     let v = &sweep.variants[i];
     let window = v.config.experiment.window;
@@ -93,14 +93,9 @@ fn variant_line(sweep: &Sweep, dir: &Path, i: usize, fits: &Fits) -> Line {
         .map_err(|e| format!("{e:#}"));
     let mut against = Vec::new();
     for space in baselines(None) {
-        let source = if v.config.experiment.spaces.contains(&space) {
-            Some(i)
-        } else if space == Space::Full {
-            sweep.baseline(i)
-        } else {
-            None
+        let Some(b) = sweep.baseline(i, space) else {
+            continue;
         };
-        let Some(b) = source else { continue };
         let judged = spaces.as_ref().map_err(Clone::clone).and_then(|spaces| {
             // The variant's own baseline is among the spaces already read.
             let own = if b == i { Some(&spaces[..]) } else { None };

@@ -326,6 +326,16 @@ impl ExperimentConfig {
         ))
     }
 
+    /// What an identity trial depends on: everything a trial does but the projection and
+    /// the schedule, which it uses neither of (its directions are the 9 variables, and
+    /// it is never brought in component by component), and its episodes.
+    pub fn identity_trials(&self) -> u64 {
+        let mut c = self.clone();
+        c.pca.projection = Projection::Pca;
+        c.learner.schedule = Schedule::Fixed;
+        json_hash(&(c.identity().hash(), self.experiment.episodes))
+    }
+
     /// What the trial seeds derive from: the rules version, the master seed, the
     /// `[episode]` section but its reward, and the level file's contents. The learner,
     /// the PCA and the reward are left out on purpose: trial t of any variant of a setup

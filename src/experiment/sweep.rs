@@ -88,16 +88,23 @@ impl Sweep {
         Ok(Sweep { variants: out })
     }
 
-    /// The variant whose full state variant `i` is compared with: its own, or the
-    /// first with the same full-state trials; `None` if there is none.
-    pub fn baseline(&self, i: usize) -> Option<usize> {
+    /// The variant whose `space` (a baseline) variant `i` is compared with: its own, or,
+    /// for the full state and identity, the first that plays the same trials of it (the
+    /// full state uses neither the PCA nor the discretization, identity neither the
+    /// projection nor the schedule); `None` if there is none.
+    pub fn baseline(&self, i: usize, space: Space) -> Option<usize> {
         let v = &self.variants[i].config;
-        if v.experiment.spaces.contains(&Space::Full) {
+        if v.experiment.spaces.contains(&space) {
             return Some(i);
         }
+        let trials = |c: &ExperimentConfig| match space {
+            Space::Full => Some(c.full_state_trials()),
+            Space::Identity => Some(c.identity_trials()),
+            Space::Pca(_) => None,
+        };
+        let own = trials(v)?;
         self.variants.iter().position(|b| {
-            b.config.experiment.spaces.contains(&Space::Full)
-                && b.config.full_state_trials() == v.full_state_trials()
+            b.config.experiment.spaces.contains(&space) && trials(&b.config) == Some(own)
         })
     }
 }
@@ -178,8 +185,48 @@ episode.reward.reading = "kills"
         assert_eq!(kills.episode.reward.reading, Reading::Kills);
         // The grid shares the authors' full state; another reward has none to share.
         assert_eq!(
-            [0, 1, 2].map(|i| sweep.baseline(i)),
+            [0, 1, 2].map(|i| sweep.baseline(i, Space::Full)),
             [Some(0), Some(0), None]
+        );
+        assert_eq!(
+            sweep.baseline(1, Space::Pca(9)),
+            None,
+            "k = 9 is never shared"
+        );
+    }
+
+    #[test]
+    fn identity_is_shared_where_only_the_projection_or_the_schedule_differs() {
+        let text = r#"
+[base.experiment]
+trials = 2
+k = [2]
+
+[[variant]]
+name = "authors"
+experiment = { k = [2, "identity"] }
+
+[[variant]]
+name = "random"
+pca.projection = "random"
+
+[[variant]]
+name = "iterative"
+learner.schedule = "iterative"
+
+[[variant]]
+name = "grid"
+learner.discretization = { kind = "grid", bins = 10 }
+
+[[variant]]
+name = "range"
+pca.scaling = "range"
+"#;
+        let sweep = Sweep::from_toml(text, "s.toml").unwrap();
+        assert_eq!(
+            [0, 1, 2, 3, 4].map(|i| sweep.baseline(i, Space::Identity)),
+            [Some(0), Some(0), Some(0), None, None],
+            "another discretization or scaling makes another identity"
         );
     }
 
