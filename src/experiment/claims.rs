@@ -253,22 +253,22 @@ fn where_it_holds(at: &[Space], results: &[(Space, Vec<bool>)], names: &[&str]) 
     out
 }
 
-/// A verdict from each tested space's test results (named by `names`), the numbers
-/// `parts` to show, and its rows; `none` is its detail when no space was tested. Its
-/// `holds`, `at` and the words "holds at" all come from `results`.
+/// Claim `claim`'s verdict from each tested space's test results (named by `names`),
+/// the numbers `parts` to show, and its rows; `none` is its detail when no space was
+/// tested. Its `holds` (by [`holds_at`]), `at` and the words "holds at" all come from
+/// `results`.
 fn verdict(
+    claim: usize,
     results: Vec<(Space, Vec<bool>)>,
     names: &[&str],
     parts: Vec<String>,
     rows: Vec<Row>,
     none: &str,
 ) -> Verdict {
-    let all: Vec<bool> = results.iter().map(|(_, t)| t.iter().all(|&p| p)).collect();
     let at: Vec<Space> = results
         .iter()
-        .zip(&all)
-        .filter(|(_, all)| **all)
-        .map(|((k, _), _)| *k)
+        .filter(|(_, t)| t.iter().all(|&p| p))
+        .map(|(k, _)| *k)
         .collect();
     let detail = if results.is_empty() {
         none.to_string()
@@ -279,8 +279,9 @@ fn verdict(
             where_it_holds(&at, &results, names)
         )
     };
+    let tested: Vec<Space> = results.iter().map(|(k, _)| *k).collect();
     Verdict {
-        holds: Holds::of(&all),
+        holds: holds_at(claim, &tested, &at),
         at,
         detail,
         rows,
@@ -329,6 +330,7 @@ pub fn claim_1(paired: &Paired, rise: &dyn Fn(Space) -> Option<u32>) -> Verdict 
         ));
     }
     verdict(
+        1,
         results,
         &["not below", "not faster"],
         parts,
@@ -367,15 +369,14 @@ pub fn claim_2(paired: &Paired) -> Verdict {
     if !results.is_empty() {
         rows.extend(base_rows(paired));
     }
-    let tested: Vec<Space> = results.iter().map(|(k, _)| *k).collect();
     let mut v = verdict(
+        2,
         results,
         &["not above", "not faster"],
         parts,
         rows,
         "no k in 4–9",
     );
-    v.holds = holds_at(2, &tested, &v.at);
     if v.holds == Holds::Untested {
         v.detail = "no k = 4".into();
     }
@@ -396,6 +397,7 @@ pub fn claim_3(paired: &Paired) -> Verdict {
     let like = results.iter().filter(|(_, t)| t.iter().all(|&p| p)).count();
     let parts = vec![format!("{like} of {} within ±{margin:.0}", results.len())];
     verdict(
+        3,
         results,
         &["last not within", "whole not within"],
         parts,
