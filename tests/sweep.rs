@@ -566,3 +566,116 @@ fn every_shipped_sweep_file_reads() {
     }
     assert!(read >= 5, "configs/ holds the shipped sweep files");
 }
+
+/// Two step sizes, each space judged at the one that suits it: `among` picks by the whole
+/// run's mean on these trials, `from` takes what it is told.
+const STEP_SIZES: &str = r#"
+[base.experiment]
+trials = 2
+episodes = 6
+window = 2
+
+[base.episode]
+time_limit = 200
+
+[[variant]]
+name = "slow"
+experiment.k = [1, 9, "full"]
+learner.alpha = 0.01
+
+[[variant]]
+name = "fast"
+experiment.k = [1, 9, "full"]
+learner.alpha = 0.5
+
+[[variant]]
+name = "grid-fast"
+experiment.k = [1, 9]
+learner.alpha = 0.5
+learner.discretization = { kind = "grid", bins = 5 }
+
+[[tuned]]
+name = "best"
+note = "each space at its best α"
+among = ["slow", "fast"]
+
+[[tuned]]
+name = "chosen"
+from = { 1 = "fast", 9 = "slow", full = "grid-fast" }
+"#;
+
+#[test]
+fn a_tuned_line_judges_each_space_at_the_setting_chosen_for_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write_sweep(dir.path(), STEP_SIZES);
+    let out = dir.path().join("out");
+    run(&file, &out, &[]);
+    let (table, _) = ok(mario_pca(&["sweep", "table", out.to_str().unwrap()]));
+    let mean = |variant: &str, k: &str| {
+        let m = trial_means(&out.join(variant), k, 3);
+        m.iter().sum::<f64>() / m.len() as f64
+    };
+    let picks: Vec<&str> = table
+        .lines()
+        .filter(|l| {
+            l.starts_with("| best |")
+                && (l.contains("| slow | 0.01 | 0.5 |") || l.contains("| fast | 0.5 | 0.5 |"))
+        })
+        .collect();
+    for k in ["1", "9", "full"] {
+        let rows: Vec<&&str> = picks
+            .iter()
+            .filter(|l| l.starts_with(&format!("| best | {k} |")))
+            .collect();
+        assert_eq!(
+            rows.len(),
+            2,
+            "both step sizes are candidates for {k}: {table}"
+        );
+        let best = if mean("fast", k) > mean("slow", k) {
+            "fast"
+        } else {
+            "slow"
+        };
+        let chosen: Vec<&&&str> = rows.iter().filter(|r| r.contains("**")).collect();
+        assert_eq!(chosen.len(), 1, "{table}");
+        assert!(
+            chosen[0].contains(&format!("| {best} |")),
+            "{k} is taken from the variant with the higher whole-run mean ({best}): {table}"
+        );
+        let shown = format!("{:.1}", mean(best, k));
+        assert!(chosen[0].contains(&shown), "{shown}: {}", chosen[0]);
+    }
+    // `from` takes what it names; the grid's full state is the one it borrows (fast's).
+    for (k, from) in [("1", "fast"), ("9", "slow"), ("full", "fast")] {
+        let row = format!("| chosen | {k} | {from} |");
+        assert!(table.contains(&row), "{row}: {table}");
+    }
+    // Both are judged like variants, against the full state and k = 9.
+    for line in ["best", "chosen"] {
+        for against in ["full", "k = 9"] {
+            let row = format!("| {line} | {against} | 2 |");
+            assert!(table.contains(&row), "{row}: {table}");
+        }
+    }
+
+    // A tuned line over variants of other trials is refused, naming both.
+    let bad = STEP_SIZES.replace(
+        "name = \"fast\"\n",
+        "name = \"fast\"\nexperiment.seed = 7\n",
+    );
+    let file = write_sweep(dir.path(), &bad);
+    let out = mario_pca(&[
+        "sweep",
+        "run",
+        &file,
+        "--out",
+        dir.path().join("bad").to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        err.contains("[[tuned]] 1: `best`: `fast` plays other trials than `slow`"),
+        "{err}"
+    );
+}

@@ -4,6 +4,8 @@
 //! `sweep table`) adds what each variant's runs took; `experiment report --holm` the
 //! tests' p-values with Holm's correction.
 
+use std::collections::HashMap;
+use std::collections::hash_map::Entry;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -15,7 +17,7 @@ use crate::experiment::convergence;
 use crate::experiment::paired::{self, Measure, RESAMPLES, SPAN, SpaceValues};
 use crate::experiment::significance::{ALPHA, Adjusted, Test, holm};
 use crate::experiment::sittings::{Sitting, recorded};
-use crate::experiment::sweep::Sweep;
+use crate::experiment::sweep::{Sweep, Tuned};
 use crate::experiment::trial::Fits;
 
 /// The files a report is written to: in a sweep's folder by `sweep table`, in a run's
@@ -72,10 +74,28 @@ pub fn judge_against(
 /// Judge every variant of `sweep`, whose folders are in `dir`; a variant that cannot be
 /// judged yet says why in its row. Bases are fitted into `fits`.
 pub fn claims_report(sweep: &Sweep, dir: &Path, fits: &Fits) -> ClaimsReport {
-    let lines: Vec<Line> = (0..sweep.variants.len())
+    let mut lines: Vec<Line> = (0..sweep.variants.len())
         .map(|i| variant_line(sweep, dir, i, fits))
         .collect();
+    let (mut picked, mut notes) = (String::new(), String::new());
+    for t in &sweep.tuned {
+        let (line, picks) = tuned_line(sweep, dir, t, fits);
+        lines.push(line);
+        picked += &picks;
+        if !t.note.is_empty() {
+            notes += &format!("- `{}`: {}\n", t.name, t.note);
+        }
+    }
     let mut md = markdown(&lines);
+    if !picked.is_empty() {
+        md += &format!(
+            "\n| tuned line | space | from | α | λ | mean reward per episode, whole run |\n\
+             | --- | --- | --- | ---: | ---: | --- |\n{picked}\nA tuned line takes each space from \
+             the variant named for it (`from`), or from whichever of its variants has the \
+             highest mean reward per episode over the whole run (`among`; every candidate's \
+             mean is shown, over the trials all of them have, the chosen one in bold).\n{notes}"
+        );
+    }
     md += &wall_times(sweep, dir);
     ClaimsReport {
         markdown: md,
@@ -120,6 +140,114 @@ fn variant_line(sweep: &Sweep, dir: &Path, i: usize, fits: &Fits) -> Line {
             .map(|l| claims::claim_4(l.as_ref()))
             .map_err(|e| format!("{e:#}")),
     }
+}
+
+/// A tuned line (`Sweep::tuned`): each of its spaces from the variant chosen for it,
+/// judged as a variant's spaces are; and the rows that say what was chosen.
+fn tuned_line(sweep: &Sweep, dir: &Path, t: &Tuned, fits: &Fits) -> (Line, String) {
+    let mut read: HashMap<usize, Vec<SpaceValues>> = HashMap::new();
+    let mut picks: Vec<(Space, usize, SpaceValues)> = Vec::new();
+    let mut rows = String::new();
+    let mut failed = None;
+    for (space, candidates) in sweep.candidates(t) {
+        let mut found = Vec::new();
+        for &c in &candidates {
+            let v = &sweep.variants[c];
+            let all = match read.entry(c) {
+                Entry::Occupied(e) => Ok(e.into_mut()),
+                Entry::Vacant(e) => {
+                    paired::read_trials(&dir.join(&v.name), &v.config, Measure::Reward)
+                        .map(|all| e.insert(all))
+                }
+            };
+            match all.and_then(|all| base_trials(sweep, dir, c, space, Some(&all[..]))) {
+                Ok(values) => found.push((c, values)),
+                Err(e) => failed = failed.or(Some(format!("{space}: {e:#}"))),
+            }
+        }
+        if found.len() < candidates.len() {
+            continue;
+        }
+        let means = whole_run_means(&found);
+        let best = (0..means.len()).fold(0, |b, i| if means[i] > means[b] { i } else { b });
+        for (i, ((c, _), mean)) in found.iter().zip(&means).enumerate() {
+            let l = &sweep.variants[*c].config.learner;
+            let mean = if i == best {
+                format!("**{mean:.1}**")
+            } else {
+                format!("{mean:.1}")
+            };
+            let _ = writeln!(
+                rows,
+                "| {} | {space} | {} | {} | {} | {mean} |",
+                t.name, sweep.variants[*c].name, l.alpha, l.lambda
+            );
+        }
+        let (c, values) = found.swap_remove(best);
+        picks.push((space, c, values));
+    }
+    let planned = picks
+        .iter()
+        .map(|(_, c, _)| sweep.variants[*c].config.experiment.trials)
+        .min()
+        .unwrap_or(0);
+    let spaces: Vec<SpaceValues> = picks.iter().map(|(_, _, v)| v.clone()).collect();
+    let window = picks
+        .first()
+        .map_or(0, |(_, c, _)| sweep.variants[*c].config.experiment.window);
+    let against = baselines(None)
+        .into_iter()
+        .filter_map(|space| {
+            let base = spaces.iter().find(|s| s.k == space)?;
+            let judged = match &failed {
+                Some(e) => Err(e.clone()),
+                None => judge_against(&spaces, base, window).map_err(|e| format!("{e:#}")),
+            };
+            Some(Against { space, judged })
+        })
+        .collect();
+    let claim_4 = match picks.first() {
+        Some((_, c, _)) => fits
+            .loadings(&sweep.variants[*c].config)
+            .map(|l| claims::claim_4(l.as_ref()))
+            .map_err(|e| format!("{e:#}")),
+        None => Err(failed.clone().unwrap_or_else(|| "no space to take".into())),
+    };
+    let line = Line {
+        name: t.name.clone(),
+        planned,
+        against,
+        claim_4,
+    };
+    (line, rows)
+}
+
+/// Each candidate's mean reward per episode over its whole run, averaged over the trials
+/// every candidate has.
+fn whole_run_means(found: &[(usize, SpaceValues)]) -> Vec<f64> {
+    let common: Vec<u32> = found[0]
+        .1
+        .trials
+        .iter()
+        .map(|(t, _)| *t)
+        .filter(|t| {
+            found
+                .iter()
+                .all(|(_, v)| v.trials.iter().any(|(u, _)| u == t))
+        })
+        .collect();
+    found
+        .iter()
+        .map(|(_, v)| {
+            let per_trial: Vec<f64> = v
+                .trials
+                .iter()
+                .filter(|(t, _)| common.contains(t))
+                .map(|(_, r)| r.iter().sum::<f64>() / r.len().max(1) as f64)
+                .collect();
+            per_trial.iter().sum::<f64>() / per_trial.len().max(1) as f64
+        })
+        .collect()
 }
 
 /// The finished trials of `space` in variant `b`, from `read` (its spaces, when already

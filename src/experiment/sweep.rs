@@ -27,9 +27,30 @@ pub struct Variant {
     pub config: ExperimentConfig,
 }
 
+/// A line judged as a variant is, whose spaces are taken from variants of the same
+/// trials, each space at a setting of its own: the claims at the step size and trace
+/// decay that suit each space (`[[tuned]]` in a sweep file).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tuned {
+    pub name: String,
+    pub note: String,
+    pub pick: Pick,
+}
+
+/// Where a tuned line's spaces come from (variants by index).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Pick {
+    /// Each space from the variant named for it: settings chosen on another seed.
+    From(Vec<(Space, usize)>),
+    /// Each space from whichever of these variants does best in it, by its mean reward
+    /// per episode over the whole run: settings chosen on this sweep's own trials.
+    Among(Vec<usize>),
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sweep {
     pub variants: Vec<Variant>,
+    pub tuned: Vec<Tuned>,
 }
 
 impl Sweep {
@@ -52,8 +73,15 @@ impl Sweep {
             None => bail!("{origin}: no variant ([[variant]] with a name)"),
             Some(_) => bail!("{origin}: `variant` must be an array of tables ([[variant]])"),
         };
+        let tuned = match doc.remove("tuned") {
+            None => Vec::new(),
+            Some(toml::Value::Array(items)) => items,
+            Some(_) => bail!("{origin}: `tuned` must be an array of tables ([[tuned]])"),
+        };
         if let Some(key) = doc.keys().next() {
-            bail!("{origin}: unknown key `{key}`; a sweep has [base] and [[variant]]s");
+            bail!(
+                "{origin}: unknown key `{key}`; a sweep has [base], [[variant]]s and [[tuned]] lines"
+            );
         }
         let mut out: Vec<Variant> = Vec::with_capacity(variants.len());
         for (i, item) in variants.into_iter().enumerate() {
@@ -85,7 +113,129 @@ impl Sweep {
             })?;
             out.push(Variant { name, note, config });
         }
-        Ok(Sweep { variants: out })
+        let mut sweep = Sweep {
+            variants: out,
+            tuned: Vec::new(),
+        };
+        for (i, item) in tuned.into_iter().enumerate() {
+            let line = sweep
+                .tuned_line(item)
+                .map_err(|e| anyhow::anyhow!("{origin}: [[tuned]] {}: {e}", i + 1))?;
+            sweep.tuned.push(line);
+        }
+        Ok(sweep)
+    }
+
+    /// A `[[tuned]]` table: a name, a note, and `from = { K = "VARIANT", … }` or
+    /// `among = ["VARIANT", …]`, variants that all play the same trials.
+    fn tuned_line(&self, item: toml::Value) -> Result<Tuned, String> {
+        let toml::Value::Table(mut table) = item else {
+            return Err("not a table".into());
+        };
+        let name = match table.remove("name") {
+            Some(toml::Value::String(name)) => name,
+            _ => return Err("no name = \"…\"".into()),
+        };
+        let taken = self.variants.iter().any(|v| v.name == name)
+            || self.tuned.iter().any(|t| t.name == name);
+        if taken {
+            return Err(format!("`{name}` is already the name of a line"));
+        }
+        let note = match table.remove("note") {
+            None => String::new(),
+            Some(toml::Value::String(note)) => note,
+            Some(_) => return Err(format!("`{name}`: note must be a string")),
+        };
+        let variant = |value: &toml::Value| -> Result<usize, String> {
+            let found = value
+                .as_str()
+                .and_then(|n| self.variants.iter().position(|v| v.name == n));
+            found.ok_or_else(|| format!("`{name}`: {value} is not a variant of this sweep"))
+        };
+        let pick = match (table.remove("from"), table.remove("among")) {
+            (Some(toml::Value::Table(from)), None) => {
+                let mut picks = Vec::new();
+                for (k, v) in &from {
+                    let space: Space = k.parse().map_err(|e| format!("`{name}`: from.{k}: {e}"))?;
+                    let i = variant(v)?;
+                    if self.baseline(i, space).is_none() {
+                        return Err(format!("`{name}`: from.{k}: {v} plays no {space}"));
+                    }
+                    picks.push((space, i));
+                }
+                picks.sort();
+                Pick::From(picks)
+            }
+            (None, Some(toml::Value::Array(among))) if !among.is_empty() => {
+                Pick::Among(among.iter().map(variant).collect::<Result<_, _>>()?)
+            }
+            _ => {
+                return Err(format!(
+                    "`{name}` needs one of from = {{ K = \"VARIANT\", … }} or among = [\"VARIANT\", …]"
+                ));
+            }
+        };
+        if let Some(key) = table.keys().next() {
+            return Err(format!("`{name}`: unknown key `{key}`"));
+        }
+        let line = Tuned { name, note, pick };
+        let used = self.sources(&line);
+        let first = &self.variants[used[0]].config;
+        for &i in &used[1..] {
+            let c = &self.variants[i].config;
+            if c.trial_hash() != first.trial_hash()
+                || c.experiment.window != first.experiment.window
+            {
+                return Err(format!(
+                    "`{}`: `{}` plays other trials than `{}` (their seeds, episodes or windows \
+                     differ), so their spaces cannot be paired",
+                    line.name, self.variants[i].name, self.variants[used[0]].name
+                ));
+            }
+        }
+        Ok(line)
+    }
+
+    /// The variants a tuned line may take each of its spaces from, in the file's order:
+    /// a space's own variant, or for a baseline the one that variant borrows it from.
+    pub fn candidates(&self, line: &Tuned) -> Vec<(Space, Vec<usize>)> {
+        let mut out: Vec<(Space, Vec<usize>)> = Vec::new();
+        let mut add = |space: Space, i: usize| match out.iter_mut().find(|(s, _)| *s == space) {
+            Some((_, from)) if !from.contains(&i) => from.push(i),
+            Some(_) => {}
+            None => out.push((space, vec![i])),
+        };
+        match &line.pick {
+            Pick::From(picks) => {
+                for &(space, v) in picks {
+                    add(space, self.baseline(v, space).unwrap_or(v));
+                }
+            }
+            Pick::Among(among) => {
+                for &v in among {
+                    let own = &self.variants[v].config.experiment.spaces;
+                    for &space in own.iter().chain(&[Space::Identity, Space::Full]) {
+                        if let Some(b) = self.baseline(v, space) {
+                            add(space, b);
+                        }
+                    }
+                }
+            }
+        }
+        out.sort_by_key(|(space, _)| *space);
+        out
+    }
+
+    /// Every variant a tuned line reads.
+    fn sources(&self, line: &Tuned) -> Vec<usize> {
+        let mut used: Vec<usize> = self
+            .candidates(line)
+            .into_iter()
+            .flat_map(|(_, c)| c)
+            .collect();
+        used.sort();
+        used.dedup();
+        used
     }
 
     /// The variant whose `space` (a baseline) variant `i` is compared with: its own, or,
@@ -228,6 +378,58 @@ pca.scaling = "range"
             [Some(0), Some(0), Some(0), None, None],
             "another discretization or scaling makes another identity"
         );
+    }
+
+    #[test]
+    fn a_tuned_line_takes_each_space_from_its_variant_or_the_borrowed_baseline() {
+        let text = format!(
+            "{TEXT}\n[[tuned]]\nname = \"best\"\namong = [\"authors\", \"grid-5\"]\n\n\
+             [[tuned]]\nname = \"picked\"\nfrom = {{ 4 = \"grid-5\", full = \"grid-5\" }}\n"
+        );
+        let sweep = Sweep::from_toml(&text, "s.toml").unwrap();
+        let [best, picked] = [0, 1].map(|i| sweep.candidates(&sweep.tuned[i]));
+        // The grid has no full state of its own: it borrows the authors'.
+        assert_eq!(
+            best,
+            [
+                (Space::Pca(2), vec![0, 1]),
+                (Space::Pca(4), vec![0, 1]),
+                (Space::Full, vec![0])
+            ]
+        );
+        assert_eq!(picked, [(Space::Pca(4), vec![1]), (Space::Full, vec![0])]);
+
+        let bad = |tuned: &str| {
+            Sweep::from_toml(&format!("{TEXT}\n[[tuned]]\n{tuned}\n"), "s.toml")
+                .unwrap_err()
+                .to_string()
+        };
+        for (tuned, says) in [
+            (
+                "name = \"x\"\namong = [\"nope\"]",
+                "`x`: \"nope\" is not a variant",
+            ),
+            (
+                "name = \"x\"\nfrom = { 9 = \"authors\" }",
+                "from.9: \"authors\" plays no 9",
+            ),
+            ("name = \"x\"\nfrom = { 11 = \"authors\" }", "`x`: from.11:"),
+            ("name = \"x\"", "`x` needs one of from = "),
+            (
+                "name = \"authors\"\namong = [\"authors\"]",
+                "already the name of a line",
+            ),
+            (
+                "name = \"x\"\namong = [\"authors\"]\nextra = 1",
+                "unknown key `extra`",
+            ),
+        ] {
+            let e = bad(tuned);
+            assert!(
+                e.contains("s.toml: [[tuned]] 1: ") && e.contains(says),
+                "{tuned}: {e}"
+            );
+        }
     }
 
     #[test]
