@@ -659,6 +659,45 @@ fn a_tuned_line_judges_each_space_at_the_setting_chosen_for_it() {
         }
     }
 
+    // The picks, written as a sweep that judges them on another seed: it plays only what
+    // was picked, and its tuned lines take what this table chose.
+    let judge = dir.path().join("judge.toml");
+    let judge_s = judge.to_str().unwrap();
+    let picks = |seed: &str| {
+        mario_pca(&[
+            "sweep",
+            "picks",
+            out.to_str().unwrap(),
+            "--seed",
+            seed,
+            "--out",
+            judge_s,
+        ])
+    };
+    let own = picks("2015");
+    assert!(!own.status.success());
+    assert!(String::from_utf8_lossy(&own.stderr).contains("is the sweep's own"));
+    ok(picks("9"));
+    assert!(String::from_utf8_lossy(&picks("9").stderr).contains("already exists"));
+    let judged = dir.path().join("judged");
+    run(judge_s, &judged, &[]);
+    let (again, _) = ok(mario_pca(&["sweep", "table", judged.to_str().unwrap()]));
+    for k in ["1", "9", "full"] {
+        let best = if mean("fast", k) > mean("slow", k) {
+            "fast"
+        } else {
+            "slow"
+        };
+        let row = format!("| best | {k} | {best} |");
+        assert!(again.contains(&row), "{row}: {again}");
+    }
+    let config = std::fs::read_to_string(judged.join("sweep.toml")).unwrap();
+    assert!(config.contains("seed = 9"), "{config}");
+    assert!(
+        !config.contains("grid-fast"),
+        "nothing picked the grid: {config}"
+    );
+
     // A tuned line over variants of other trials is refused, naming both.
     let bad = STEP_SIZES.replace(
         "name = \"fast\"\n",

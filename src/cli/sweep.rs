@@ -11,13 +11,13 @@ use clap::{Args, Subcommand};
 use super::experiment::{Workers, run_in};
 use crate::experiment::checkpoint::recorded_rules;
 use crate::experiment::checkpoint::trial_path;
-use crate::experiment::claims_report::{CLAIMS_CSV, CLAIMS_MD, claims_report};
+use crate::experiment::claims_report::{CLAIMS_CSV, CLAIMS_MD, claims_report, tuned_picks};
 use crate::experiment::jobs::jobs;
 use crate::experiment::outputs::{curves_so_far, summaries_so_far};
 use crate::experiment::paired::{self, Measure, SPAN};
 use crate::experiment::svg::chosen_colour;
 use crate::experiment::svg::curves::{Line, lines_svg};
-use crate::experiment::sweep::{SWEEP_FILE, Sweep, Variant};
+use crate::experiment::sweep::{SWEEP_FILE, Sweep, Variant, judging_file};
 use crate::experiment::trial::Fits;
 use crate::experiment::{self, Space};
 use crate::files::write_atomic;
@@ -83,6 +83,20 @@ pub enum SweepCommand {
         #[arg(value_name = "DIR")]
         dir: PathBuf,
     },
+    /// Write the sweep file that judges a finished sweep's tuned lines on another master
+    /// seed: each line's picks, as `sweep table` lists them, named in `from` lines, and the
+    /// variants they come from with only the spaces picked of them.
+    Picks {
+        /// A finished sweep folder with [[tuned]] lines.
+        #[arg(value_name = "DIR")]
+        dir: PathBuf,
+        /// The judging run's master seed (not the sweep's own).
+        #[arg(long)]
+        seed: u64,
+        /// The sweep file to write (it must not exist).
+        #[arg(long, value_name = "FILE")]
+        out: PathBuf,
+    },
 }
 
 #[derive(Args, Debug)]
@@ -111,6 +125,7 @@ pub fn run(cmd: &SweepCommand) -> Result<()> {
         SweepCommand::Run(args) => run_sweep(args),
         SweepCommand::Merge { dirs, out } => merge(dirs, out),
         SweepCommand::Table { dir } => table(dir),
+        SweepCommand::Picks { dir, seed, out } => picks(dir, *seed, out),
         SweepCommand::Figure { dir, lines, out } => figure(dir, lines, out),
         SweepCommand::Compare {
             dir,
@@ -369,6 +384,57 @@ fn table(dir: &Path) -> Result<()> {
     say!(
         "written to {}, {CLAIMS_CSV} and {FIGURES}/NAME.svg (each variant's curves so far)",
         dir.join(CLAIMS_MD).display()
+    )?;
+    Ok(())
+}
+
+fn picks(dir: &Path, seed: u64, out: &Path) -> Result<()> {
+    let sweep = folder_sweep(dir)?;
+    if sweep.tuned.is_empty() {
+        bail!("{}: its {SWEEP_FILE} has no [[tuned]] line", dir.display());
+    }
+    if sweep
+        .variants
+        .iter()
+        .any(|v| v.config.experiment.seed == seed)
+    {
+        bail!("--seed {seed} is the sweep's own: the picks are judged on another seed");
+    }
+    if out.exists() {
+        bail!("{}: already exists; name a new file", out.display());
+    }
+    let mut lines = Vec::new();
+    for t in &sweep.tuned {
+        let (picked, _, failed) = tuned_picks(&sweep, dir, t);
+        if let Some(e) = failed {
+            bail!("tuned line `{}`: {e}", t.name);
+        }
+        for (space, c, values) in &picked {
+            let v = &sweep.variants[*c];
+            if values.trials.len() < v.config.experiment.trials as usize {
+                bail!(
+                    "tuned line `{}`: {space} of `{}` has {} of its {} trials; finish the sweep first",
+                    t.name,
+                    v.name,
+                    values.trials.len(),
+                    v.config.experiment.trials
+                );
+            }
+        }
+        let from = picked
+            .iter()
+            .map(|(space, c, _)| (*space, sweep.variants[*c].name.as_str()))
+            .collect();
+        lines.push((t, from));
+    }
+    let file = dir.join(SWEEP_FILE);
+    let text = std::fs::read_to_string(&file).with_context(|| file.display().to_string())?;
+    let judging = judging_file(&text, &lines, seed, &dir.display().to_string())?;
+    write_atomic(out, judging.as_bytes())?;
+    say!(
+        "wrote {}: run it with mario-pca sweep run {}",
+        out.display(),
+        out.display()
     )?;
     Ok(())
 }

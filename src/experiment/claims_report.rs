@@ -142,11 +142,15 @@ fn variant_line(sweep: &Sweep, dir: &Path, i: usize, fits: &Fits) -> Line {
     }
 }
 
-/// A tuned line (`Sweep::tuned`): each of its spaces from the variant chosen for it,
-/// judged as a variant's spaces are; and the rows that say what was chosen.
-fn tuned_line(sweep: &Sweep, dir: &Path, t: &Tuned, fits: &Fits) -> (Line, String) {
+/// What a tuned line takes for each of its spaces: the space, the variant, its trials.
+pub type Picked = Vec<(Space, usize, SpaceValues)>;
+
+/// A tuned line's picks (`Sweep::candidates`, the best by whole-run mean where there is a
+/// choice), the table rows that list every candidate, and the first space that could not
+/// be read, if any (its picks are left out).
+pub fn tuned_picks(sweep: &Sweep, dir: &Path, t: &Tuned) -> (Picked, String, Option<String>) {
     let mut read: HashMap<usize, Vec<SpaceValues>> = HashMap::new();
-    let mut picks: Vec<(Space, usize, SpaceValues)> = Vec::new();
+    let mut picks: Picked = Vec::new();
     let mut rows = String::new();
     let mut failed = None;
     for (space, candidates) in sweep.candidates(t) {
@@ -186,6 +190,12 @@ fn tuned_line(sweep: &Sweep, dir: &Path, t: &Tuned, fits: &Fits) -> (Line, Strin
         let (c, values) = found.swap_remove(best);
         picks.push((space, c, values));
     }
+    (picks, rows, failed)
+}
+
+/// A tuned line judged as a variant's spaces are, and the rows that say what it took.
+fn tuned_line(sweep: &Sweep, dir: &Path, t: &Tuned, fits: &Fits) -> (Line, String) {
+    let (picks, rows, failed) = tuned_picks(sweep, dir, t);
     let planned = picks
         .iter()
         .map(|(_, c, _)| sweep.variants[*c].config.experiment.trials)

@@ -270,6 +270,84 @@ fn check_name(name: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// A sweep file that plays each tuned line's picks (`picks`: the line, and for each of its
+/// spaces the variant it takes it from) on master seed `seed`: `text`'s base with that
+/// seed, the variants picked from with only the spaces picked of them, and every tuned
+/// line as `from`, so that settings chosen on one seed are judged on another.
+pub fn judging_file(
+    text: &str,
+    picks: &[(&Tuned, Vec<(Space, &str)>)],
+    seed: u64,
+    origin: &str,
+) -> Result<String> {
+    let mut doc: toml::Table = toml::from_str(text).with_context(|| origin.to_string())?;
+    let mut base = match doc.remove("base") {
+        Some(toml::Value::Table(t)) => t,
+        _ => toml::Table::new(),
+    };
+    let experiment = base
+        .entry("experiment")
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    if let toml::Value::Table(e) = experiment {
+        e.insert("seed".into(), toml::Value::Integer(seed as i64));
+    }
+    let space_value = |s: Space| match s {
+        Space::Pca(k) => toml::Value::Integer(k as i64),
+        other => toml::Value::String(other.to_string()),
+    };
+    let mut variants = Vec::new();
+    if let Some(toml::Value::Array(all)) = doc.remove("variant") {
+        for item in all {
+            let toml::Value::Table(mut table) = item else {
+                continue;
+            };
+            let name = table.get("name").and_then(|n| n.as_str()).unwrap_or("");
+            let mut spaces: Vec<Space> = picks
+                .iter()
+                .flat_map(|(_, p)| p.iter().filter(|(_, v)| *v == name).map(|(s, _)| *s))
+                .collect();
+            spaces.sort();
+            spaces.dedup();
+            if spaces.is_empty() {
+                continue;
+            }
+            let experiment = table
+                .entry("experiment")
+                .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+            if let toml::Value::Table(e) = experiment {
+                let k = spaces.iter().map(|&s| space_value(s)).collect();
+                e.insert("k".into(), toml::Value::Array(k));
+            }
+            variants.push(toml::Value::Table(table));
+        }
+    }
+    let tuned = picks
+        .iter()
+        .map(|(t, p)| {
+            let from: toml::Table = p
+                .iter()
+                .map(|(s, v)| (s.to_string(), toml::Value::String(v.to_string())))
+                .collect();
+            let mut line = toml::Table::new();
+            line.insert("name".into(), toml::Value::String(t.name.clone()));
+            line.insert("note".into(), toml::Value::String(t.note.clone()));
+            line.insert("from".into(), toml::Value::Table(from));
+            toml::Value::Table(line)
+        })
+        .collect();
+    let mut out = toml::Table::new();
+    out.insert("base".into(), toml::Value::Table(base));
+    out.insert("variant".into(), toml::Value::Array(variants));
+    out.insert("tuned".into(), toml::Value::Array(tuned));
+    let text = format!(
+        "# The settings {origin}'s tuned lines picked, to be judged on master seed {seed}.\n\
+         # Written by `mario-pca sweep picks`; run it with `mario-pca sweep run FILE`.\n\n{}",
+        toml::to_string(&out)?
+    );
+    Sweep::from_toml(&text, "the judging file").context("the judging file does not read back")?;
+    Ok(text)
+}
+
 /// Lay `over` on `into`, key by key; a table with a `kind` replaces the one it lands on
 /// (a grid has no tilings to keep).
 fn merge(into: &mut toml::Table, over: toml::Table) {
