@@ -718,3 +718,73 @@ fn a_tuned_line_judges_each_space_at_the_setting_chosen_for_it() {
         "{err}"
     );
 }
+
+/// A longer run read up to an earlier episode is the shorter run: trial t's first episodes
+/// do not depend on the run's length.
+#[test]
+fn a_longer_run_read_until_an_episode_compares_as_the_shorter_run() {
+    let text = r#"
+[base.experiment]
+trials = 2
+window = 2
+k = [1, "full"]
+
+[base.episode]
+time_limit = 200
+
+[[variant]]
+name = "long"
+experiment.episodes = 6
+
+[[variant]]
+name = "short"
+experiment.episodes = 4
+"#;
+    let dir = tempfile::tempdir().unwrap();
+    let file = write_sweep(dir.path(), text);
+    let out = dir.path().join("out");
+    run(&file, &out, &[]);
+    let compare = |name: &str, extra: &[&str]| {
+        let csv = dir.path().join(format!("{name}.csv"));
+        let against = format!("{name}:full");
+        let line = format!("{name}:1");
+        let mut args = vec![
+            "sweep",
+            "compare",
+            out.to_str().unwrap(),
+            "--against",
+            &against,
+            "--line",
+            &line,
+            "--csv",
+            csv.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        ok(mario_pca(&args));
+        std::fs::read_to_string(csv).unwrap().replace(name, "RUN")
+    };
+    let (cut, short, whole) = (
+        compare("long", &["--until", "4"]),
+        compare("short", &[]),
+        compare("long", &[]),
+    );
+    assert_eq!(cut, short);
+    assert_ne!(whole, short, "the last two episodes count without --until");
+    let err = mario_pca(&[
+        "sweep",
+        "compare",
+        out.to_str().unwrap(),
+        "--against",
+        "short:full",
+        "--line",
+        "short:1",
+        "--until",
+        "5",
+    ]);
+    assert!(!err.status.success());
+    let err = String::from_utf8_lossy(&err.stderr);
+    assert!(
+        err.contains("--line short:1: trial 0 has 4 episodes, fewer than --until 5"),
+        "{err}"
+    );
+}

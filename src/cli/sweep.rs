@@ -74,6 +74,11 @@ pub enum SweepCommand {
         /// Variants that learn from different rewards compare on wins or distance.
         #[arg(long, default_value = "reward", value_name = "MEASURE")]
         measure: Measure,
+        /// Read only the first N episodes of every trial, as if the runs had stopped
+        /// there: "last" is then the 500 episodes up to N, and convergence is timed within
+        /// them (how a longer run stood at a shorter one's end).
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+        until: Option<u32>,
     },
     /// Judge the paper's four claims on every variant of a sweep folder (finished trials
     /// only, so also while it runs) against each baseline it has (the full state, its own
@@ -133,7 +138,8 @@ pub fn run(cmd: &SweepCommand) -> Result<()> {
             lines,
             csv,
             measure,
-        } => compare(dir, against, lines, csv.as_deref(), *measure),
+            until,
+        } => compare(dir, against, lines, csv.as_deref(), *measure, *until),
     }
 }
 
@@ -236,12 +242,29 @@ fn compare(
     specs: &[String],
     csv: Option<&Path>,
     measure: Measure,
+    until: Option<u32>,
 ) -> Result<()> {
     let sweep = folder_sweep(dir)?;
+    let cut = |flag: &str, spec: &str, mut values: paired::SpaceValues| {
+        let Some(n) = until else {
+            return Ok(values);
+        };
+        for (t, v) in &mut values.trials {
+            if v.len() < n as usize {
+                bail!(
+                    "--{flag} {spec}: trial {t} has {} episodes, fewer than --until {n}",
+                    v.len()
+                );
+            }
+            v.truncate(n as usize);
+        }
+        Ok(values)
+    };
     let mut compared: Vec<(String, paired::Paired)> = Vec::new();
     let mut read = HashMap::new();
     for spec in specs {
         let (v, trials) = line_trials(&sweep, dir, &mut read, measure, "line", spec)?;
+        let trials = cut("line", spec, trials)?;
         // `--against NAME`: the line's own space in that variant.
         let base_spec = if against.contains(':') {
             against.to_string()
@@ -250,6 +273,7 @@ fn compare(
         };
         let (base_variant, base) =
             line_trials(&sweep, dir, &mut read, measure, "against", &base_spec)?;
+        let base = cut("against", &base_spec, base)?;
         if v.config.trial_hash() != base_variant.config.trial_hash() {
             bail!(
                 "--line {spec}: its trials play other levels than {base_spec}'s (the \
