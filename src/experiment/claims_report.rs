@@ -235,24 +235,15 @@ fn tuned_line(sweep: &Sweep, dir: &Path, t: &Tuned, fits: &Fits) -> (Line, Strin
 /// Each candidate's mean reward per episode over its whole run, averaged over the trials
 /// every candidate has.
 fn whole_run_means(found: &[(usize, SpaceValues)]) -> Vec<f64> {
-    let common: Vec<u32> = found[0]
-        .1
-        .trials
-        .iter()
-        .map(|(t, _)| *t)
-        .filter(|t| {
-            found
-                .iter()
-                .all(|(_, v)| v.trials.iter().any(|(u, _)| u == t))
-        })
-        .collect();
-    found
-        .iter()
-        .map(|(_, v)| {
+    let mut spaces: Vec<SpaceValues> = found.iter().map(|(_, v)| v.clone()).collect();
+    let mut first = spaces.remove(0);
+    paired::keep_common_trials(&mut spaces, &mut first);
+    std::iter::once(first)
+        .chain(spaces)
+        .map(|v| {
             let per_trial: Vec<f64> = v
                 .trials
                 .iter()
-                .filter(|(t, _)| common.contains(t))
                 .map(|(_, r)| r.iter().sum::<f64>() / r.len().max(1) as f64)
                 .collect();
             per_trial.iter().sum::<f64>() / per_trial.len().max(1) as f64
