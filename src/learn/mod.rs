@@ -10,6 +10,7 @@ pub mod discretize;
 pub mod env;
 pub mod expert;
 pub mod features;
+mod huge_pages;
 pub mod iterative;
 pub mod pca;
 mod prefetch;

@@ -5,6 +5,7 @@
 use rustc_hash::FxHashMap;
 
 use super::actions::N_ACTIONS;
+use super::huge_pages;
 
 /// Action values of one state (or one tile, with tile coding). In `f64`, as the original
 /// learners kept them: in `f32`, near |Q| ≈ 500 an update below about 3·10⁻⁵ is lost.
@@ -43,7 +44,7 @@ impl QTable {
         let row = *self.index.entry(key).or_insert(next);
         if row == next {
             self.keys.push(key);
-            self.rows.push(Aligned([0.0; N_ACTIONS]));
+            huge_pages::push(&mut self.rows, Aligned([0.0; N_ACTIONS]));
         }
         row
     }

@@ -9,6 +9,7 @@
 //! its slot's number.
 
 use super::features::Features;
+use super::huge_pages;
 use super::prefetch::prefetch;
 use super::qtable::Row;
 
@@ -61,8 +62,8 @@ impl StateCache {
             return id;
         }
         if self.keys.is_empty() {
-            self.keys = vec![EMPTY; SLOTS];
-            self.rows = vec![0; SLOTS * self.tilings];
+            self.keys = huge_pages::filled(SLOTS, EMPTY);
+            self.rows = huge_pages::filled(SLOTS * self.tilings, 0);
         }
         let key = f.key();
         let mut slot = spread(key) as usize & (SLOTS - 1);
@@ -78,7 +79,7 @@ impl StateCache {
                 self.len += 1;
                 if let Some(q) = make(self.slot_rows_mut(slot)) {
                     if self.frozen.is_empty() {
-                        self.frozen = vec![[0.0; _]; SLOTS];
+                        self.frozen = huge_pages::filled(SLOTS, [0.0; _]);
                     }
                     self.frozen[slot] = q;
                 }
