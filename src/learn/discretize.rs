@@ -143,6 +143,8 @@ pub struct Projected {
     to_bins: Linear,
     bins: u32,
     tilings: usize,
+    /// Tiling t's shift in component i, at `t * N_FEATURES + i`, in bins.
+    shifts: Vec<f64>,
 }
 
 impl Encoder {
@@ -166,10 +168,19 @@ impl Encoder {
                 to_bins.offsets.push((c - lo) / width);
             }
         }
+        let tilings = disc.tilings().clamp(1, MAX_TILINGS);
+        // Tiling t is shifted by t·(2i+1)/N of a bin in component i, Sutton's asymmetric
+        // offsets (N the tilings; none for a plain grid).
+        let shifts = (0..tilings)
+            .flat_map(|t| {
+                (0..N_FEATURES).map(move |i| ((t * (2 * i + 1)) % tilings) as f64 / tilings as f64)
+            })
+            .collect();
         Encoder::Projected(Projected {
             to_bins,
             bins,
-            tilings: disc.tilings().clamp(1, MAX_TILINGS),
+            tilings,
+            shifts,
         })
     }
 
@@ -220,16 +231,15 @@ impl Encoder {
 }
 
 impl Projected {
-    /// The bin of coordinate `i` (in bin units) in tiling `t`. Tiling t is shifted by
-    /// t·(2i+1)/N of a bin in component i, Sutton's asymmetric offsets; a shifted grid has
-    /// one more bin so that the whole range stays covered.
+    /// The bin of coordinate `i` (in bin units) in tiling `t`; a shifted grid has one
+    /// more bin so that the whole range stays covered. The conversion to an integer is
+    /// the floor clamped at 0: it truncates, and saturates below 0 and for NaN.
     #[inline(always)]
     fn bin(&self, u: f64, t: usize, i: usize) -> u32 {
         if self.tilings == 1 {
-            return (u.floor().max(0.0) as u32).min(self.bins - 1);
+            return (u as u32).min(self.bins - 1);
         }
-        let shift = ((t * (2 * i + 1)) % self.tilings) as f64 / self.tilings as f64;
-        ((u + shift).floor().max(0.0) as u32).min(self.bins)
+        ((u + self.shifts[t * N_FEATURES + i]) as u32).min(self.bins)
     }
 }
 
@@ -282,6 +292,30 @@ mod tests {
         assert_ne!(key(1), key(2));
         assert_eq!(e.keys(&with_direction(20), &mut keys), 1);
         assert_eq!(keys[0], key(8), "beyond the range clamps to the end bin");
+    }
+
+    proptest::proptest! {
+        /// A bin is the floor of the shifted coordinate, clamped to the grid, whatever the
+        /// coordinate: below the range, beyond it, infinite or NaN.
+        #[test]
+        fn a_bin_is_the_clamped_floor_of_the_shifted_coordinate(
+            u in proptest::prop_oneof![
+                -20.0f64..20.0,
+                proptest::num::f64::ANY,
+                proptest::sample::select(vec![-1.0, -0.0, 0.0, 0.5, 1.0, 9.0, 10.0, 11.0]),
+            ],
+            tilings in proptest::sample::select(vec![1usize, 3, 32, 64]),
+            t in 0usize..64,
+            i in 0usize..N_FEATURES,
+        ) {
+            let t = t % tilings;
+            let disc = Discretization::from_counts(10, tilings as u32);
+            let Encoder::Projected(p) = direction_only(disc) else { unreachable!() };
+            let shift = ((t * (2 * i + 1)) % tilings) as f64 / tilings as f64;
+            let top = if tilings == 1 { 9 } else { 10 };
+            let want = ((u + shift).floor().max(0.0) as u32).min(top);
+            proptest::prop_assert_eq!(p.bin(u, t, i), want);
+        }
     }
 
     #[test]

@@ -88,14 +88,12 @@ pub struct Choice {
 /// any action at random.
 #[inline]
 pub fn choose(q: &Row, epsilon: f64, rng: &mut impl Rng) -> Choice {
-    let (mut best, mut first, mut ties) = (q[0], 0, 1);
-    for (i, &v) in q.iter().enumerate().skip(1) {
-        if v > best {
-            (best, first, ties) = (v, i, 1);
-        } else if v == best {
-            ties += 1;
-        }
-    }
+    // Without branches on the values, which follow no pattern a predictor could learn:
+    // the best is the first of the largest, as a strict comparison keeps it (a NaN first
+    // stays the best, alone).
+    let best = q[1..].iter().fold(q[0], |b, &v| if v > b { v } else { b });
+    let ties = q.iter().filter(|&&v| v == best).count().max(1);
+    let first = q.iter().position(|&v| v == best).unwrap_or(0);
     if epsilon > 0.0 && rng.random_bool(epsilon) {
         let action = rng.random_range(0..N_ACTIONS);
         return Choice {
@@ -163,12 +161,13 @@ impl StepTrace {
     /// How many of `rows` (a state's tiles, tiling by tiling) are this step's: rows of
     /// different tilings never coincide, so the tilings are compared lane by lane.
     #[inline(always)]
-    fn shared(&self, rows: &[u32]) -> usize {
+    fn shared(&self, rows: &[u32]) -> u32 {
+        // Counted in 32-bit lanes, a vector compare and subtract per 8 tilings.
         self.rows[..rows.len()]
             .iter()
             .zip(rows)
-            .filter(|(a, b)| a == b)
-            .count()
+            .map(|(a, b)| (a == b) as u32)
+            .sum()
     }
 }
 
