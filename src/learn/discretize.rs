@@ -143,8 +143,11 @@ pub struct Projected {
     to_bins: Linear,
     bins: u32,
     tilings: usize,
-    /// Tiling t's shift in component i, at `t * N_FEATURES + i`, in bins.
+    /// Tiling t's shift in component i, at `i * tilings + t`, in bins: a component's
+    /// shifts side by side, so that its bins in every tiling are found together.
     shifts: Vec<f64>,
+    /// Where each tiling's key starts: `mix(t + 1)`.
+    seeds: Vec<u64>,
 }
 
 impl Encoder {
@@ -171,9 +174,9 @@ impl Encoder {
         let tilings = disc.tilings().clamp(1, MAX_TILINGS);
         // Tiling t is shifted by t·(2i+1)/N of a bin in component i, Sutton's asymmetric
         // offsets (N the tilings; none for a plain grid).
-        let shifts = (0..tilings)
-            .flat_map(|t| {
-                (0..N_FEATURES).map(move |i| ((t * (2 * i + 1)) % tilings) as f64 / tilings as f64)
+        let shifts = (0..N_FEATURES)
+            .flat_map(|i| {
+                (0..tilings).map(move |t| ((t * (2 * i + 1)) % tilings) as f64 / tilings as f64)
             })
             .collect();
         Encoder::Projected(Projected {
@@ -181,6 +184,7 @@ impl Encoder {
             bins,
             tilings,
             shifts,
+            seeds: (0..tilings).map(|t| mix(t as u64 + 1)).collect(),
         })
     }
 
@@ -204,12 +208,16 @@ impl Encoder {
                 let mut u = [0.0; N_FEATURES];
                 let k = p.to_bins.k();
                 p.to_bins.apply(f, &mut u[..k]);
-                for (t, key) in out.iter_mut().take(p.tilings).enumerate() {
-                    let mut h = mix(t as u64 + 1);
-                    for (i, &ui) in u[..k].iter().enumerate() {
-                        h = mix(h ^ p.bin(ui, t, i) as u64);
+                // Tiling t's key is mix(t + 1) mixed with its bin in each component in
+                // turn; built component by component, all tilings at once.
+                let keys = &mut out[..p.tilings];
+                keys.copy_from_slice(&p.seeds);
+                let mut bins = [0u32; MAX_TILINGS];
+                for (i, &ui) in u[..k].iter().enumerate() {
+                    p.bins_of(ui, i, &mut bins[..keys.len()]);
+                    for (h, &b) in keys.iter_mut().zip(&bins) {
+                        *h = mix(*h ^ b as u64);
                     }
-                    *key = h;
                 }
                 p.tilings
             }
@@ -239,8 +247,28 @@ impl Projected {
         if self.tilings == 1 {
             return (u as u32).min(self.bins - 1);
         }
-        ((u + self.shifts[t * N_FEATURES + i]) as u32).min(self.bins)
+        clamped(u + self.shifts[i * self.tilings + t], self.bins)
     }
+
+    /// [`Projected::bin`] of coordinate `i` in every tiling, into `out`.
+    #[inline(always)]
+    fn bins_of(&self, u: f64, i: usize, out: &mut [u32]) {
+        if self.tilings == 1 {
+            out[0] = self.bin(u, 0, i);
+            return;
+        }
+        let shifts = &self.shifts[i * self.tilings..(i + 1) * self.tilings];
+        for (b, &shift) in out.iter_mut().zip(shifts) {
+            *b = clamped(u + shift, self.bins);
+        }
+    }
+}
+
+/// `(x as u32).min(top)`, clamped as a float first so that a vector of them converts
+/// at once: NaN and everything below 0 give 0, everything from `top` up gives `top`.
+#[inline(always)]
+fn clamped(x: f64, top: u32) -> u32 {
+    x.max(0.0).min(top as f64) as u32
 }
 
 /// A 64-bit mixer (SplitMix64's finalizer) to combine bin indices into one key.
@@ -315,6 +343,37 @@ mod tests {
             let top = if tilings == 1 { 9 } else { 10 };
             let want = ((u + shift).floor().max(0.0) as u32).min(top);
             proptest::prop_assert_eq!(p.bin(u, t, i), want);
+        }
+
+        /// Keys built component by component are each tiling's own chain: mix(t + 1),
+        /// then mixed with its bin in each component in turn (the keys of every saved
+        /// table).
+        #[test]
+        fn a_key_chains_its_tilings_bins(
+            features in proptest::array::uniform9(0u8..=255),
+            weights in proptest::collection::vec(-3.0f64..3.0, N_FEATURES * N_FEATURES),
+            k in 1usize..=N_FEATURES,
+            tilings in proptest::sample::select(vec![1usize, 3, 32, 64]),
+        ) {
+            let linear = Linear {
+                rows: (0..k)
+                    .map(|c| std::array::from_fn(|i| weights[c * N_FEATURES + i]))
+                    .collect(),
+                offsets: vec![0.5; k],
+            };
+            let ranges = vec![(-40.0, 60.0); k];
+            let disc = Discretization::from_counts(10, tilings as u32);
+            let e = Encoder::projected(&linear, &ranges, disc);
+            let Encoder::Projected(p) = &e else { unreachable!() };
+            let f = Features(features);
+            let mut u = [0.0; N_FEATURES];
+            p.to_bins.apply(&f, &mut u[..k]);
+            let mut keys = [0; MAX_TILINGS];
+            proptest::prop_assert_eq!(e.keys(&f, &mut keys), tilings);
+            for (t, &key) in keys[..tilings].iter().enumerate() {
+                let want = (0..k).fold(mix(t as u64 + 1), |h, i| mix(h ^ p.bin(u[i], t, i) as u64));
+                proptest::prop_assert_eq!(key, want, "tiling {}", t);
+            }
         }
     }
 

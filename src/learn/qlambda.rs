@@ -136,6 +136,8 @@ struct StepTrace {
     rows: [u32; MAX_TILINGS],
     n: u8,
     action: u8,
+    /// Whether any row is `GONE`.
+    gone: bool,
     e: f64,
     pending: f64,
 }
@@ -145,15 +147,21 @@ impl StepTrace {
         rows: [GONE; MAX_TILINGS],
         n: 0,
         action: 0,
+        gone: false,
         e: 0.0,
         pending: 0.0,
     };
 
     /// Write the step's pending part into its tiles.
     fn write(&self, table: &mut QTable) {
-        for &row in &self.rows[..self.n as usize] {
-            if row != GONE {
-                table.row_mut(row)[self.action as usize] += self.pending;
+        let (a, rows) = (self.action as usize, &self.rows[..self.n as usize]);
+        if self.gone {
+            for &row in rows.iter().filter(|&&row| row != GONE) {
+                table.row_mut(row)[a] += self.pending;
+            }
+        } else {
+            for &row in rows {
+                table.row_mut(row)[a] += self.pending;
             }
         }
     }
@@ -357,7 +365,8 @@ impl QLambda {
         }
         let st = self.steps.push();
         st.rows[..rows.len()].copy_from_slice(rows);
-        (st.n, st.action, st.e, st.pending) = (rows.len() as u8, a as u8, 1.0, 0.0);
+        (st.n, st.action, st.gone) = (rows.len() as u8, a as u8, false);
+        (st.e, st.pending) = (1.0, 0.0);
         // Each tile learns α/N of the error, N its state's tiles.
         let per_tile = p.alpha / rows.len() as f64 * delta;
         let decay = p.gamma * p.lambda;
@@ -390,6 +399,7 @@ impl QLambda {
                 if *mine == row {
                     table.row_mut(row)[a] += st.pending;
                     *mine = GONE;
+                    st.gone = true;
                 }
             }
         });
