@@ -8,6 +8,7 @@ use std::time::Duration;
 use crate::bench::median_rate;
 use crate::experiment::{ExperimentConfig, Job, Space, trial};
 use crate::learn::discretize::Discretization;
+use crate::learn::step_timing::{self, PARTS};
 use crate::learn::train::Trainer;
 
 /// The training figures of `mario-pca bench`.
@@ -28,6 +29,35 @@ pub struct TrainingFigures {
     /// machine, seconds: its episodes at the measured episode length and rate on every
     /// core. Episodes grow or shrink as agents learn, so this is a rough figure.
     pub paper_experiment_estimate_s: f64,
+    /// With the `step-timing` feature, where a step's time went in each of the three
+    /// training workloads (32 tilings, grid, full state).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub step_parts_ns: Option<[StepParts; 3]>,
+}
+
+/// Nanoseconds a step in each part of a training step (`learn::step_timing::Part`),
+/// the counter's own reads included.
+#[derive(Copy, Clone, Debug, PartialEq, serde::Serialize)]
+pub struct StepParts {
+    pub engine: f64,
+    pub state: f64,
+    pub fetch: f64,
+    pub values: f64,
+    pub choose: f64,
+    pub update: f64,
+}
+
+impl StepParts {
+    pub fn named(&self) -> [(&'static str, f64); PARTS] {
+        [
+            ("engine and features", self.engine),
+            ("next state", self.state),
+            ("fetch, Q(s, a)", self.fetch),
+            ("next values", self.values),
+            ("choose", self.choose),
+            ("update", self.update),
+        ]
+    }
 }
 
 /// A trainer for `space` as the experiment of `config` would start trial 0.
@@ -42,14 +72,16 @@ pub fn trainer(config: &ExperimentConfig, space: Space) -> Trainer {
 }
 
 /// Time training episodes of an agent in `space` (the agent keeps learning across
-/// repetitions); returns steps per second and the mean episode length.
+/// repetitions); returns steps per second, the mean episode length, and with the
+/// `step-timing` feature where the steps' time went.
 fn training_rate(
     config: &ExperimentConfig,
     space: Space,
     reps: usize,
     each: Duration,
-) -> (f64, f64) {
+) -> (f64, f64, Option<StepParts>) {
     let mut t = trainer(config, space);
+    step_timing::take();
     let (mut ticks, mut episodes) = (0u64, 0u64);
     let rate = median_rate(reps, each, |_| {
         let o = black_box(t.train_episode());
@@ -57,16 +89,35 @@ fn training_rate(
         episodes += 1;
         o.ticks as u64
     });
-    (rate, ticks as f64 / episodes.max(1) as f64)
+    let parts = step_timing::take().map(|c| {
+        let per_ns = ticks_per_ns() * c.steps.max(1) as f64;
+        let [engine, state, fetch, values, choose, update] = c.parts.map(|p| p as f64 / per_ns);
+        StepParts {
+            engine,
+            state,
+            fetch,
+            values,
+            choose,
+            update,
+        }
+    });
+    (rate, ticks as f64 / episodes.max(1) as f64, parts)
+}
+
+/// Time-stamp counter ticks per nanosecond, measured over a tenth of a second.
+fn ticks_per_ns() -> f64 {
+    let (clock, start) = (std::time::Instant::now(), step_timing::now());
+    std::thread::sleep(Duration::from_millis(100));
+    (step_timing::now() - start) as f64 / clock.elapsed().as_nanos() as f64
 }
 
 pub fn training_figures(reps: usize, each: Duration) -> TrainingFigures {
     let paper = ExperimentConfig::default();
     let mut grid = paper.clone();
     grid.learner.discretization = Discretization::Grid { bins: 10 };
-    let (k4, k4_len) = training_rate(&paper, Space::Pca(4), reps, each);
-    let (k4_grid, _) = training_rate(&grid, Space::Pca(4), reps, each);
-    let (full, full_len) = training_rate(&paper, Space::Full, reps, each);
+    let (k4, k4_len, k4_parts) = training_rate(&paper, Space::Pca(4), reps, each);
+    let (k4_grid, _, grid_parts) = training_rate(&grid, Space::Pca(4), reps, each);
+    let (full, full_len, full_parts) = training_rate(&paper, Space::Full, reps, each);
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let ticks_per_episode = (k4_len + full_len) / 2.0;
     let d = ExperimentConfig::default().experiment;
@@ -80,5 +131,9 @@ pub fn training_figures(reps: usize, each: Duration) -> TrainingFigures {
         train_ticks_per_episode: ticks_per_episode,
         cores,
         paper_experiment_estimate_s: episodes * ticks_per_episode / (steps_per_s * cores as f64),
+        step_parts_ns: k4_parts
+            .zip(grid_parts)
+            .zip(full_parts)
+            .map(|((a, b), c)| [a, b, c]),
     }
 }

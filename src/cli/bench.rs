@@ -103,5 +103,17 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         t.paper_experiment_estimate_s / 3600.0,
         t.cores
     )?;
+    if let Some(parts) = &t.step_parts_ns {
+        say!("where a training step's time goes (ns a step: 32 tilings, grid, full state)")?;
+        let named = parts.map(|p| p.named());
+        for (i, (name, _)) in named[0].iter().enumerate() {
+            say!(
+                "  {name:<24} {:>8.1} {:>8.1} {:>8.1}",
+                named[0][i].1,
+                named[1][i].1,
+                named[2][i].1
+            )?;
+        }
+    }
     Ok(())
 }

@@ -17,6 +17,7 @@ use super::pca::Pca;
 use super::qlambda::{Choice, MAX_TILINGS, QLambda, QLambdaParams, UNSEEN, choose};
 use super::qtable::{QTable, QTableData, Row};
 use super::state_cache::{StateCache, StateId};
+use super::step_timing::{Lap, Part};
 use crate::files::{self, FileError, Kind};
 
 const KIND: Kind = Kind {
@@ -424,6 +425,7 @@ impl Agent {
         let mut s = self.state(&f);
         self.learner.fetch(self.states.rows(s));
         let mut a = choose(&self.q(s), epsilon, &mut self.rng).action;
+        let mut lap = Lap::start();
         loop {
             let step = env.step(a);
             if step.done() {
@@ -431,7 +433,9 @@ impl Agent {
                 self.learner.end_episode();
                 return step;
             }
+            lap.mark(Part::Engine);
             let next = self.state(&step.features);
+            lap.mark(Part::State);
             // Q(s, a) is read while the next state's rows are on their way; when the
             // state stayed the same, it is one of that state's values. Nothing changes
             // between the two reads, so it is the same number either way.
@@ -439,9 +443,14 @@ impl Agent {
                 self.learner.fetch(self.states.rows(next));
                 self.q_sa(s, a)
             });
+            lap.mark(Part::Fetch);
             let q_next = self.q(next);
+            lap.mark(Part::Values);
             let choice: Choice = choose(&q_next, epsilon, &mut self.rng);
+            lap.mark(Part::Choose);
             self.learn(s, q_sa.unwrap_or(q_next[a]), a, step.reward, Some(choice));
+            lap.mark(Part::Update);
+            lap.step_done();
             s = next;
             a = choice.action;
         }

@@ -20,4 +20,5 @@ pub mod reward;
 pub mod setup;
 pub mod space_choice;
 pub mod state_cache;
+pub mod step_timing;
 pub mod train;
