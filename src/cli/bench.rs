@@ -105,14 +105,9 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     )?;
     if let Some(parts) = &t.step_parts_ns {
         say!("where a training step's time goes (ns a step: 32 tilings, grid, full state)")?;
-        let named = parts.map(|p| p.named());
-        for (i, (name, _)) in named[0].iter().enumerate() {
-            say!(
-                "  {name:<24} {:>8.1} {:>8.1} {:>8.1}",
-                named[0][i].1,
-                named[1][i].1,
-                named[2][i].1
-            )?;
+        let [tiles, grid, full] = parts.map(|p| p.named());
+        for (((name, t), (_, g)), (_, f)) in tiles.into_iter().zip(grid).zip(full) {
+            say!("  {name:<24} {t:>8.1} {g:>8.1} {f:>8.1}")?;
         }
     }
     Ok(())

@@ -136,7 +136,8 @@ struct StepTrace {
     rows: [u32; MAX_TILINGS],
     n: u8,
     action: u8,
-    /// Whether any row is `GONE`.
+    /// Whether any row is `GONE` (only replacing traces make one), so that writing the
+    /// default accumulating traces back checks no row.
     gone: bool,
     e: f64,
     pending: f64,

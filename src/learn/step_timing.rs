@@ -1,6 +1,6 @@
 //! Where a training step's time goes. Built with the `step-timing` feature, the training
 //! loop reads the processor's time-stamp counter between the parts of a step and adds
-//! the cycles up here, and `mario-pca bench` reports them per step. Without the feature
+//! the cycles up here (over every thread that trains), and `mario-pca bench` reports them per step. Without the feature
 //! nothing is read and every call here compiles to nothing. The only clock the learning
 //! layer reads, and only in that build; it changes no result.
 
@@ -25,7 +25,7 @@ pub enum Part {
 pub const PARTS: usize = 6;
 
 /// Cycles spent in each part since the last [`take`], and the steps timed.
-#[derive(Copy, Clone, Debug, Default, PartialEq)]
+#[derive(Copy, Clone, Debug)]
 pub struct Cycles {
     pub parts: [u64; PARTS],
     pub steps: u64,
