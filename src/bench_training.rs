@@ -8,7 +8,7 @@ use std::time::Duration;
 use crate::bench::median_rate;
 use crate::experiment::{ExperimentConfig, Job, Space, trial};
 use crate::learn::discretize::Discretization;
-use crate::learn::step_timing::{self, PARTS};
+use crate::learn::step_timing::{self, Cycles, PARTS};
 use crate::learn::train::Trainer;
 
 /// The training figures of `mario-pca bench`.
@@ -58,6 +58,21 @@ impl StepParts {
             ("update", self.update),
         ]
     }
+
+    /// The parts of `cycles`, at `ticks_per_ns` counter ticks a nanosecond, per step.
+    fn of(cycles: Cycles, ticks_per_ns: f64) -> StepParts {
+        let per_step = ticks_per_ns * cycles.steps.max(1) as f64;
+        let [engine, state, fetch, values, choose, update] =
+            cycles.parts.map(|p| p as f64 / per_step);
+        StepParts {
+            engine,
+            state,
+            fetch,
+            values,
+            choose,
+            update,
+        }
+    }
 }
 
 /// A trainer for `space` as the experiment of `config` would start trial 0.
@@ -73,13 +88,13 @@ pub fn trainer(config: &ExperimentConfig, space: Space) -> Trainer {
 
 /// Time training episodes of an agent in `space` (the agent keeps learning across
 /// repetitions); returns steps per second, the mean episode length, and with the
-/// `step-timing` feature where the steps' time went.
+/// `step-timing` feature the counter's cycles in each part of those steps.
 fn training_rate(
     config: &ExperimentConfig,
     space: Space,
     reps: usize,
     each: Duration,
-) -> (f64, f64, Option<StepParts>) {
+) -> (f64, f64, Option<Cycles>) {
     let mut t = trainer(config, space);
     step_timing::take();
     let (mut ticks, mut episodes) = (0u64, 0u64);
@@ -89,19 +104,11 @@ fn training_rate(
         episodes += 1;
         o.ticks as u64
     });
-    let parts = step_timing::take().map(|c| {
-        let per_ns = ticks_per_ns() * c.steps.max(1) as f64;
-        let [engine, state, fetch, values, choose, update] = c.parts.map(|p| p as f64 / per_ns);
-        StepParts {
-            engine,
-            state,
-            fetch,
-            values,
-            choose,
-            update,
-        }
-    });
-    (rate, ticks as f64 / episodes.max(1) as f64, parts)
+    (
+        rate,
+        ticks as f64 / episodes.max(1) as f64,
+        step_timing::take(),
+    )
 }
 
 /// Time-stamp counter ticks per nanosecond, measured over a tenth of a second.
@@ -131,9 +138,9 @@ pub fn training_figures(reps: usize, each: Duration) -> TrainingFigures {
         train_ticks_per_episode: ticks_per_episode,
         cores,
         paper_experiment_estimate_s: episodes * ticks_per_episode / (steps_per_s * cores as f64),
-        step_parts_ns: k4_parts
-            .zip(grid_parts)
-            .zip(full_parts)
-            .map(|((a, b), c)| [a, b, c]),
+        step_parts_ns: k4_parts.zip(grid_parts).zip(full_parts).map(|((a, b), c)| {
+            let per_ns = ticks_per_ns();
+            [a, b, c].map(|cycles| StepParts::of(cycles, per_ns))
+        }),
     }
 }

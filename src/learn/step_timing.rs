@@ -1,8 +1,9 @@
 //! Where a training step's time goes. Built with the `step-timing` feature, the training
 //! loop reads the processor's time-stamp counter between the parts of a step and adds
-//! the cycles up here (over every thread that trains), and `mario-pca bench` reports them per step. Without the feature
-//! nothing is read and every call here compiles to nothing. The only clock the learning
-//! layer reads, and only in that build; it changes no result.
+//! the cycles up here (over every thread that trains), and `mario-pca bench` reports
+//! them per step. Without the feature nothing is read and every call here compiles to
+//! nothing. The only clock the learning layer reads, and only in that build; it changes
+//! no result.
 
 /// The parts of a training step, in the order the loop runs them.
 #[derive(Copy, Clone, Debug)]
@@ -22,7 +23,7 @@ pub enum Part {
     Update,
 }
 
-pub const PARTS: usize = 6;
+pub const PARTS: usize = Part::Update as usize + 1;
 
 /// Cycles spent in each part since the last [`take`], and the steps timed.
 #[derive(Copy, Clone, Debug)]
