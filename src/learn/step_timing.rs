@@ -65,8 +65,8 @@ mod counters {
             self.0 = t;
         }
 
-        /// The step is over (not called for an episode's last, which ends inside the
-        /// engine part).
+        /// The step is over. An episode's last step, which ends in the engine part, is
+        /// neither marked nor counted.
         pub fn step_done(&self) {
             STEPS.fetch_add(1, Relaxed);
         }
