@@ -8,7 +8,7 @@ use std::time::Duration;
 use crate::bench::median_rate;
 use crate::experiment::{ExperimentConfig, Job, Space, trial};
 use crate::learn::discretize::Discretization;
-use crate::learn::step_timing::{self, Cycles, PARTS};
+use crate::learn::step_timing::{self, StepParts};
 use crate::learn::train::Trainer;
 
 /// The training figures of `mario-pca bench`.
@@ -35,46 +35,6 @@ pub struct TrainingFigures {
     pub step_parts_ns: Option<[StepParts; 3]>,
 }
 
-/// Nanoseconds a step in each part of a training step (`learn::step_timing::Part`),
-/// the counter's own reads included.
-#[derive(Copy, Clone, Debug, PartialEq, serde::Serialize)]
-pub struct StepParts {
-    pub engine: f64,
-    pub state: f64,
-    pub fetch: f64,
-    pub values: f64,
-    pub choose: f64,
-    pub update: f64,
-}
-
-impl StepParts {
-    pub fn named(&self) -> [(&'static str, f64); PARTS] {
-        [
-            ("engine and features", self.engine),
-            ("next state", self.state),
-            ("fetch, Q(s, a)", self.fetch),
-            ("next values", self.values),
-            ("choose", self.choose),
-            ("update", self.update),
-        ]
-    }
-
-    /// The parts of `cycles`, at `ticks_per_ns` counter ticks a nanosecond, per step.
-    fn of(cycles: Cycles, ticks_per_ns: f64) -> StepParts {
-        let per_step = ticks_per_ns * cycles.steps.max(1) as f64;
-        let [engine, state, fetch, values, choose, update] =
-            cycles.parts.map(|p| p as f64 / per_step);
-        StepParts {
-            engine,
-            state,
-            fetch,
-            values,
-            choose,
-            update,
-        }
-    }
-}
-
 /// A trainer for `space` as the experiment of `config` would start trial 0.
 pub fn trainer(config: &ExperimentConfig, space: Space) -> Trainer {
     let job = Job {
@@ -88,14 +48,15 @@ pub fn trainer(config: &ExperimentConfig, space: Space) -> Trainer {
 
 /// Time training episodes of an agent in `space` (the agent keeps learning across
 /// repetitions); returns steps per second, the mean episode length, and with the
-/// `step-timing` feature the counter's cycles in each part of those steps.
+/// `step-timing` feature where those steps' time went.
 fn training_rate(
     config: &ExperimentConfig,
     space: Space,
     reps: usize,
     each: Duration,
-) -> (f64, f64, Option<Cycles>) {
+) -> (f64, f64, Option<StepParts>) {
     let mut t = trainer(config, space);
+    // Clear what making the trainer counted.
     step_timing::take();
     let (mut ticks, mut episodes) = (0u64, 0u64);
     let rate = median_rate(reps, each, |_| {
@@ -109,13 +70,6 @@ fn training_rate(
         ticks as f64 / episodes.max(1) as f64,
         step_timing::take(),
     )
-}
-
-/// Time-stamp counter ticks per nanosecond, measured over a tenth of a second.
-fn ticks_per_ns() -> f64 {
-    let (clock, start) = (std::time::Instant::now(), step_timing::now());
-    std::thread::sleep(Duration::from_millis(100));
-    (step_timing::now() - start) as f64 / clock.elapsed().as_nanos() as f64
 }
 
 pub fn training_figures(reps: usize, each: Duration) -> TrainingFigures {
@@ -138,9 +92,9 @@ pub fn training_figures(reps: usize, each: Duration) -> TrainingFigures {
         train_ticks_per_episode: ticks_per_episode,
         cores,
         paper_experiment_estimate_s: episodes * ticks_per_episode / (steps_per_s * cores as f64),
-        step_parts_ns: k4_parts.zip(grid_parts).zip(full_parts).map(|((a, b), c)| {
-            let per_ns = ticks_per_ns();
-            [a, b, c].map(|cycles| StepParts::of(cycles, per_ns))
-        }),
+        step_parts_ns: k4_parts
+            .zip(grid_parts)
+            .zip(full_parts)
+            .map(|((a, b), c)| [a, b, c]),
     }
 }

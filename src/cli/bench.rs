@@ -5,6 +5,7 @@ use std::time::Duration;
 use anyhow::Result;
 use clap::Args;
 
+use crate::learn::step_timing;
 use crate::{bench, bench_training};
 
 #[derive(Args, Debug)]
@@ -105,8 +106,8 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     )?;
     if let Some(parts) = &t.step_parts_ns {
         say!("where a training step's time goes (ns a step: 32 tilings, grid, full state)")?;
-        let [tiles, grid, full] = parts.map(|p| p.named());
-        for (((name, t), (_, g)), (_, f)) in tiles.into_iter().zip(grid).zip(full) {
+        for (i, (_, name)) in step_timing::NAMES.iter().enumerate() {
+            let [t, g, f] = parts.map(|p| p.0[i]);
             say!("  {name:<24} {t:>8.1} {g:>8.1} {f:>8.1}")?;
         }
     }

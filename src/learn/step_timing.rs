@@ -2,8 +2,8 @@
 //! loop reads the processor's time-stamp counter between the parts of a step and adds
 //! the cycles up here (over every thread that trains), and `mario-pca bench` reports
 //! them per step. Without the feature nothing is read and every call here compiles to
-//! nothing. The only clock the learning layer reads, and only in that build; it changes
-//! no result.
+//! nothing. The only clock the learning layer reads (the counter, and once the system
+//! clock to learn the counter's rate), and only in that build; it changes no result.
 
 /// The parts of a training step, in the order the loop runs them.
 #[derive(Copy, Clone, Debug)]
@@ -25,18 +25,33 @@ pub enum Part {
 
 pub const PARTS: usize = Part::Update as usize + 1;
 
-/// Cycles spent in each part since the last [`take`], and the steps timed.
-#[derive(Copy, Clone, Debug)]
-pub struct Cycles {
-    pub parts: [u64; PARTS],
-    pub steps: u64,
+/// Each part's key in `bench --json` and its name in `bench`'s report, in [`Part`]'s order.
+pub const NAMES: [(&str, &str); PARTS] = [
+    ("engine", "engine and features"),
+    ("state", "next state"),
+    ("fetch", "fetch, Q(s, a)"),
+    ("values", "next values"),
+    ("choose", "choose"),
+    ("update", "update"),
+];
+
+/// Nanoseconds a step in each part, in [`Part`]'s order, the counter's own reads included.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct StepParts(pub [f64; PARTS]);
+
+impl serde::Serialize for StepParts {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_map(NAMES.iter().map(|&(key, _)| key).zip(self.0))
+    }
 }
 
 #[cfg(feature = "step-timing")]
 mod counters {
+    use std::sync::OnceLock;
     use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
+    use std::time::{Duration, Instant};
 
-    use super::{Cycles, PARTS, Part};
+    use super::{PARTS, Part, StepParts};
 
     #[cfg(not(target_arch = "x86_64"))]
     compile_error!("step-timing reads the x86-64 time-stamp counter");
@@ -45,9 +60,19 @@ mod counters {
     static STEPS: AtomicU64 = AtomicU64::new(0);
 
     /// The time-stamp counter.
-    pub fn now() -> u64 {
+    fn now() -> u64 {
         // SAFETY: reading the time-stamp counter has no preconditions on x86-64.
         unsafe { std::arch::x86_64::_rdtsc() }
+    }
+
+    /// Counter ticks a nanosecond, measured once, over a tenth of a second.
+    fn ticks_per_ns() -> f64 {
+        static RATE: OnceLock<f64> = OnceLock::new();
+        *RATE.get_or_init(|| {
+            let (clock, start) = (Instant::now(), now());
+            std::thread::sleep(Duration::from_millis(100));
+            (now() - start) as f64 / clock.elapsed().as_nanos() as f64
+        })
     }
 
     /// A step being timed: the counter when its current part began.
@@ -72,17 +97,18 @@ mod counters {
         }
     }
 
-    pub fn take() -> Option<Cycles> {
-        Some(Cycles {
-            parts: std::array::from_fn(|i| CYCLES[i].swap(0, Relaxed)),
-            steps: STEPS.swap(0, Relaxed),
-        })
+    /// Where the steps timed since the last call went; the counters start again at 0.
+    pub fn take() -> Option<StepParts> {
+        let per_step = ticks_per_ns() * STEPS.swap(0, Relaxed).max(1) as f64;
+        Some(StepParts(std::array::from_fn(|i| {
+            CYCLES[i].swap(0, Relaxed) as f64 / per_step
+        })))
     }
 }
 
 #[cfg(not(feature = "step-timing"))]
 mod counters {
-    use super::{Cycles, Part};
+    use super::{Part, StepParts};
 
     pub struct Lap;
 
@@ -99,13 +125,24 @@ mod counters {
         pub fn step_done(&self) {}
     }
 
-    pub fn take() -> Option<Cycles> {
+    pub fn take() -> Option<StepParts> {
         None
-    }
-
-    pub fn now() -> u64 {
-        0
     }
 }
 
-pub use counters::{Lap, now, take};
+pub use counters::{Lap, take};
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn step_parts_are_named_in_the_order_the_loop_runs_them() {
+        let json = serde_json::to_string(&StepParts([1.0, 2.0, 3.0, 4.0, 5.0, 6.5])).unwrap();
+        assert_eq!(
+            json,
+            r#"{"engine":1.0,"state":2.0,"fetch":3.0,"values":4.0,"choose":5.0,"update":6.5}"#
+        );
+        assert_eq!(NAMES[Part::Values as usize].1, "next values");
+    }
+}
